@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.16)
+project(pipedomain LANGUAGES CXX)
+
+# FIX_PIPEDOMAIN: pipe-domain seepage and parallel-bonded rock for Debian 12's LAMMPS.
+# Layout: src/FIX_PIPEDOMAIN/core is plain C++ (no LAMMPS), the styles sit beside it.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(PIPEDOMAIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PIPEDOMAIN_TESTS "Build the GoogleTest suite" ON)
+set(PIPEDOMAIN_LAMMPS_HEADERS "/var/cache/pipedomain/lammps-headers" CACHE PATH
+    "Headers from Debian's LAMMPS source package (fmt/, atom_vec.h, ...); tools/setup-debian.sh fills it")
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(LAMMPS REQUIRED)
+
+if(NOT EXISTS "${PIPEDOMAIN_LAMMPS_HEADERS}/fmt/format.h")
+  message(FATAL_ERROR "LAMMPS source headers not found in ${PIPEDOMAIN_LAMMPS_HEADERS}; "
+                      "run tools/setup-debian.sh or set -DPIPEDOMAIN_LAMMPS_HEADERS=...")
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(PIPEDOMAIN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# LAMMPS-free numerics
+file(GLOB PIPEDOMAIN_CORE_SOURCES CONFIGURE_DEPENDS src/FIX_PIPEDOMAIN/core/*.cpp)
+add_library(pipedomain_core STATIC ${PIPEDOMAIN_CORE_SOURCES})
+target_include_directories(pipedomain_core PUBLIC src/FIX_PIPEDOMAIN/core)
+set_target_properties(pipedomain_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The LAMMPS styles of the package and the function that registers them
+file(GLOB PIPEDOMAIN_STYLE_SOURCES CONFIGURE_DEPENDS src/FIX_PIPEDOMAIN/*.cpp)
+list(FILTER PIPEDOMAIN_STYLE_SOURCES EXCLUDE REGEX "/main_[^/]*\\.cpp$")
+add_library(pipedomain_styles STATIC ${PIPEDOMAIN_STYLE_SOURCES})
+target_include_directories(pipedomain_styles PUBLIC src/FIX_PIPEDOMAIN)
+# The source-package headers come after Debian's installed ones; they only fill the gaps.
+target_include_directories(pipedomain_styles SYSTEM PUBLIC ${PIPEDOMAIN_LAMMPS_HEADERS})
+target_link_libraries(pipedomain_styles PUBLIC pipedomain_core LAMMPS::lammps MPI::MPI_CXX)
+set_target_properties(pipedomain_styles PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(lmp_pipedomain src/FIX_PIPEDOMAIN/main_lmp_pipedomain.cpp)
+target_link_libraries(lmp_pipedomain PRIVATE pipedomain_styles)
+
+add_executable(pipedomain_pack src/FIX_PIPEDOMAIN/main_pipedomain_pack.cpp)
+target_link_libraries(pipedomain_pack PRIVATE pipedomain_core)
+
+if(PIPEDOMAIN_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

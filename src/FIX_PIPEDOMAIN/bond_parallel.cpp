@@ -1,0 +1,352 @@
+#include "bond_parallel.h"
+#include "fix_bond_parallel_state.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "tokenizer.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using pipedomain::BondFailure;
+using pipedomain::ParallelBondParams;
+using pipedomain::ParallelBondResult;
+using pipedomain::ParallelBondState;
+using Rec = FixBondParallelState;
+
+static const char *const STATE_FIX_ID = "BOND_PARALLEL_STATE";
+
+BondParallel::BondParallel(LAMMPS *lmp) :
+    Bond(lmp), breakflag(1), max_radius(0.0), fix_state(nullptr)
+{
+  writedata = 1;
+}
+
+BondParallel::~BondParallel()
+{
+  if (allocated) memory->destroy(setflag);
+  if (fix_state && modify->find_fix(STATE_FIX_ID) >= 0) modify->delete_fix(STATE_FIX_ID);
+}
+
+void BondParallel::allocate()
+{
+  allocated = 1;
+  const int n = atom->nbondtypes;
+  coeffs.assign(n + 1, ParallelBondParams());
+  memory->create(setflag, n + 1, "bond:setflag");
+  for (int i = 1; i <= n; i++) setflag[i] = 0;
+}
+
+void BondParallel::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "break") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Bond style parallel: keyword break needs yes or no");
+      if (strcmp(arg[iarg + 1], "yes") == 0) breakflag = 1;
+      else if (strcmp(arg[iarg + 1], "no") == 0) breakflag = 0;
+      else error->all(FLERR, "Bond style parallel: break must be yes or no, not '{}'", arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Bond style parallel: unknown keyword '{}' (expected: break)", arg[iarg]);
+    }
+  }
+}
+
+ParallelBondParams BondParallel::read_material(const char *file, const char *name)
+{
+  // Format (potentials/*.parallel): '#' comments; one material per line:
+  // name modulus kappa radius_factor moment_factor tensile_strength cohesion friction_angle
+  double v[7] = {0};
+  int found = 0;
+  if (comm->me == 0) {
+    FILE *fp = utils::open_potential(file, lmp, nullptr);
+    if (!fp) error->one(FLERR, "Bond style parallel: cannot open material file {}", file);
+    char line[1024];
+    while (!found && fgets(line, sizeof(line), fp)) {
+      char *hash = strchr(line, '#');
+      if (hash) *hash = '\0';
+      auto words = utils::split_words(line);
+      if (words.empty() || words[0] != name) continue;
+      if (words.size() != 8)
+        error->one(FLERR, "Bond style parallel: material '{}' in {} has {} values, expected 7",
+                   name, file, words.size() - 1);
+      for (int k = 0; k < 7; k++) v[k] = utils::numeric(FLERR, words[k + 1].c_str(), false, lmp);
+      found = 1;
+    }
+    fclose(fp);
+  }
+  MPI_Bcast(&found, 1, MPI_INT, 0, world);
+  if (!found) error->all(FLERR, "Bond style parallel: material '{}' not found in {}", name, file);
+  MPI_Bcast(v, 7, MPI_DOUBLE, 0, world);
+  ParallelBondParams p;
+  p.modulus = v[0];
+  p.stiffness_ratio = v[1];
+  p.radius_factor = v[2];
+  p.moment_factor = v[3];
+  p.tensile_strength = v[4];
+  p.cohesion = v[5];
+  p.friction_angle = v[6];
+  return p;
+}
+
+void BondParallel::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  ParallelBondParams p;
+  if (narg == 4 && strcmp(arg[1], "file") == 0) {
+    p = read_material(arg[2], arg[3]);
+  } else if (narg == 8) {
+    p.modulus = utils::numeric(FLERR, arg[1], false, lmp);
+    p.stiffness_ratio = utils::numeric(FLERR, arg[2], false, lmp);
+    p.radius_factor = utils::numeric(FLERR, arg[3], false, lmp);
+    p.moment_factor = utils::numeric(FLERR, arg[4], false, lmp);
+    p.tensile_strength = utils::numeric(FLERR, arg[5], false, lmp);
+    p.cohesion = utils::numeric(FLERR, arg[6], false, lmp);
+    p.friction_angle = utils::numeric(FLERR, arg[7], false, lmp);
+  } else {
+    error->all(FLERR,
+               "Bond_coeff for bond style parallel takes 'N Eb kappa lambda beta sigma_c c phi' "
+               "or 'N file FILE MATERIAL' ({} arguments given)", narg);
+  }
+  const std::string bad = p.validate();
+  if (!bad.empty()) error->all(FLERR, "Bond_coeff for bond style parallel: {}", bad);
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+  for (int i = ilo; i <= ihi; i++) {
+    coeffs[i] = p;
+    setflag[i] = 1;
+  }
+}
+
+void BondParallel::init_style()
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "Bond style parallel is 2D only (dimension 2 required)");
+  if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Bond style parallel requires atom attributes radius, omega and torque "
+                      "(e.g. atom_style hybrid sphere bond)");
+  if (!force->newton_bond)
+    error->all(FLERR, "Bond style parallel requires newton_bond on (newton on)");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Bond style parallel requires ghost velocities (comm_modify vel yes)");
+
+  int ifix = modify->find_fix(STATE_FIX_ID);
+  if (ifix < 0) {
+    modify->add_fix(fmt::format("{} all BOND/PARALLEL/STATE", STATE_FIX_ID));
+    ifix = modify->find_fix(STATE_FIX_ID);
+  }
+  fix_state = dynamic_cast<FixBondParallelState *>(modify->fix[ifix]);
+  if (!fix_state) error->all(FLERR, "Bond style parallel: fix {} has the wrong style", STATE_FIX_ID);
+
+  double rmax = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) rmax = std::max(rmax, atom->radius[i]);
+  MPI_Allreduce(&rmax, &max_radius, 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+double BondParallel::equilibrium_distance(int /*type*/)
+{
+  // an upper bound on the length of a bond between touching disks (comm cutoff heuristic)
+  return 2.0 * max_radius;
+}
+
+int BondParallel::find_slot(int i, tagint partner, int type) const
+{
+  for (int m = 0; m < atom->num_bond[i]; m++)
+    if (atom->bond_atom[i][m] == partner && atom->bond_type[i][m] == type) return m;
+  return -1;
+}
+
+void BondParallel::tally(int i, int j, int nlocal, double e, double dx, double dy, double fx,
+                         double fy)
+{
+  // (dx, dy) = x_j - x_i and (fx, fy) the force on j: del (x) f_i of LAMMPS's convention
+  const double v[6] = {dx * fx, dy * fy, 0.0, dx * fy, 0.0, 0.0};
+  if (eflag_global) energy += e;
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) virial[k] += v[k];
+  if (eflag_atom) {
+    if (i < nlocal) eatom[i] += 0.5 * e;
+    if (j < nlocal) eatom[j] += 0.5 * e;
+  }
+  if (vflag_atom)
+    for (int k = 0; k < 6; k++) {
+      if (i < nlocal) vatom[i][k] += 0.5 * v[k];
+      if (j < nlocal) vatom[j][k] += 0.5 * v[k];
+    }
+}
+
+static ParallelBondState load(const double *rec)
+{
+  ParallelBondState s;
+  s.d0 = rec[Rec::D0];
+  s.nx = rec[Rec::NX];
+  s.ny = rec[Rec::NY];
+  s.alpha_i = rec[Rec::ALPHA_I];
+  s.alpha_j = rec[Rec::ALPHA_J];
+  return s;
+}
+
+static void store(const ParallelBondState &s, double *rec)
+{
+  rec[Rec::D0] = s.d0;
+  rec[Rec::NX] = s.nx;
+  rec[Rec::NY] = s.ny;
+  rec[Rec::ALPHA_I] = s.alpha_i;
+  rec[Rec::ALPHA_J] = s.alpha_j;
+}
+
+void BondParallel::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x, **f = atom->f, **torque = atom->torque, **omega = atom->omega;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist, nlocal = atom->nlocal;
+  // LAMMPS's setup re-evaluates forces without motion: no rotation increment, no breakage,
+  // so that splitting a run into several run commands changes nothing
+  const bool moving = !update->setupflag;
+  const double dt = update->dt;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;
+    const int i = bondlist[n][0], j = bondlist[n][1];
+    const int m = find_slot(i, tag[j], type);
+    if (m < 0) error->one(FLERR, "Bond style parallel: bond {}-{} not stored on atom {}", tag[i], tag[j], tag[i]);
+
+    const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
+    bool fresh;
+    double *rec = fix_state->record(i, m, fresh);
+    ParallelBondState s;
+    if (fresh) {
+      s = pipedomain::initial_state(dx, dy);
+    } else {
+      s = load(rec);
+      pipedomain::advance_state(s, dx, dy, moving ? omega[i][2] * dt : 0.0,
+                                moving ? omega[j][2] * dt : 0.0);
+    }
+    store(s, rec);
+
+    const ParallelBondResult r = pipedomain::evaluate_bond(coeffs[type], radius[i], radius[j], s, dx, dy);
+
+    if (breakflag && moving && r.failure != BondFailure::none) {
+      const double d = std::sqrt(dx * dx + dy * dy);
+      const double li = radius[i] + 0.5 * (d - radius[i] - radius[j]);
+      rec[Rec::STATUS] = static_cast<double>(r.failure);
+      rec[Rec::BREAK_STEP] = static_cast<double>(update->ntimestep);
+      rec[Rec::BREAK_X] = x[i][0] + li * dx / d;
+      rec[Rec::BREAK_Y] = x[i][1] + li * dy / d;
+      rec[Rec::BOND_TYPE] = type;
+      atom->bond_type[i][m] = 0;
+      bondlist[n][2] = 0;
+      continue;
+    }
+
+    f[i][0] -= r.fx;
+    f[i][1] -= r.fy;
+    f[j][0] += r.fx;
+    f[j][1] += r.fy;
+    torque[i][2] += r.torque_i;
+    torque[j][2] += r.torque_j;
+    if (evflag) tally(i, j, nlocal, r.energy, dx, dy, r.fx, r.fy);
+  }
+}
+
+bool BondParallel::evaluate_slot(int i, int m, ParallelBondResult &result)
+{
+  const int type = atom->bond_type[i][m];
+  if (type <= 0 || !fix_state) return false;
+  const double *rec = fix_state->raw(i, m);
+  if (rec[Rec::PARTNER] != static_cast<double>(atom->bond_atom[i][m]) || rec[Rec::D0] <= 0.0)
+    return false;
+  int j = atom->map(atom->bond_atom[i][m]);
+  if (j < 0) return false;
+  j = domain->closest_image(i, j);
+  const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
+  result = pipedomain::evaluate_bond(coeffs[type], atom->radius[i], atom->radius[j], load(rec), dx, dy);
+  return true;
+}
+
+double BondParallel::single(int type, double /*rsq*/, int i, int j, double &fforce)
+{
+  fforce = 0.0;
+  int owner = i, m = find_slot(i, atom->tag[j], type);
+  if (m < 0) {
+    owner = j;
+    m = find_slot(j, atom->tag[i], type);
+  }
+  if (m < 0 || owner >= atom->nlocal) return 0.0;
+  ParallelBondResult r;
+  if (!evaluate_slot(owner, m, r)) return 0.0;
+  const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
+  // LAMMPS: fforce * (x_i - x_j) is the central force on i; tension pulls i towards j
+  fforce = -r.fn / std::sqrt(dx * dx + dy * dy);
+  return r.energy;
+}
+
+void BondParallel::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int t = 1; t <= atom->nbondtypes; t++) {
+    const ParallelBondParams &p = coeffs[t];
+    const double v[7] = {p.modulus, p.stiffness_ratio, p.radius_factor, p.moment_factor,
+                         p.tensile_strength, p.cohesion, p.friction_angle};
+    fwrite(v, sizeof(double), 7, fp);
+  }
+}
+
+void BondParallel::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  std::vector<double> v(7 * (atom->nbondtypes + 1), 0.0);
+  if (comm->me == 0)
+    utils::sfread(FLERR, &v[7], sizeof(double), 7 * atom->nbondtypes, fp, nullptr, error);
+  MPI_Bcast(v.data(), static_cast<int>(v.size()), MPI_DOUBLE, 0, world);
+  for (int t = 1; t <= atom->nbondtypes; t++) {
+    ParallelBondParams &p = coeffs[t];
+    const double *w = &v[7 * t];
+    p.modulus = w[0];
+    p.stiffness_ratio = w[1];
+    p.radius_factor = w[2];
+    p.moment_factor = w[3];
+    p.tensile_strength = w[4];
+    p.cohesion = w[5];
+    p.friction_angle = w[6];
+    setflag[t] = 1;
+  }
+}
+
+void BondParallel::write_restart_settings(FILE *fp)
+{
+  fwrite(&breakflag, sizeof(int), 1, fp);
+}
+
+void BondParallel::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &breakflag, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&breakflag, 1, MPI_INT, 0, world);
+}
+
+void BondParallel::write_data(FILE *fp)
+{
+  for (int t = 1; t <= atom->nbondtypes; t++) {
+    const ParallelBondParams &p = coeffs[t];
+    fprintf(fp, "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", t, p.modulus,
+            p.stiffness_ratio, p.radius_factor, p.moment_factor, p.tensile_strength, p.cohesion,
+            p.friction_angle);
+  }
+}

@@ -1,0 +1,62 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   FIX_PIPEDOMAIN: bond_style parallel, the 2D linear parallel bond of Potyondy & Cundall.
+   The force law lives in core/parallel_bond_law.*; this style moves data, keeps per-bond
+   state in fix BOND/PARALLEL/STATE and breaks bonds by setting their type to 0.
+   Doc: doc/bond_parallel.rst
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(parallel,BondParallel);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_PARALLEL_H
+#define LMP_BOND_PARALLEL_H
+
+#include "bond.h"
+#include "parallel_bond_law.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class BondParallel : public Bond {
+ public:
+  BondParallel(class LAMMPS *);
+  ~BondParallel() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+
+  // For computes and later styles: forces and stresses of intact slot m of owned atom i,
+  // evaluated from the stored state at the current positions. False if the partner is not
+  // present on this rank or the slot holds no state yet.
+  bool evaluate_slot(int i, int m, pipedomain::ParallelBondResult &result);
+  class FixBondParallelState *state_fix() const { return fix_state; }
+  const pipedomain::ParallelBondParams &params(int type) const { return coeffs[type]; }
+
+ protected:
+  std::vector<pipedomain::ParallelBondParams> coeffs;
+  int breakflag;
+  double max_radius;
+  class FixBondParallelState *fix_state;
+
+  void allocate();
+  int find_slot(int i, tagint partner, int type) const;
+  pipedomain::ParallelBondParams read_material(const char *file, const char *name);
+  void tally(int i, int j, int nlocal, double energy, double dx, double dy, double fx, double fy);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

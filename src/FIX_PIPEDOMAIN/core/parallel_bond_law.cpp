@@ -1,0 +1,104 @@
+#include "parallel_bond_law.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pipedomain {
+
+std::string ParallelBondParams::validate() const
+{
+  if (!(modulus > 0.0)) return "bond modulus must be > 0";
+  if (!(stiffness_ratio > 0.0)) return "normal-to-shear stiffness ratio must be > 0";
+  if (!(radius_factor > 0.0)) return "radius multiplier must be > 0";
+  if (!(moment_factor >= 0.0 && moment_factor <= 1.0))
+    return "moment contribution factor must be in [0, 1]";
+  if (!(tensile_strength > 0.0)) return "tensile strength must be > 0";
+  if (!(cohesion > 0.0)) return "cohesion must be > 0";
+  if (!(friction_angle >= 0.0 && friction_angle < 90.0))
+    return "friction angle must be in [0, 90) degrees";
+  return {};
+}
+
+BondSection bond_section(const ParallelBondParams &p, double r1, double r2)
+{
+  BondSection b;
+  b.radius = p.radius_factor * std::min(r1, r2);
+  b.area = 2.0 * b.radius;
+  b.inertia = 2.0 / 3.0 * b.radius * b.radius * b.radius;
+  b.kn = p.modulus / (r1 + r2);
+  b.ks = b.kn / p.stiffness_ratio;
+  return b;
+}
+
+ParallelBondState initial_state(double dx, double dy)
+{
+  ParallelBondState s;
+  s.d0 = std::sqrt(dx * dx + dy * dy);
+  s.nx = dx / s.d0;
+  s.ny = dy / s.d0;
+  return s;
+}
+
+void advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j)
+{
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double nx = dx / d, ny = dy / d;
+  // signed rotation of the bond direction since the last evaluation
+  const double dphi = std::atan2(s.nx * ny - s.ny * nx, s.nx * nx + s.ny * ny);
+  s.alpha_i += dtheta_i - dphi;
+  s.alpha_j += dtheta_j - dphi;
+  s.nx = nx;
+  s.ny = ny;
+}
+
+BondFailure failure_mode(const ParallelBondParams &p, double sigma, double sigma_n, double tau)
+{
+  if (sigma >= p.tensile_strength) return BondFailure::tensile;
+  const double tau_c = p.cohesion - sigma_n * std::tan(p.friction_angle * M_PI / 180.0);
+  if (tau >= tau_c) return BondFailure::shear;
+  return BondFailure::none;
+}
+
+ParallelBondResult evaluate_bond(const ParallelBondParams &p, double r1, double r2,
+                                 const ParallelBondState &s, double dx, double dy)
+{
+  const BondSection b = bond_section(p, r1, r2);
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double nx = dx / d, ny = dy / d;
+  const double tx = -ny, ty = nx;
+
+  const double gap0 = s.d0 - r1 - r2;
+  const double li = r1 + 0.5 * gap0, lj = r2 + 0.5 * gap0;
+  const double ds = -(li * s.alpha_i + lj * s.alpha_j);
+  const double rot = s.alpha_j - s.alpha_i;
+
+  const double kn_a = b.kn * b.area, ks_a = b.ks * b.area, kn_i = b.kn * b.inertia;
+
+  ParallelBondResult r;
+  r.fn = kn_a * (d - s.d0);
+  r.fs = -ks_a * ds;
+  r.moment = -kn_i * rot;
+
+  // dU/dphi = ks A ds d0 and dphi/dx_j = t / d: the shear force on the centres carries d0/d
+  const double ft = r.fs * s.d0 / d;
+  r.fx = -r.fn * nx + ft * tx;
+  r.fy = -r.fn * ny + ft * ty;
+  r.torque_i = -r.fs * li - r.moment;
+  r.torque_j = -r.fs * lj + r.moment;
+
+  r.energy = 0.5 * (r.fn * r.fn / kn_a + r.fs * r.fs / ks_a + r.moment * r.moment / kn_i);
+
+  const double sigma_n = r.fn / b.area;
+  r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * b.radius / b.inertia;
+  r.tau = std::fabs(r.fs) / b.area;
+  r.shear_strength = p.cohesion - sigma_n * std::tan(p.friction_angle * M_PI / 180.0);
+  // With a large friction angle tension can drive tau_c to zero or below (method-notes
+  // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
+  const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength
+                                                    : 1.0 - r.shear_strength / p.cohesion;
+  r.strength_ratio = std::max(r.sigma / p.tensile_strength, shear_ratio);
+  r.failure = failure_mode(p, r.sigma, sigma_n, r.tau);
+  return r;
+}
+
+}    // namespace pipedomain

@@ -1,0 +1,91 @@
+/* FIX_PIPEDOMAIN core: the linear parallel bond of Potyondy & Cundall (2004) in 2D.
+   Plain C++, no LAMMPS: bond_style parallel moves data in and out of these functions.
+
+   Kinematics. The state of a bond is its reference length d0, the bond direction at the
+   last evaluation, and for each end k the accumulated angle alpha_k = integral(omega_k dt)
+   minus the rotation of the bond direction. Bond-direction changes are measured from
+   positions, disk rotations from omega*dt, so the state is exact under rigid motion and
+   under remaps that move atoms without velocity (change_box, fix deform).
+
+   Forces are the exact gradient of
+     U = kn A (d - d0)^2 / 2 + ks A ds^2 / 2 + kn I (alpha_j - alpha_i)^2 / 2,
+     ds = -(l_i alpha_i + l_j alpha_j),  l_k = R_k + (d0 - R_i - R_j) / 2,
+   so an undamped bonded pair conserves energy (to the integrator's order) and angular
+   momentum exactly. Tension is positive. */
+
+#ifndef PIPEDOMAIN_PARALLEL_BOND_LAW_H
+#define PIPEDOMAIN_PARALLEL_BOND_LAW_H
+
+#include <string>
+
+namespace pipedomain {
+
+// Strength and stiffness of one bond type (paper: rock, fault, liner).
+struct ParallelBondParams {
+  double modulus = 0.0;          // bond Young's modulus E_b (Pa)
+  double stiffness_ratio = 0.0;  // kappa = kn / ks
+  double radius_factor = 1.0;    // lambda_b: Rb = lambda_b min(R1, R2)
+  double moment_factor = 1.0;    // beta, share of the moment in the tensile stress
+  double tensile_strength = 0.0; // sigma_c (Pa)
+  double cohesion = 0.0;         // c (Pa)
+  double friction_angle = 0.0;   // phi (degrees)
+
+  // Empty when the set is usable, else what is wrong with it.
+  std::string validate() const;
+};
+
+// Cross-section of a bond between disks of radii r1, r2 (unit thickness).
+struct BondSection {
+  double radius = 0.0;   // Rb
+  double area = 0.0;     // A = 2 Rb
+  double inertia = 0.0;  // I = 2/3 Rb^3
+  double kn = 0.0;       // normal stiffness per area, E_b / (R1 + R2)
+  double ks = 0.0;       // shear stiffness per area, kn / kappa
+};
+BondSection bond_section(const ParallelBondParams &p, double r1, double r2);
+
+// Evolving state of one bond; all zero means "not yet initialised".
+struct ParallelBondState {
+  double d0 = 0.0;        // reference length (distance of centres when bonded)
+  double nx = 0.0;        // unit bond direction (i -> j) at the last evaluation
+  double ny = 0.0;
+  double alpha_i = 0.0;   // accumulated rotation of end i relative to the bond
+  double alpha_j = 0.0;
+};
+
+// Start a bond stress-free in the current geometry; dx, dy = x_j - x_i.
+ParallelBondState initial_state(double dx, double dy);
+
+// Bring the state to the current geometry. dtheta_k = omega_k dt of this step (zero when
+// re-evaluating without motion, e.g. in LAMMPS's setup). Idempotent in positions.
+void advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j);
+
+enum class BondFailure { none = 0, tensile = 1, shear = 2 };
+
+struct ParallelBondResult {
+  double fn = 0.0;          // normal force, tension positive (N per unit thickness)
+  double fs = 0.0;          // shear force on end j along t = z x n
+  double moment = 0.0;      // bending moment on end j
+  double fx = 0.0;          // force on end j (end i gets the opposite)
+  double fy = 0.0;
+  double torque_i = 0.0;    // z torques on the two ends
+  double torque_j = 0.0;
+  double energy = 0.0;      // stored elastic energy
+  double sigma = 0.0;       // max tensile stress Fn/A + beta |M| Rb / I
+  double tau = 0.0;         // shear stress |Fs| / A
+  double shear_strength = 0.0;  // Mohr-Coulomb c - (Fn/A) tan(phi), may be <= 0
+  double strength_ratio = 0.0;  // max(sigma/sigma_c, tau/tau_c); >= 1 means failure
+  BondFailure failure = BondFailure::none;
+};
+
+// Forces and failure state for a state already advanced to the geometry dx, dy.
+ParallelBondResult evaluate_bond(const ParallelBondParams &p, double r1, double r2,
+                                 const ParallelBondState &s, double dx, double dy);
+
+// PFC's rule: tensile failure if sigma >= sigma_c, otherwise shear failure if
+// tau >= c - sigma_n tan(phi) with sigma_n = Fn / A (tension positive).
+BondFailure failure_mode(const ParallelBondParams &p, double sigma, double sigma_n, double tau);
+
+}    // namespace pipedomain
+
+#endif

@@ -1,0 +1,60 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   FIX_PIPEDOMAIN: per-bond state of bond_style parallel.
+
+   Internal fix (style BOND/PARALLEL/STATE, created by the bond style). Each owned atom
+   holds one record per bond slot, aligned with atom->bond_atom, so the state migrates with
+   the atom that stores the bond (newton_bond on) and is written to restart files.
+   A record names its partner; a slot whose record names another atom (a new bond, or slots
+   shifted by another command) is re-matched by partner or started fresh.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(BOND/PARALLEL/STATE,FixBondParallelState);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_BOND_PARALLEL_STATE_H
+#define LMP_FIX_BOND_PARALLEL_STATE_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixBondParallelState : public Fix {
+ public:
+  // Fields of one record. STATUS: 0 intact, 1 broken in tension, 2 broken in shear.
+  enum Field { PARTNER, D0, NX, NY, ALPHA_I, ALPHA_J, STATUS, BREAK_STEP, BREAK_X, BREAK_Y,
+               BOND_TYPE, NFIELD };
+
+  FixBondParallelState(class LAMMPS *, int, char **);
+  ~FixBondParallelState() override;
+  int setmask() override;
+
+  // Record of slot m of owned atom i, matched to its partner; nullptr-free. fresh is set when
+  // the record had to be started (caller initialises the geometry).
+  double *record(int i, int m, bool &fresh);
+  // Record of slot m without matching (for reading broken bonds).
+  double *raw(int i, int m) { return state[i] + m * NFIELD; }
+  int slots() const { return nslot; }
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+
+ private:
+  int nslot;          // bond slots per atom (atom->bond_per_atom)
+  double **state;     // [nmax][nslot * NFIELD]
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
