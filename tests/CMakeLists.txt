@@ -1,1 +1,27 @@
+find_package(GTest REQUIRED)
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
 
+# Plain C++ numerics, no LAMMPS, no MPI
+add_executable(test_core test_parallel_bond_law.cpp test_disk_packing.cpp test_contact_search.cpp)
+target_link_libraries(test_core PRIVATE pipedomain_core GTest::gtest GTest::gtest_main)
+add_test(NAME core COMMAND test_core)
+
+# In-process LAMMPS instances (serial): physics of the styles and error messages
+add_executable(test_styles test_main.cpp test_bond_parallel.cpp test_supporting_styles.cpp
+                           test_errors.cpp)
+target_link_libraries(test_styles PRIVATE pipedomain_styles GTest::gtest)
+add_test(NAME styles COMMAND test_styles)
+target_compile_definitions(test_styles PRIVATE PIPEDOMAIN_POTENTIALS_DIR="${PROJECT_SOURCE_DIR}/potentials")
+
+# The same checks on 1, 2 and 4 ranks, each compared with a 1-rank run of the same scene
+add_executable(test_mpi test_main.cpp test_mpi_consistency.cpp)
+target_link_libraries(test_mpi PRIVATE pipedomain_styles GTest::gtest)
+foreach(np 1 2 4)
+  add_test(NAME mpi_np${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
+           -np ${np} $<TARGET_FILE:test_mpi>)
+  set_tests_properties(mpi_np${np} PROPERTIES PROCESSORS ${np})
+endforeach()
+
+# The launcher itself: -h lists the package's styles
+add_test(NAME launcher_help COMMAND lmp_pipedomain -h)
+set_tests_properties(launcher_help PROPERTIES PASS_REGULAR_EXPRESSION "bond +parallel.*damping/local")

@@ -1,0 +1,182 @@
+// bond_style parallel inside LAMMPS: single-bond failure, rigid motion, conservation,
+// elastic constants of the bonded hexagonal lattice.
+#include "lammps_session.h"
+
+#include "atom.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+constexpr double R = 0.0125;    // both disks
+constexpr double EB = 20e9, KAPPA = 2.5, SIGC = 0.2e9, COH = 0.1e9;
+
+// Two touching disks of radius R along x, bonded, no integrator (positions are set by hand).
+void two_disks(LammpsSession &s, double phi)
+{
+  s.cmds({"units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond",
+          "newton on", "comm_modify vel yes",
+          "region box block -1 1 -1 1 -0.5 0.5",
+          "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8",
+          "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.025 0 0",
+          "set atom * diameter 0.025", "set atom * density/disc 2500", "mass * 1.0"});
+  s.cmds({"pair_style zero 0.1", "pair_coeff * *"});
+  s.cmds({"bond_style parallel",
+          "bond_coeff 1 " + std::to_string(EB) + " 2.5 1 1 " + std::to_string(SIGC) + " " +
+              std::to_string(COH) + " " + std::to_string(phi),
+          "create_bonds/contact all btype 1 tol 1e-6", "compute bp all bond/parallel",
+          "thermo_style custom step ebond c_bp[1] c_bp[2] c_bp[3]", "timestep 1e-7", "run 0"});
+}
+
+double kn() { return EB / (2 * R); }
+}    // namespace
+
+TEST(BondParallel, BondsTouchingPairOnce)
+{
+  LammpsSession s;
+  two_disks(s, 0.0);
+  EXPECT_EQ(s.lmp->atom->nbonds, 1);
+  EXPECT_EQ(s.eval("c_bp[1]"), 1.0);
+}
+
+TEST(BondParallel, TensileBreakAtStrengthTimesArea)
+{
+  for (double f : {1.0 - 1e-6, 1.0 + 1e-6}) {
+    LammpsSession s;
+    two_disks(s, 0.0);
+    const double delta = f * SIGC / kn();    // Fn = kn A delta = f sigma_c A
+    char buf[64];
+    snprintf(buf, sizeof(buf), "set atom 2 x %.17g", 0.025 + delta);
+    s.cmd(buf);
+    s.cmd("run 1");
+    EXPECT_EQ(s.eval("c_bp[2]"), f < 1 ? 0.0 : 1.0) << "f = " << f;
+    EXPECT_EQ(s.eval("c_bp[1]"), f < 1 ? 1.0 : 0.0);
+  }
+}
+
+TEST(BondParallel, ShearBreakAtMohrCoulombLimit)
+{
+  const double phi = 30.0, ks = kn() / KAPPA, d0 = 2 * R, dt = 1e-7;
+  for (double sigma_n : {0.0, -20e6, -60e6}) {
+    const double tau_c = COH - sigma_n * std::tan(phi * M_PI / 180.0);
+    // equal spin of both disks is pure shear: tau = ks d0 omega dt per step; aim the
+    // failure half-way through step 200
+    const double omega = tau_c / (ks * d0 * dt * 199.5);
+    LammpsSession s;
+    two_disks(s, phi);
+    char buf[128];
+    snprintf(buf, sizeof(buf), "set atom 2 x %.17g", 0.025 + sigma_n / kn());
+    s.cmd(buf);
+    s.cmd("run 0");    // compressed, not yet sheared
+    snprintf(buf, sizeof(buf), "set atom * omega 0 0 %.17g", -omega);
+    s.cmd(buf);
+    s.cmd("run 199");
+    EXPECT_EQ(s.eval("c_bp[1]"), 1.0) << sigma_n;
+    s.cmd("run 1");
+    EXPECT_EQ(s.eval("c_bp[3]"), 1.0) << sigma_n;
+  }
+}
+
+TEST(BondParallel, BendingBreakWhenMomentStressReachesStrength)
+{
+  const double dt = 1e-7, rb = R, inertia = 2.0 / 3.0 * rb * rb * rb;
+  // opposite spins: relative rotation 2 omega dt per step, sigma = kn Rb theta
+  const double theta_c = SIGC * inertia / (rb * kn() * inertia);
+  const double omega = theta_c / (2 * dt * 149.5);
+  LammpsSession s;
+  two_disks(s, 0.0);
+  char buf[128];
+  snprintf(buf, sizeof(buf), "set atom 1 omega 0 0 %.17g", -omega);
+  s.cmd(buf);
+  snprintf(buf, sizeof(buf), "set atom 2 omega 0 0 %.17g", omega);
+  s.cmd(buf);
+  s.cmd("run 149");
+  EXPECT_EQ(s.eval("c_bp[1]"), 1.0);
+  s.cmd("run 1");
+  EXPECT_EQ(s.eval("c_bp[2]"), 1.0);
+}
+
+TEST(BondParallel, RigidRotationAndTranslationGiveNoForce)
+{
+  LammpsSession s;
+  two_disks(s, 80.0);
+  // a quarter turn about (0.1, 0.05) in 2000 steps (the last value of move rotate is its
+  // period), then a translation with the spins stopped (move linear leaves omega alone)
+  s.cmds({"fix spin all move rotate 0.1 0.05 0 0 0 1 8e-4", "thermo_style custom step ebond c_bp[1]",
+          "run 2000", "unfix spin", "set atom * omega 0 0 0",
+          "fix slide all move linear 3 -2 0", "run 500"});
+  auto *a = s.lmp->atom;
+  const double fscale = kn() * 2 * R * 1e-9 * 2 * R;    // force of a 1e-9 strain
+  for (int i = 0; i < a->nlocal; i++) {
+    EXPECT_LT(std::hypot(a->f[i][0], a->f[i][1]), fscale);
+    EXPECT_LT(std::fabs(a->torque[i][2]), fscale * R);
+  }
+  EXPECT_LT(s.eval("ebond"), 0.5 * fscale * 1e-9 * 2 * R);
+  EXPECT_EQ(s.eval("c_bp[1]"), 1.0);
+}
+
+TEST(BondParallel, UndampedPairConservesEnergyAndAngularMomentum)
+{
+  LammpsSession s;
+  two_disks(s, 0.0);
+  s.cmds({"set atom 1 vx 0.2", "set atom 1 vy -0.3", "set atom 2 vy 0.5",
+          "set atom 1 omega 0 0 40", "set atom 2 omega 0 0 -25",
+          "fix nve all nve/sphere disc", "fix 2d all enforce2d", "run 0"});
+  auto *atom = s.lmp->atom;
+  auto totals = [&](double &energy, double &lz) {
+    energy = s.eval("ebond");
+    lz = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double m = atom->rmass[i], r = atom->radius[i];
+      const double *v = atom->v[i], *x = atom->x[i];
+      energy += 0.5 * m * (v[0] * v[0] + v[1] * v[1]) + 0.25 * m * r * r * atom->omega[i][2] * atom->omega[i][2];
+      lz += m * (x[0] * v[1] - x[1] * v[0]) + 0.5 * m * r * r * atom->omega[i][2];
+    }
+  };
+  double e0, l0;
+  totals(e0, l0);
+  double emax_err = 0, lmax_err = 0, ebond_max = 0;
+  for (int k = 0; k < 40; k++) {
+    s.cmd("run 500");
+    double e, l;
+    totals(e, l);
+    emax_err = std::max(emax_err, std::fabs(e - e0));
+    lmax_err = std::max(lmax_err, std::fabs(l - l0));
+    ebond_max = std::max(ebond_max, s.eval("ebond"));
+  }
+  // the bond must really have been loaded, or the test proves nothing
+  EXPECT_GT(ebond_max, 0.1 * e0);
+  // velocity Verlet: energy error O((omega dt)^2) with omega dt ~ 0.03 here
+  EXPECT_LT(emax_err / e0, 1e-3);
+  EXPECT_LT(lmax_err, 1e-10 * std::fabs(l0) + 1e-14);
+  EXPECT_EQ(s.eval("c_bp[1]"), 1.0);
+}
+
+TEST(BondParallel, HexagonalLatticeElasticConstants)
+{
+  // bond-only perfect lattice, periodic; affine strain exx = 1e-6, stresses from the virial
+  LammpsSession s;
+  s.cmds({"units si", "dimension 2", "boundary p p p", "atom_style hybrid sphere bond",
+          "newton on", "comm_modify vel yes", "lattice hex 0.025",
+          "region box block 0 12 0 7 -0.5 0.5",
+          "create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 20",
+          "create_atoms 1 box", "set atom * diameter 0.025", "set atom * density/disc 2500",
+          "mass * 1.0", "pair_style zero 0.04", "pair_coeff * *", "bond_style parallel",
+          "bond_coeff 1 20e9 2.5 1 1 1e12 1e12 0", "create_bonds/contact all btype 1 tol 1e-6",
+          "compute bp all bond/parallel", "thermo_style custom step pxx pyy c_bp[1]", "run 0"});
+  const double natoms = static_cast<double>(s.lmp->atom->natoms);
+  EXPECT_EQ(s.eval("c_bp[1]"), 3.0 * natoms);    // six neighbours each, all bonded
+  const double eps = 1e-6;
+  s.cmds({"change_box all x scale 1.000001 remap", "run 0"});
+  const double c11 = -s.eval("pxx") / eps, c12 = -s.eval("pyy") / eps;
+  const double kn = 20e9, ks = kn / 2.5;    // per-contact stiffness, N/m at unit thickness
+  const double e_exact = 2 * std::sqrt(3.0) * kn * (kn + ks) / (3 * kn + ks);
+  const double nu_exact = (kn - ks) / (3 * kn + ks);
+  EXPECT_NEAR(e_exact, 28.53e9, 0.01e9);
+  const double e = c11 - c12 * c12 / c11, nu = c12 / c11;
+  EXPECT_NEAR(e / e_exact, 1.0, 0.01);
+  EXPECT_NEAR(nu / nu_exact, 1.0, 0.01);
+  RecordProperty("E_GPa", std::to_string(e / 1e9));
+  RecordProperty("nu", std::to_string(nu));
+}

@@ -1,0 +1,196 @@
+// The same bonded specimen under compression on 1 rank and on all ranks of this run, and a
+// run restarted halfway against the continuous one: per-atom results agree to round-off.
+#include "disk_packing.h"
+#include "lammps_session.h"
+
+#include "library.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+namespace {
+int rank() { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
+
+std::string workdir()
+{
+  static std::string dir;
+  if (dir.empty()) {
+    char buf[64] = "/tmp/pipedomain_mpi_XXXXXX";
+    if (rank() == 0 && !mkdtemp(buf)) std::perror("mkdtemp");
+    MPI_Bcast(buf, sizeof(buf), MPI_CHAR, 0, MPI_COMM_WORLD);
+    dir = buf;
+  }
+  return dir;
+}
+
+std::string specimen()
+{
+  const std::string path = workdir() + "/specimen.data";
+  if (rank() == 0) {
+    pipedomain::PackingSpec s;
+    s.xhi = 0.25;
+    s.yhi = 0.5;
+    s.seed = 5;
+    pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "test specimen");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return path;
+}
+
+// Model definition shared by the fresh and the restarted run (pair style after read_restart).
+// contacts: granular contact in parallel with the bonds. Every bonded pair of the packing
+// touches at zero overlap, so the contact switches on and off with round-off and lifts the
+// decomposition noise to ~1e-9 of the velocities; bond-only runs keep pure round-off.
+std::vector<std::string> model(bool contacts)
+{
+  std::vector<std::string> pair = {"pair_style zero 0.04", "pair_coeff * *"};
+  if (contacts)
+    pair = {"pair_style granular",
+            "pair_coeff * * hooke 2.0e10 0.0 tangential linear_history 8.0e9 0.0 0.5"};
+  std::vector<std::string> rest = {
+          // undamped: a velocity-dependent force sees v(n) in LAMMPS's setup but v(n-1/2) in
+          // the step, so any damping fix makes a restarted run differ at O(dt); local damping
+          // also switches with sign(v), turning round-off into O(alpha F) jumps
+          "timestep 2e-7", "fix integrate rock nve/sphere disc",
+          "fix mtop top move linear 0 -0.2 0", "fix mbot bot move linear 0 0.2 0",
+          "fix plane all enforce2d", "compute bp all bond/parallel",
+          "thermo_style custom step ebond c_bp[1] c_bp[2] c_bp[3]", "thermo 100"};
+  pair.insert(pair.end(), rest.begin(), rest.end());
+  return pair;
+}
+
+void build(LammpsSession &s, const std::string &data, bool contacts)
+{
+  s.cmds({"units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond", "newton on",
+          "comm_modify vel yes",
+          "read_data " + data + " extra/bond/types 1 extra/bond/per/atom 10 extra/special/per/atom 40",
+          "mass * 1.0", "set type * density/disc 2500", "bond_style parallel",
+          "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80"});
+  s.cmds({"pair_style granular", "pair_coeff * * hooke 2.0e10 0.0 tangential linear_history 8.0e9 0.0 0.5",
+          "create_bonds/contact all btype 1 tol 1e-6", "special_bonds lj/coul 1 1 1",
+          "region rtop block INF INF 0.47 INF INF INF", "region rbot block INF INF INF 0.03 INF INF",
+          "group top region rtop", "group bot region rbot", "group platens union top bot",
+          "group rock subtract all platens"});
+  s.cmds(model(contacts));
+}
+
+struct Snapshot {
+  std::vector<double> x, v, omega;
+  double bonds_intact = 0, broken = 0;
+};
+
+Snapshot snapshot(LammpsSession &s)
+{
+  Snapshot out;
+  const int n = static_cast<int>(s.lmp->atom->natoms);
+  out.x.resize(3 * n);
+  out.v.resize(3 * n);
+  out.omega.resize(3 * n);
+  lammps_gather_atoms(s.lmp, (char *)"x", 1, 3, out.x.data());
+  lammps_gather_atoms(s.lmp, (char *)"v", 1, 3, out.v.data());
+  lammps_gather_atoms(s.lmp, (char *)"omega", 1, 3, out.omega.data());
+  out.bonds_intact = s.eval("c_bp[1]");
+  out.broken = s.eval("c_bp[2]+c_bp[3]");
+  return out;
+}
+
+double max_diff(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double d = 0;
+  for (size_t i = 0; i < a.size(); i++) d = std::max(d, std::fabs(a[i] - b[i]));
+  return d;
+}
+
+double max_abs(const std::vector<double> &a)
+{
+  double d = 0;
+  for (double v : a) d = std::max(d, std::fabs(v));
+  return d;
+}
+
+// Broadcast rank 0's reference so every rank can compare (the reference ran on rank 0 only).
+void share(Snapshot &s, int n)
+{
+  s.x.resize(3 * n);
+  s.v.resize(3 * n);
+  s.omega.resize(3 * n);
+  MPI_Bcast(s.x.data(), 3 * n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(s.v.data(), 3 * n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(s.omega.data(), 3 * n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(&s.bonds_intact, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(&s.broken, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+}
+
+constexpr int kSteps = 1000;    // strain 1.6e-4: elastic, far from the first bond failure
+}    // namespace
+
+// Relative agreement of velocities expected from the decomposition alone (see model()).
+double tolerance(bool contacts) { return contacts ? 1e-6 : 1e-10; }
+
+class MpiConsistency : public ::testing::TestWithParam<bool> {};
+
+TEST_P(MpiConsistency, SameTrajectoryOnOneAndManyRanks)
+{
+  const bool contacts = GetParam();
+  const std::string data = specimen();
+  Snapshot ref;
+  int natoms = 0;
+  if (rank() == 0) {
+    LammpsSession one(MPI_COMM_SELF);
+    build(one, data, contacts);
+    one.cmd("run " + std::to_string(kSteps));
+    ref = snapshot(one);
+    natoms = static_cast<int>(one.lmp->atom->natoms);
+  }
+  MPI_Bcast(&natoms, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  share(ref, natoms);
+
+  LammpsSession all;
+  build(all, data, contacts);
+  all.cmd("run " + std::to_string(kSteps));
+  const Snapshot par = snapshot(all);
+
+  ASSERT_EQ(static_cast<int>(all.lmp->atom->natoms), natoms);
+  EXPECT_EQ(par.bonds_intact, ref.bonds_intact);
+  EXPECT_EQ(par.broken, ref.broken);
+  EXPECT_GT(max_abs(ref.omega), 0.0);
+  // displacements are ~1e-4 m
+  EXPECT_LT(max_diff(par.x, ref.x), 1e-12);
+  EXPECT_LT(max_diff(par.v, ref.v), tolerance(contacts) * max_abs(ref.v));
+  EXPECT_LT(max_diff(par.omega, ref.omega), tolerance(contacts) * max_abs(ref.omega));
+}
+
+TEST_P(MpiConsistency, RestartContinuesTheUninterruptedRun)
+{
+  const bool contacts = GetParam();
+  const std::string data = specimen();
+  const std::string restart = workdir() + "/half.restart";
+  LammpsSession cont;
+  build(cont, data, contacts);
+  cont.cmd("run " + std::to_string(kSteps));
+  const Snapshot a = snapshot(cont);
+
+  {
+    LammpsSession first;
+    build(first, data, contacts);
+    first.cmd("run " + std::to_string(kSteps / 2));
+    first.cmd("write_restart " + restart);
+  }
+  LammpsSession second;
+  second.cmds({"comm_modify vel yes", "read_restart " + restart});
+  second.cmds(model(contacts));
+  second.cmd("run " + std::to_string(kSteps / 2));
+  const Snapshot b = snapshot(second);
+
+  EXPECT_EQ(a.bonds_intact, b.bonds_intact);
+  EXPECT_GT(a.bonds_intact, 0.0);
+  EXPECT_LT(max_diff(a.x, b.x), 1e-12);
+  EXPECT_LT(max_diff(a.v, b.v), tolerance(contacts) * max_abs(a.v));
+  EXPECT_LT(max_diff(a.omega, b.omega), tolerance(contacts) * max_abs(a.omega));
+}
+
+INSTANTIATE_TEST_SUITE_P(BondsOnlyAndWithContacts, MpiConsistency, ::testing::Values(false, true));

@@ -1,0 +1,166 @@
+// Parallel bond law against closed-form values: failure thresholds, rigid motion,
+// forces as the exact gradient of the stored energy.
+#include "parallel_bond_law.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace pipedomain;
+
+namespace {
+ParallelBondParams rock(double phi = 80.0)
+{
+  ParallelBondParams p;
+  p.modulus = 20e9;
+  p.stiffness_ratio = 2.5;
+  p.radius_factor = 1.0;
+  p.moment_factor = 1.0;
+  p.tensile_strength = 0.2e9;
+  p.cohesion = 0.1e9;
+  p.friction_angle = phi;
+  return p;
+}
+constexpr double R1 = 0.0125, R2 = 0.01;
+}    // namespace
+
+TEST(ParallelBondLaw, SectionFromRadii)
+{
+  const BondSection b = bond_section(rock(), R1, R2);
+  EXPECT_DOUBLE_EQ(b.radius, R2);
+  EXPECT_DOUBLE_EQ(b.area, 2 * R2);
+  EXPECT_DOUBLE_EQ(b.inertia, 2.0 / 3.0 * R2 * R2 * R2);
+  EXPECT_DOUBLE_EQ(b.kn, 20e9 / (R1 + R2));
+  EXPECT_DOUBLE_EQ(b.ks, b.kn / 2.5);
+}
+
+TEST(ParallelBondLaw, TensileFailureAtStrengthTimesArea)
+{
+  const ParallelBondParams p = rock(0.0);    // phi = 0 keeps Mohr-Coulomb out of the way
+  const BondSection b = bond_section(p, R1, R2);
+  const double d0 = R1 + R2, dc = p.tensile_strength / b.kn;
+  for (double f : {1.0 - 1e-6, 1.0 + 1e-6}) {
+    ParallelBondState s = initial_state(d0, 0.0);
+    advance_state(s, d0 + f * dc, 0.0, 0.0, 0.0);
+    const ParallelBondResult r = evaluate_bond(p, R1, R2, s, d0 + f * dc, 0.0);
+    EXPECT_NEAR(r.fn / (p.tensile_strength * b.area), f, 1e-9);
+    EXPECT_EQ(r.failure, f < 1 ? BondFailure::none : BondFailure::tensile);
+  }
+}
+
+TEST(ParallelBondLaw, PaperParametersFailInShearUnderTension)
+{
+  // method-notes 3.2: c = 0.1 GPa, phi = 80 deg -> tau_c = 0 at 17.6 MPa of tension
+  const ParallelBondParams p = rock(80.0);
+  const BondSection b = bond_section(p, R1, R2);
+  const double sigma0 = p.cohesion / std::tan(80.0 * M_PI / 180.0);
+  EXPECT_NEAR(sigma0, 17.63e6, 0.01e6);
+  const double d0 = R1 + R2;
+  for (double f : {0.999, 1.001}) {
+    const double d = d0 + f * sigma0 / b.kn;
+    ParallelBondState s = initial_state(d0, 0.0);
+    advance_state(s, d, 0.0, 0.0, 0.0);
+    EXPECT_EQ(evaluate_bond(p, R1, R2, s, d, 0.0).failure,
+              f < 1 ? BondFailure::none : BondFailure::shear);
+  }
+}
+
+TEST(ParallelBondLaw, ShearFailureFollowsMohrCoulomb)
+{
+  const ParallelBondParams p = rock(30.0);
+  const BondSection b = bond_section(p, R1, R2);
+  const double d0 = R1 + R2;
+  for (double sigma_n : {0.0, -20e6, -80e6, 5e6}) {    // tension positive
+    const double tau_c = p.cohesion - sigma_n * std::tan(30.0 * M_PI / 180.0);
+    const double d = d0 + sigma_n / b.kn;
+    for (double f : {1.0 - 1e-6, 1.0 + 1e-6}) {
+      // equal end rotations relative to the bond: pure shear, no moment
+      ParallelBondState s = initial_state(d0, 0.0);
+      advance_state(s, d, 0.0, 0.0, 0.0);
+      const double a = -f * tau_c / (b.ks * d0);
+      s.alpha_i = s.alpha_j = a;
+      const ParallelBondResult r = evaluate_bond(p, R1, R2, s, d, 0.0);
+      EXPECT_NEAR(r.moment, 0.0, 1e-9 * std::fabs(r.fs) * d0);
+      EXPECT_NEAR(r.tau / tau_c, f, 1e-9);
+      EXPECT_NEAR(r.fn / b.area, sigma_n, 1e-6 * p.cohesion);
+      EXPECT_EQ(r.failure, f < 1 ? BondFailure::none : BondFailure::shear) << sigma_n;
+    }
+  }
+}
+
+TEST(ParallelBondLaw, BendingFailureWhenMomentStressReachesStrength)
+{
+  const ParallelBondParams p = rock(0.0);
+  const BondSection b = bond_section(p, R1, R2);
+  const double d0 = R1 + R2;
+  const double m_c = p.tensile_strength * b.inertia / (p.moment_factor * b.radius);
+  for (double f : {1.0 - 1e-6, 1.0 + 1e-6}) {
+    ParallelBondState s = initial_state(d0, 0.0);
+    // opposite rotations with l_i alpha_i + l_j alpha_j = 0: pure bending, no shear
+    const double li = R1, lj = R2, rot = f * m_c / (b.kn * b.inertia);
+    s.alpha_j = rot * li / (li + lj);
+    s.alpha_i = -rot * lj / (li + lj);
+    const ParallelBondResult r = evaluate_bond(p, R1, R2, s, d0, 0.0);
+    EXPECT_NEAR(r.fs, 0.0, 1e-9 * std::fabs(r.moment) / d0);
+    EXPECT_NEAR(std::fabs(r.moment) / m_c, f, 1e-9);
+    EXPECT_EQ(r.failure, f < 1 ? BondFailure::none : BondFailure::tensile);
+  }
+}
+
+TEST(ParallelBondLaw, RigidMotionProducesNoForce)
+{
+  const ParallelBondParams p = rock();
+  const double d0 = R1 + R2 + 1e-4;    // a gap: lever arms must still cancel exactly
+  ParallelBondState s = initial_state(d0, 0.0);
+  const double step = 0.01;    // rad per step, 400 steps > a half turn
+  for (int k = 1; k <= 400; ++k) {
+    const double th = k * step;
+    advance_state(s, d0 * std::cos(th), d0 * std::sin(th), step, step);
+    const ParallelBondResult r = evaluate_bond(p, R1, R2, s, d0 * std::cos(th), d0 * std::sin(th));
+    const double scale = bond_section(p, R1, R2).kn * 2 * R2 * 1e-12 * d0;    // 1e-12 strain
+    ASSERT_LT(std::hypot(r.fx, r.fy), scale) << k;
+    ASSERT_LT(std::fabs(r.torque_i) + std::fabs(r.torque_j), scale * d0) << k;
+  }
+}
+
+TEST(ParallelBondLaw, ForcesAreTheGradientOfTheEnergy)
+{
+  const ParallelBondParams p = rock();
+  const double d0 = R1 + R2;
+  ParallelBondState base = initial_state(d0, 0.0);
+  // a generic deformed state: stretched, turned and with rotated ends
+  const double x = d0 * (1 + 2e-4), y = 3e-5;
+  advance_state(base, x, y, 4e-4, -1e-4);
+  const ParallelBondResult r = evaluate_bond(p, R1, R2, base, x, y);
+  auto energy = [&](double xx, double yy, double dti, double dtj) {
+    ParallelBondState s = base;
+    advance_state(s, xx, yy, dti, dtj);
+    return evaluate_bond(p, R1, R2, s, xx, yy).energy;
+  };
+  const double h = 1e-9, ha = 1e-9;
+  const double fx = -(energy(x + h, y, 0, 0) - energy(x - h, y, 0, 0)) / (2 * h);
+  const double fy = -(energy(x, y + h, 0, 0) - energy(x, y - h, 0, 0)) / (2 * h);
+  const double ti = -(energy(x, y, ha, 0) - energy(x, y, -ha, 0)) / (2 * ha);
+  const double tj = -(energy(x, y, 0, ha) - energy(x, y, 0, -ha)) / (2 * ha);
+  const double fscale = std::hypot(r.fx, r.fy);
+  EXPECT_NEAR(r.fx, fx, 1e-5 * fscale);
+  EXPECT_NEAR(r.fy, fy, 1e-5 * fscale);
+  EXPECT_NEAR(r.torque_i, ti, 1e-5 * fscale * d0);
+  EXPECT_NEAR(r.torque_j, tj, 1e-5 * fscale * d0);
+  // torques and forces balance: no net angular momentum is produced
+  EXPECT_NEAR(x * r.fy - y * r.fx + r.torque_i + r.torque_j, 0.0, 1e-9 * fscale * d0);
+}
+
+TEST(ParallelBondLaw, ValidateNamesTheProblem)
+{
+  ParallelBondParams p = rock();
+  EXPECT_TRUE(p.validate().empty());
+  p.modulus = -1;
+  EXPECT_NE(p.validate().find("modulus"), std::string::npos);
+  p = rock();
+  p.tensile_strength = 0;
+  EXPECT_NE(p.validate().find("tensile"), std::string::npos);
+  p = rock();
+  p.friction_angle = 95;
+  EXPECT_NE(p.validate().find("friction"), std::string::npos);
+}
