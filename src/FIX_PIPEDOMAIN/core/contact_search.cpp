@@ -19,7 +19,10 @@ std::vector<std::pair<int, int>> find_close_pairs(int n, const double *x, const 
     ymin = std::min(ymin, y[i]);
   }
   const double cell = std::max(2.0 * rmax * (1.0 + tol), 1e-300);
-  auto key = [](std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); };
+  auto key = [](std::int64_t cx, std::int64_t cy) {
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(cx) << 32) ^
+                                     static_cast<std::uint32_t>(cy));
+  };
   std::unordered_map<std::int64_t, std::vector<int>> grid;
   grid.reserve(n);
   std::vector<std::int64_t> cx(n), cy(n);
