@@ -80,9 +80,9 @@ TEST(BondParallel, ShearBreakAtMohrCoulombLimit)
 
 TEST(BondParallel, BendingBreakWhenMomentStressReachesStrength)
 {
-  const double dt = 1e-7, rb = R, inertia = 2.0 / 3.0 * rb * rb * rb;
-  // opposite spins: relative rotation 2 omega dt per step, sigma = kn Rb theta
-  const double theta_c = SIGC * inertia / (rb * kn() * inertia);
+  const double dt = 1e-7, rb = R;
+  // opposite spins: relative rotation 2 omega dt per step; sigma = |M| Rb / I = kn Rb theta
+  const double theta_c = SIGC / (rb * kn());
   const double omega = theta_c / (2 * dt * 149.5);
   LammpsSession s;
   two_disks(s, 0.0);
