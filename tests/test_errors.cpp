@@ -1,4 +1,5 @@
 // Bad input ends in a LAMMPS error naming the command and the problem (death tests, serial).
+// One table row per case: the set-up, the offending command and the message it must give.
 #include "lammps_session.h"
 
 #include <gtest/gtest.h>
@@ -6,110 +7,94 @@
 #include <cstdlib>
 
 namespace {
-bool parallel_run() { return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr && std::atoi(std::getenv("OMPI_COMM_WORLD_SIZE")) > 1; }
+bool parallel_run()
+{
+  const char *n = std::getenv("OMPI_COMM_WORLD_SIZE");
+  return n && std::atoi(n) > 1;
+}
 
-const std::vector<std::string> scene = {
-    "units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond", "newton on",
-    "comm_modify vel yes", "region box block -1 1 -1 1 -0.5 0.5",
-    "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8",
-    "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.02 0 0", "set atom * diameter 0.02",
-    "set atom * density/disc 2500", "mass * 1.0", "pair_style zero 0.1", "pair_coeff * *"};
+// Two disks in a box; the variations are what the error cases need to get wrong.
+enum Scene { PLAIN, BONDED, NO_RADIUS, THREE_D, NO_GHOST_VELOCITY };
 
-void fails(const std::vector<std::string> &setup, const std::string &bad)
+std::vector<std::string> scene(Scene kind)
+{
+  const bool disks = kind != NO_RADIUS;
+  std::vector<std::string> s = {"units si"};
+  if (kind != THREE_D) s.push_back("dimension 2");
+  s.push_back(kind == THREE_D ? "boundary f f f" : "boundary f f p");
+  s.push_back(disks ? "atom_style hybrid sphere bond" : "atom_style bond");
+  s.push_back("newton on");
+  s.push_back(kind == NO_GHOST_VELOCITY ? "comm_modify vel no" : "comm_modify vel yes");
+  s.push_back(kind == THREE_D ? "region box block -1 1 -1 1 -1 1" : "region box block -1 1 -1 1 -0.5 0.5");
+  s.push_back("create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8");
+  s.push_back("create_atoms 1 single 0 0 0");
+  s.push_back("create_atoms 1 single 0.02 0 0");
+  if (disks) s.push_back("set atom * diameter 0.02");
+  if (kind != NO_RADIUS && kind != THREE_D) s.push_back("set atom * density/disc 2500");
+  s.insert(s.end(), {"mass * 1.0", "pair_style zero 0.1", "pair_coeff * *"});
+  if (kind != PLAIN) {
+    s.insert(s.end(), {"bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80"});
+    // create_bonds/contact needs radii and 2D: those scenes bond the pair by hand
+    s.push_back(disks && kind != THREE_D ? "create_bonds/contact all btype 1"
+                                         : "create_bonds single/bond 1 1 2");
+  }
+  return s;
+}
+
+struct ErrorCase {
+  const char *name;
+  Scene setup;
+  std::string bad;       // the command that must fail
+  const char *message;   // regular expression the LAMMPS error must match
+};
+
+const std::string material_file = std::string(PIPEDOMAIN_POTENTIALS_DIR) + "/sun2022.parallel";
+
+const ErrorCase cases[] = {
+    {"BondCoeffArgumentCount", BONDED, "bond_coeff 1 20e9 2.5 1", "Bond_coeff for bond style parallel takes"},
+    {"BondCoeffNonPositiveModulus", BONDED, "bond_coeff 1 -20e9 2.5 1 1 2e8 1e8 80",
+     "bond style parallel: bond modulus must be > 0"},
+    {"BondCoeffZeroStrength", BONDED, "bond_coeff 1 20e9 2.5 1 1 0 1e8 80", "tensile strength must be > 0"},
+    {"BondCoeffMissingMaterial", BONDED, "bond_coeff 1 file " + material_file + " granite",
+     "material 'granite' not found"},
+    {"BondStyleUnknownKeyword", PLAIN, "bond_style parallel smooth yes",
+     "Bond style parallel: unknown keyword 'smooth'"},
+    {"BondStyleNeedsRadius", NO_RADIUS, "run 0",
+     "Bond style parallel requires atom attributes radius, omega and torque"},
+    {"BondStyleIs2DOnly", THREE_D, "run 0", "Bond style parallel is 2D only"},
+    {"BondStyleNeedsGhostVelocities", NO_GHOST_VELOCITY, "run 0", "comm_modify vel yes"},
+    {"DampingCoefficientOutOfRange", PLAIN, "fix d all damping/local 1.2",
+     "Fix damping/local: coefficients must be in"},
+    {"DampingUnknownKeyword", PLAIN, "fix d all damping/local 0.7 torque 0.5",
+     "Fix damping/local: unknown keyword 'torque'"},
+    {"ComputeUnknownValue", BONDED, "compute c all bond/parallel strain",
+     "Compute bond/parallel: unknown value or keyword 'strain'"},
+    {"CreateBondsBadTolerance", PLAIN, "create_bonds/contact all btype 1 tol -1",
+     "Create_bonds/contact: tol must be in"},
+    {"CreateBondsBadBondType", PLAIN, "create_bonds/contact all btype 4",
+     "Create_bonds/contact: bond type 4 is not in 1-1"},
+    {"CreateBondsUnknownGroup", PLAIN, "create_bonds/contact rock btype 1",
+     "Create_bonds/contact: group rock does not exist"},
+    {"CreateBondsIs2DOnly", THREE_D, "create_bonds/contact all btype 1",
+     "Create_bonds/contact is 2D only"},
+};
+
+void run_until_error(const ErrorCase &c)
 {
   LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
-  s.cmds(setup);
-  s.cmd(bad);
+  s.cmds(scene(c.setup));
+  s.cmd(c.bad);
 }
 }    // namespace
 
-#define EXPECT_LAMMPS_ERROR(setup, bad, pattern)                              \
-  do {                                                                        \
-    if (parallel_run()) GTEST_SKIP() << "death tests run serially";           \
-    EXPECT_DEATH(fails(setup, bad), pattern);                                 \
-  } while (0)
+class Errors : public ::testing::TestWithParam<ErrorCase> {};
 
-static std::vector<std::string> with(std::vector<std::string> v, const std::vector<std::string> &more)
+TEST_P(Errors, EndInANamedLammpsError)
 {
-  v.insert(v.end(), more.begin(), more.end());
-  return v;
+  if (parallel_run()) GTEST_SKIP() << "death tests run serially";
+  const ErrorCase &c = GetParam();
+  EXPECT_DEATH(run_until_error(c), c.message);
 }
 
-TEST(Errors, BondCoeffArgumentCount)
-{
-  EXPECT_LAMMPS_ERROR(with(scene, {"bond_style parallel"}), "bond_coeff 1 20e9 2.5 1",
-                      "Bond_coeff for bond style parallel takes");
-}
-TEST(Errors, BondCoeffNonPositiveModulus)
-{
-  EXPECT_LAMMPS_ERROR(with(scene, {"bond_style parallel"}), "bond_coeff 1 -20e9 2.5 1 1 2e8 1e8 80",
-                      "bond style parallel: bond modulus must be > 0");
-}
-TEST(Errors, BondCoeffZeroStrength)
-{
-  EXPECT_LAMMPS_ERROR(with(scene, {"bond_style parallel"}), "bond_coeff 1 20e9 2.5 1 1 0 1e8 80",
-                      "tensile strength must be > 0");
-}
-TEST(Errors, BondCoeffMissingMaterial)
-{
-  EXPECT_LAMMPS_ERROR(with(scene, {"bond_style parallel"}), std::string("bond_coeff 1 file ") + PIPEDOMAIN_POTENTIALS_DIR + "/sun2022.parallel granite",
-                      "material 'granite' not found");
-}
-TEST(Errors, BondStyleUnknownKeyword)
-{
-  EXPECT_LAMMPS_ERROR(scene, "bond_style parallel smooth yes", "Bond style parallel: unknown keyword 'smooth'");
-}
-TEST(Errors, BondStyleNeedsRadius)
-{
-  EXPECT_LAMMPS_ERROR(
-      (std::vector<std::string>{"units si", "dimension 2", "boundary f f p", "atom_style bond",
-                                "region box block -1 1 -1 1 -0.5 0.5", "create_box 1 box bond/types 1 extra/bond/per/atom 2",
-                                "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.02 0 0", "mass * 1",
-                                "pair_style zero 0.1", "pair_coeff * *", "bond_style parallel",
-                                "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80", "create_bonds single/bond 1 1 2"}),
-      "run 0", "Bond style parallel requires atom attributes radius, omega and torque");
-}
-TEST(Errors, BondStyleIs2DOnly)
-{
-  EXPECT_LAMMPS_ERROR(
-      (std::vector<std::string>{"units si", "atom_style hybrid sphere bond", "newton on", "comm_modify vel yes",
-                                "region box block -1 1 -1 1 -1 1", "create_box 1 box bond/types 1 extra/bond/per/atom 2",
-                                "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.02 0 0",
-                                "set atom * diameter 0.02", "mass * 1", "pair_style zero 0.1", "pair_coeff * *",
-                                "bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80",
-                                "create_bonds single/bond 1 1 2"}),
-      "run 0", "Bond style parallel is 2D only");
-}
-TEST(Errors, BondStyleNeedsGhostVelocities)
-{
-  std::vector<std::string> s = scene;
-  s[5] = "comm_modify vel no";
-  EXPECT_LAMMPS_ERROR(with(s, {"bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80",
-                               "create_bonds/contact all btype 1"}),
-                      "run 0", "comm_modify vel yes");
-}
-TEST(Errors, DampingCoefficientOutOfRange)
-{
-  EXPECT_LAMMPS_ERROR(scene, "fix d all damping/local 1.2", "Fix damping/local: coefficients must be in");
-}
-TEST(Errors, DampingUnknownKeyword)
-{
-  EXPECT_LAMMPS_ERROR(scene, "fix d all damping/local 0.7 torque 0.5", "Fix damping/local: unknown keyword 'torque'");
-}
-TEST(Errors, ComputeUnknownValue)
-{
-  EXPECT_LAMMPS_ERROR(with(scene, {"bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80"}),
-                      "compute c all bond/parallel strain", "Compute bond/parallel: unknown value or keyword 'strain'");
-}
-TEST(Errors, CreateBondsBadTolerance)
-{
-  EXPECT_LAMMPS_ERROR(scene, "create_bonds/contact all btype 1 tol -1", "Create_bonds/contact: tol must be in");
-}
-TEST(Errors, CreateBondsBadBondType)
-{
-  EXPECT_LAMMPS_ERROR(scene, "create_bonds/contact all btype 4", "Create_bonds/contact: bond type 4 is not in 1-1");
-}
-TEST(Errors, CreateBondsUnknownGroup)
-{
-  EXPECT_LAMMPS_ERROR(scene, "create_bonds/contact rock btype 1", "Create_bonds/contact: group rock does not exist");
-}
+INSTANTIATE_TEST_SUITE_P(BadInput, Errors, ::testing::ValuesIn(cases),
+                         [](const ::testing::TestParamInfo<ErrorCase> &info) { return info.param.name; });

@@ -64,17 +64,12 @@ void ComputeBondParallel::init()
   if (!bond) error->all(FLERR, "Compute bond/parallel requires bond_style parallel");
 }
 
-// The state fix exists once the first run has initialised the bond style.
-static FixBondParallelState *state_of(BondParallel *b)
-{
-  return b ? b->state_fix() : nullptr;
-}
-
 void ComputeBondParallel::compute_vector()
 {
   invoked_vector = update->ntimestep;
   double local[5] = {0, 0, 0, 0, 0};    // intact, tensile, shear, broken otherwise, total
-  FixBondParallelState *st = state_of(bond);
+  // the state fix exists once the first run has initialised the bond style
+  FixBondParallelState *st = bond->state_fix();
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -96,7 +91,7 @@ void ComputeBondParallel::compute_vector()
 void ComputeBondParallel::compute_local()
 {
   invoked_local = update->ntimestep;
-  FixBondParallelState *st = state_of(bond);
+  FixBondParallelState *st = bond->state_fix();
   const int *mask = atom->mask;
   const int ncol = static_cast<int>(values.size());
 

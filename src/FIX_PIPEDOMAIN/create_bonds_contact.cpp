@@ -101,6 +101,8 @@ void CreateBondsContact::command(int narg, char **arg)
   }
   const auto pairs = pipedomain::find_close_pairs(nall, xs.data(), ys.data(), rs.data(), tol);
 
+  for (const Rule &r : rules)
+    if (r.by_region) r.region->prematch();
   tagint *tag = atom->tag;
   int *type = atom->type, *mask = atom->mask;
   bigint added = 0;
@@ -121,7 +123,6 @@ void CreateBondsContact::command(int narg, char **arg)
     const double cx = xs[i] + li * (xs[j] - xs[i]) / d, cy = ys[i] + li * (ys[j] - ys[i]) / d;
     for (const Rule &r : rules) {
       if (r.by_region) {
-        r.region->prematch();
         if (r.region->match(cx, cy, 0.0)) bt = r.btype;
       } else {
         const int ti = type[i], tj = type[j];

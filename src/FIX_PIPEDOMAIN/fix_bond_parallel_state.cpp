@@ -39,15 +39,16 @@ int FixBondParallelState::setmask()
 
 double *FixBondParallelState::record(int i, int m, bool &fresh)
 {
-  const double partner = static_cast<double>(atom->bond_atom[i][m]);
+  const tagint partner = atom->bond_atom[i][m];
   double *rec = state[i] + m * NFIELD;
   fresh = false;
   if (rec[PARTNER] == partner) return rec;
-  // slots may have been shifted: look for this partner's record elsewhere on the atom
+  // Another command shifted the slots: the partner's record sits in a slot that no longer
+  // holds a bond to that partner. Swap it into place.
   for (int k = 0; k < nslot; k++) {
     double *other = state[i] + k * NFIELD;
     if (k != m && other[PARTNER] == partner &&
-        (k >= atom->num_bond[i] || atom->bond_atom[i][k] != atom->bond_atom[i][m])) {
+        (k >= atom->num_bond[i] || atom->bond_atom[i][k] != partner)) {
       double tmp[NFIELD];
       memcpy(tmp, rec, sizeof(tmp));
       memcpy(rec, other, sizeof(tmp));

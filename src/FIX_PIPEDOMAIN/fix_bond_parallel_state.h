@@ -31,8 +31,8 @@ class FixBondParallelState : public Fix {
   ~FixBondParallelState() override;
   int setmask() override;
 
-  // Record of slot m of owned atom i, matched to its partner; nullptr-free. fresh is set when
-  // the record had to be started (caller initialises the geometry).
+  // Record of slot m of owned atom i, matched to its partner. fresh is set when the record
+  // had to be started (the caller initialises the geometry).
   double *record(int i, int m, bool &fresh);
   // Record of slot m without matching (for reading broken bonds).
   double *raw(int i, int m) { return state[i] + m * NFIELD; }

@@ -23,7 +23,6 @@ class FixDampingLocal : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
-  void min_setup(int) override {}
   void post_force(int) override;
   double compute_scalar() override;
 

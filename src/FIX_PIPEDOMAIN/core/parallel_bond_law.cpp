@@ -51,12 +51,9 @@ void advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, 
   s.ny = ny;
 }
 
-BondFailure failure_mode(const ParallelBondParams &p, double sigma, double sigma_n, double tau)
+double shear_strength(const ParallelBondParams &p, double sigma_n)
 {
-  if (sigma >= p.tensile_strength) return BondFailure::tensile;
-  const double tau_c = p.cohesion - sigma_n * std::tan(p.friction_angle * M_PI / 180.0);
-  if (tau >= tau_c) return BondFailure::shear;
-  return BondFailure::none;
+  return p.cohesion - sigma_n * std::tan(p.friction_angle * M_PI / 180.0);
 }
 
 ParallelBondResult evaluate_bond(const ParallelBondParams &p, double r1, double r2,
@@ -91,13 +88,15 @@ ParallelBondResult evaluate_bond(const ParallelBondParams &p, double r1, double 
   const double sigma_n = r.fn / b.area;
   r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * b.radius / b.inertia;
   r.tau = std::fabs(r.fs) / b.area;
-  r.shear_strength = p.cohesion - sigma_n * std::tan(p.friction_angle * M_PI / 180.0);
+  r.shear_strength = shear_strength(p, sigma_n);
   // With a large friction angle tension can drive tau_c to zero or below (method-notes
   // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
   const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength
                                                     : 1.0 - r.shear_strength / p.cohesion;
   r.strength_ratio = std::max(r.sigma / p.tensile_strength, shear_ratio);
-  r.failure = failure_mode(p, r.sigma, sigma_n, r.tau);
+  // PFC's order: tension first, then Mohr-Coulomb shear
+  if (r.sigma >= p.tensile_strength) r.failure = BondFailure::tensile;
+  else if (r.tau >= r.shear_strength) r.failure = BondFailure::shear;
   return r;
 }
 

@@ -82,9 +82,10 @@ struct ParallelBondResult {
 ParallelBondResult evaluate_bond(const ParallelBondParams &p, double r1, double r2,
                                  const ParallelBondState &s, double dx, double dy);
 
-// PFC's rule: tensile failure if sigma >= sigma_c, otherwise shear failure if
-// tau >= c - sigma_n tan(phi) with sigma_n = Fn / A (tension positive).
-BondFailure failure_mode(const ParallelBondParams &p, double sigma, double sigma_n, double tau);
+// Mohr-Coulomb shear strength c - sigma_n tan(phi), sigma_n = Fn / A (tension positive).
+// evaluate_bond applies PFC's rule: tensile failure if sigma >= sigma_c, otherwise shear
+// failure if tau >= this strength.
+double shear_strength(const ParallelBondParams &p, double sigma_n);
 
 }    // namespace pipedomain
 
