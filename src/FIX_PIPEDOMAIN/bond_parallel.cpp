@@ -149,6 +149,8 @@ void BondParallel::init_style()
   fix_state = dynamic_cast<FixBondParallelState *>(modify->fix[ifix]);
   if (!fix_state) error->all(FLERR, "Bond style parallel: fix {} has the wrong style", STATE_FIX_ID);
 
+  types.assign(coeffs.begin(), coeffs.end());
+
   double rmax = 0.0;
   for (int i = 0; i < atom->nlocal; i++) rmax = std::max(rmax, atom->radius[i]);
   MPI_Allreduce(&rmax, &max_radius, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -240,7 +242,7 @@ void BondParallel::compute(int eflag, int vflag)
     }
     store(s, rec);
 
-    const ParallelBondResult r = pipedomain::evaluate_bond(coeffs[type], radius[i], radius[j], s, dx, dy);
+    const ParallelBondResult r = pipedomain::evaluate_bond(types[type], radius[i], radius[j], s, dx, dy);
 
     if (breakflag && moving && r.failure != BondFailure::none) {
       const double d = std::sqrt(dx * dx + dy * dy);
@@ -276,7 +278,7 @@ bool BondParallel::evaluate_slot(int i, int m, ParallelBondResult &result)
   if (j < 0) return false;
   j = domain->closest_image(i, j);
   const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
-  result = pipedomain::evaluate_bond(coeffs[type], atom->radius[i], atom->radius[j], load(rec), dx, dy);
+  result = pipedomain::evaluate_bond(types[type], atom->radius[i], atom->radius[j], load(rec), dx, dy);
   return true;
 }
 

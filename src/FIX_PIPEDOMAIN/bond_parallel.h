@@ -46,6 +46,7 @@ class BondParallel : public Bond {
 
  protected:
   std::vector<pipedomain::ParallelBondParams> coeffs;
+  std::vector<pipedomain::ParallelBondType> types;    // coeffs prepared, rebuilt by init_style
   int breakflag;
   double max_radius;
   class FixBondParallelState *fix_state;

@@ -19,6 +19,11 @@ std::string ParallelBondParams::validate() const
   return {};
 }
 
+ParallelBondType::ParallelBondType(const ParallelBondParams &p) :
+    params(p), tan_friction(std::tan(p.friction_angle * M_PI / 180.0))
+{
+}
+
 BondSection bond_section(const ParallelBondParams &p, double r1, double r2)
 {
   BondSection b;
@@ -51,14 +56,15 @@ void advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, 
   s.ny = ny;
 }
 
-double shear_strength(const ParallelBondParams &p, double sigma_n)
+double shear_strength(const ParallelBondType &t, double sigma_n)
 {
-  return p.cohesion - sigma_n * std::tan(p.friction_angle * M_PI / 180.0);
+  return t.params.cohesion - sigma_n * t.tan_friction;
 }
 
-ParallelBondResult evaluate_bond(const ParallelBondParams &p, double r1, double r2,
+ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2,
                                  const ParallelBondState &s, double dx, double dy)
 {
+  const ParallelBondParams &p = t.params;
   const BondSection b = bond_section(p, r1, r2);
   const double d = std::sqrt(dx * dx + dy * dy);
   const double nx = dx / d, ny = dy / d;
@@ -88,7 +94,7 @@ ParallelBondResult evaluate_bond(const ParallelBondParams &p, double r1, double 
   const double sigma_n = r.fn / b.area;
   r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * b.radius / b.inertia;
   r.tau = std::fabs(r.fs) / b.area;
-  r.shear_strength = shear_strength(p, sigma_n);
+  r.shear_strength = shear_strength(t, sigma_n);
   // With a large friction angle tension can drive tau_c to zero or below (method-notes
   // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
   const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength

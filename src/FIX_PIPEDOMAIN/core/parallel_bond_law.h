@@ -34,6 +34,14 @@ struct ParallelBondParams {
   std::string validate() const;
 };
 
+// A parameter set with what every evaluation derives from it computed once (the tangent of
+// the friction angle is a per-bond-per-step cost otherwise). Implicit from the parameters.
+struct ParallelBondType {
+  ParallelBondType(const ParallelBondParams &p);
+  ParallelBondParams params;
+  double tan_friction;
+};
+
 // Cross-section of a bond between disks of radii r1, r2 (unit thickness).
 struct BondSection {
   double radius = 0.0;   // Rb
@@ -79,13 +87,13 @@ struct ParallelBondResult {
 };
 
 // Forces and failure state for a state already advanced to the geometry dx, dy.
-ParallelBondResult evaluate_bond(const ParallelBondParams &p, double r1, double r2,
+ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2,
                                  const ParallelBondState &s, double dx, double dy);
 
 // Mohr-Coulomb shear strength c - sigma_n tan(phi), sigma_n = Fn / A (tension positive).
 // evaluate_bond applies PFC's rule: tensile failure if sigma >= sigma_c, otherwise shear
 // failure if tau >= this strength.
-double shear_strength(const ParallelBondParams &p, double sigma_n);
+double shear_strength(const ParallelBondType &t, double sigma_n);
 
 }    // namespace pipedomain
 
