@@ -42,9 +42,7 @@ std::string specimen()
 }
 
 // Model definition shared by the fresh and the restarted run (pair style after read_restart).
-// contacts: granular contact in parallel with the bonds. Every bonded pair of the packing
-// touches at zero overlap, so the contact switches on and off with round-off and lifts the
-// decomposition noise to ~1e-9 of the velocities; bond-only runs keep pure round-off.
+// contacts: granular contact in parallel with the bonds, or bonds alone.
 std::vector<std::string> model(bool contacts)
 {
   std::vector<std::string> pair = {"pair_style zero 0.04", "pair_coeff * *"};
@@ -105,6 +103,13 @@ double max_diff(const std::vector<double> &a, const std::vector<double> &b)
   return d;
 }
 
+std::string sci(double v)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.3e", v);
+  return buf;
+}
+
 double max_abs(const std::vector<double> &a)
 {
   double d = 0;
@@ -128,8 +133,10 @@ void share(Snapshot &s, int n)
 constexpr int kSteps = 1000;    // strain 1.6e-4: elastic, far from the first bond failure
 }    // namespace
 
-// Relative agreement of velocities expected from the decomposition alone (see model()).
-double tolerance(bool contacts) { return contacts ? 1e-6 : 1e-10; }
+// Decomposition and restart change only the order of sums. Over this elastic, undamped run
+// the measured relative differences in v and omega are <= 2e-14 (bitwise 0 for a restart of
+// bonds alone); 1e-12 leaves room for round-off growth, not for a physics difference.
+constexpr double kRelTol = 1e-12;
 
 class MpiConsistency : public ::testing::TestWithParam<bool> {};
 
@@ -159,9 +166,11 @@ TEST_P(MpiConsistency, SameTrajectoryOnOneAndManyRanks)
   EXPECT_EQ(par.broken, ref.broken);
   EXPECT_GT(max_abs(ref.omega), 0.0);
   // displacements are ~1e-4 m
-  EXPECT_LT(max_diff(par.x, ref.x), 1e-12);
-  EXPECT_LT(max_diff(par.v, ref.v), tolerance(contacts) * max_abs(ref.v));
-  EXPECT_LT(max_diff(par.omega, ref.omega), tolerance(contacts) * max_abs(ref.omega));
+  EXPECT_LT(max_diff(par.x, ref.x), 1e-13);
+  EXPECT_LT(max_diff(par.v, ref.v), kRelTol * max_abs(ref.v));
+  EXPECT_LT(max_diff(par.omega, ref.omega), kRelTol * max_abs(ref.omega));
+  RecordProperty("rel_diff_v", sci(max_diff(par.v, ref.v) / max_abs(ref.v)));
+  RecordProperty("rel_diff_omega", sci(max_diff(par.omega, ref.omega) / max_abs(ref.omega)));
 }
 
 TEST_P(MpiConsistency, RestartContinuesTheUninterruptedRun)
@@ -188,9 +197,11 @@ TEST_P(MpiConsistency, RestartContinuesTheUninterruptedRun)
 
   EXPECT_EQ(a.bonds_intact, b.bonds_intact);
   EXPECT_GT(a.bonds_intact, 0.0);
-  EXPECT_LT(max_diff(a.x, b.x), 1e-12);
-  EXPECT_LT(max_diff(a.v, b.v), tolerance(contacts) * max_abs(a.v));
-  EXPECT_LT(max_diff(a.omega, b.omega), tolerance(contacts) * max_abs(a.omega));
+  EXPECT_LT(max_diff(a.x, b.x), 1e-13);
+  EXPECT_LT(max_diff(a.v, b.v), kRelTol * max_abs(a.v));
+  EXPECT_LT(max_diff(a.omega, b.omega), kRelTol * max_abs(a.omega));
+  RecordProperty("rel_diff_v", sci(max_diff(a.v, b.v) / max_abs(a.v)));
+  RecordProperty("rel_diff_omega", sci(max_diff(a.omega, b.omega) / max_abs(a.omega)));
 }
 
 INSTANTIATE_TEST_SUITE_P(BondsOnlyAndWithContacts, MpiConsistency, ::testing::Values(false, true));
