@@ -42,7 +42,6 @@ class BondParallel : public Bond {
   // present on this rank or the slot holds no state yet.
   bool evaluate_slot(int i, int m, pipedomain::ParallelBondResult &result);
   class FixBondParallelState *state_fix() const { return fix_state; }
-  const pipedomain::ParallelBondParams &params(int type) const { return coeffs[type]; }
 
  protected:
   std::vector<pipedomain::ParallelBondParams> coeffs;

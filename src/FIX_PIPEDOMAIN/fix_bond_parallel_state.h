@@ -36,7 +36,6 @@ class FixBondParallelState : public Fix {
   double *record(int i, int m, bool &fresh);
   // Record of slot m without matching (for reading broken bonds).
   double *raw(int i, int m) { return state[i] + m * NFIELD; }
-  int slots() const { return nslot; }
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;

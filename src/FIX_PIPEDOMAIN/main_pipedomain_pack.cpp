@@ -23,7 +23,8 @@ static const char *usage =
     "  --hole X Y R               circular hole left empty (repeatable)\n"
     "  --polygon T X1 Y1 X2 Y2 X3 Y3 [...] ;   disks centred inside get type T\n"
     "  --ring T X Y RIN ROUT      disks centred in the annulus get type T\n"
-    "  --porosity N TOL           fail unless |porosity - N| <= TOL\n";
+    "  --porosity N TOL           fail unless |porosity - N| <= TOL\n"
+    "  --no-fill                  no gap filling with smaller radii (exactly uniform radii)\n";
 
 static double num(char **argv, int &i, int argc)
 {
@@ -87,6 +88,8 @@ int main(int argc, char **argv)
       } else if (a == "--porosity") {
         target = num(argv, i, argc);
         target_tol = num(argv, i, argc);
+      } else if (a == "--no-fill") {
+        spec.fill_gaps = false;
       } else if (a == "-h" || a == "--help") {
         std::fputs(usage, stdout);
         return 0;
