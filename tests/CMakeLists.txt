@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
 
 # Plain C++ numerics, no LAMMPS, no MPI
-add_executable(test_core test_parallel_bond_law.cpp test_disk_packing.cpp test_contact_search.cpp)
+add_executable(test_core test_parallel_bond_law.cpp test_disk_packing.cpp test_contact_search.cpp
+                         test_planar_faces.cpp)
 target_link_libraries(test_core PRIVATE pipedomain_core GTest::gtest GTest::gtest_main)
 add_test(NAME core COMMAND test_core)
 

@@ -1,0 +1,44 @@
+#include "face_identity.h"
+
+#include <utility>
+
+namespace pipedomain {
+
+namespace {
+std::uint64_t mix(std::uint64_t z)
+{
+  // splitmix64 finaliser: every input bit reaches every output bit
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+}    // namespace
+
+FaceKey face_key(int n, const std::int64_t *tags)
+{
+  FaceKey key;
+  if (n <= 0) return key;
+  key.origin = tags[0];
+  key.target = tags[1 % n];
+  for (int k = 1; k < n; ++k) {
+    const std::int64_t o = tags[k], t = tags[(k + 1) % n];
+    if (o < key.origin || (o == key.origin && t < key.target)) {
+      key.start = k;
+      key.origin = o;
+      key.target = t;
+    }
+  }
+  std::uint64_t h = mix(static_cast<std::uint64_t>(n));
+  for (int k = 0; k < n; ++k) h = mix(h ^ static_cast<std::uint64_t>(tags[(key.start + k) % n]));
+  key.hash = h;
+  return key;
+}
+
+std::uint64_t pair_signature(std::int64_t a, std::int64_t b)
+{
+  if (a > b) std::swap(a, b);
+  return mix(mix(static_cast<std::uint64_t>(a)) ^ static_cast<std::uint64_t>(b));
+}
+
+}    // namespace pipedomain

@@ -1,0 +1,32 @@
+/* FIX_PIPEDOMAIN core: the identity of a face from the global ids of its vertex cycle.
+
+   The anchor of a face is its half-edge with the smallest (tag of origin, tag of target);
+   a directed half-edge bounds exactly one face, so (anchor origin, anchor target) names the
+   face wherever it is traced, and the hash of the cycle read from the anchor tells whether
+   a face with that name is still the same polygon. */
+
+#ifndef PIPEDOMAIN_FACE_IDENTITY_H
+#define PIPEDOMAIN_FACE_IDENTITY_H
+
+#include <cstdint>
+#include <vector>
+
+namespace pipedomain {
+
+struct FaceKey {
+  int start = 0;              // index in the cycle of the anchor half-edge
+  std::int64_t origin = 0;    // tag of the anchor's origin (the face's smallest tag)
+  std::int64_t target = 0;    // tag of the anchor's target
+  std::uint64_t hash = 0;     // of the whole cycle, read from the anchor
+};
+
+// tags[k] is the origin of half-edge k of a cycle of n half-edges (target: tags[k+1 mod n]).
+FaceKey face_key(int n, const std::int64_t *tags);
+
+// Order-independent signature of a set of undirected pairs: sum of a mixed hash of each
+// pair, modulo 2^64, so partial sums from MPI ranks add up to the same value in any order.
+std::uint64_t pair_signature(std::int64_t a, std::int64_t b);
+
+}    // namespace pipedomain
+
+#endif

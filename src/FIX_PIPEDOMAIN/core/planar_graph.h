@@ -1,0 +1,80 @@
+/* FIX_PIPEDOMAIN core: the planar graph of particle centres and pipes (bonds, optionally
+   contacts) as a rotation system of half-edges, and the rule that keeps it planar.
+
+   Half-edges: edge k is 2k (u -> v) and 2k+1 (v -> u). Around each vertex the outgoing
+   half-edges are sorted counter-clockwise by angle; the face to the left of u -> v
+   continues with the half-edge that follows v -> u clockwise around v. Bounded faces are
+   then counter-clockwise cycles, the outer face of each component a clockwise one, and a
+   dangling edge is walked out and back inside the face around it. */
+
+#ifndef PIPEDOMAIN_PLANAR_GRAPH_H
+#define PIPEDOMAIN_PLANAR_GRAPH_H
+
+#include <cstdint>
+#include <vector>
+
+namespace pipedomain {
+
+struct GraphEdge {
+  int u, v;
+};
+
+// Total order on edges for the planarity rule: lower rank wins a conflict. Callers use
+// (d / (R1 + R2), global pair key), so the closer contact survives and every MPI rank that
+// sees both edges makes the same choice.
+struct EdgeRank {
+  double priority;
+  std::uint64_t key;
+  bool operator<(const EdgeRank &o) const
+  {
+    return priority < o.priority || (priority == o.priority && key < o.key);
+  }
+};
+
+struct PlanarityReport {
+  std::vector<char> kept;    // per input edge
+  int duplicates = 0;        // same vertex pair again (the first of equal rank is kept)
+  int degenerate = 0;        // zero length or a loop
+  int conflicts = 0;         // dropped because they cross or overlap a better-ranked edge
+};
+
+// Which edges to keep. Two edges conflict when they cross, touch away from a shared end, or
+// overlap along a common direction from a shared end. Rule: an edge is dropped when it
+// conflicts with any edge of better rank (kept or not). The rule is local, so it gives the
+// same answer on every rank whose ghost shell holds all edges near the edge in question;
+// it can drop a little more than a maximal planar subset would. Cost O(E) on a cell grid.
+PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
+                            const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank);
+
+class HalfEdgeGraph {
+ public:
+  HalfEdgeGraph(const std::vector<double> &x, const std::vector<double> &y,
+                const std::vector<GraphEdge> &edges);
+
+  int num_vertices() const { return static_cast<int>(first_.size()) - 1; }
+  int num_half_edges() const { return static_cast<int>(target_.size()); }
+  int origin(int h) const { return target_[h ^ 1]; }
+  int target(int h) const { return target_[h]; }
+  static int twin(int h) { return h ^ 1; }
+  static int edge(int h) { return h >> 1; }
+  int degree(int v) const { return first_[v + 1] - first_[v]; }
+  // outgoing half-edges of v, counter-clockwise
+  const int *outgoing(int v) const { return rotation_.data() + first_[v]; }
+  // successor of h on the face to its left
+  int next(int h) const
+  {
+    const int t = h ^ 1, v = target_[h];
+    const int d = first_[v + 1] - first_[v];
+    return rotation_[first_[v] + (slot_[t] + d - 1) % d];
+  }
+
+ private:
+  std::vector<int> target_;      // per half-edge
+  std::vector<int> first_;       // CSR offsets per vertex into rotation_
+  std::vector<int> rotation_;    // outgoing half-edges, sorted by angle per vertex
+  std::vector<int> slot_;        // position of each half-edge in its origin's rotation
+};
+
+}    // namespace pipedomain
+
+#endif

@@ -1,0 +1,28 @@
+/* FIX_PIPEDOMAIN core: area, centroid and perimeter of a closed polygon given as a vertex
+   cycle. Sums are taken relative to the first vertex, so a domain far from the origin keeps
+   its digits (a 1e-4 m^2 pore at x = 1e3 m would otherwise lose half of them). */
+
+#ifndef PIPEDOMAIN_POLYGON_GEOMETRY_H
+#define PIPEDOMAIN_POLYGON_GEOMETRY_H
+
+#include <cstddef>
+
+namespace pipedomain {
+
+struct PolygonGeometry {
+  double area = 0.0;         // signed: > 0 counter-clockwise
+  double cx = 0.0, cy = 0.0; // area centroid (vertex mean when the area is zero)
+  double perimeter = 0.0;
+};
+
+// Vertices k = 0..n-1 at (x[k*stride], y[k*stride]); the cycle closes from n-1 back to 0.
+PolygonGeometry polygon_geometry(std::size_t n, const double *x, const double *y,
+                                 std::size_t stride = 1);
+
+// Same, for vertices reached through an index list: (x[idx[k]], y[idx[k]]).
+PolygonGeometry polygon_geometry_indexed(std::size_t n, const int *idx, const double *x,
+                                         const double *y);
+
+}    // namespace pipedomain
+
+#endif
