@@ -17,40 +17,26 @@ FixStyle(BOND/PARALLEL/STATE,FixBondParallelState);
 #ifndef LMP_FIX_BOND_PARALLEL_STATE_H
 #define LMP_FIX_BOND_PARALLEL_STATE_H
 
-#include "fix.h"
+#include "peratom_record_fix.h"
 
 namespace LAMMPS_NS {
 
-class FixBondParallelState : public Fix {
+class FixBondParallelState : public PerAtomRecordFix {
  public:
   // Fields of one record. STATUS: 0 intact, 1 broken in tension, 2 broken in shear.
   enum Field { PARTNER, D0, NX, NY, ALPHA_I, ALPHA_J, STATUS, BREAK_STEP, BREAK_X, BREAK_Y,
                BOND_TYPE, NFIELD };
 
   FixBondParallelState(class LAMMPS *, int, char **);
-  ~FixBondParallelState() override;
-  int setmask() override;
 
   // Record of slot m of owned atom i, matched to its partner. fresh is set when the record
   // had to be started (the caller initialises the geometry).
   double *record(int i, int m, bool &fresh);
   // Record of slot m without matching (for reading broken bonds).
-  double *raw(int i, int m) { return state[i] + m * NFIELD; }
-
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
-  void set_arrays(int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
-  double memory_usage() override;
+  double *raw(int i, int m) { return data[i] + m * NFIELD; }
 
  private:
-  int nslot;          // bond slots per atom (atom->bond_per_atom)
-  double **state;     // [nmax][nslot * NFIELD]
+  int nslot;    // bond slots per atom (atom->bond_per_atom)
 };
 
 }    // namespace LAMMPS_NS

@@ -2,9 +2,12 @@
 
 #include "bond_parallel.h"
 #include "compute_bond_parallel.h"
+#include "compute_pipedomain_polygon.h"
 #include "create_bonds_contact.h"
 #include "fix_bond_parallel_state.h"
 #include "fix_damping_local.h"
+#include "fix_pipedomain_polygon_state.h"
+#include "write_pipedomain.h"
 
 #include "force.h"
 #include "input.h"
@@ -30,7 +33,9 @@ const std::vector<StyleInfo> &package_styles()
   static const std::vector<StyleInfo> styles = {
       {"bond", "parallel", "2D linear parallel bond (Potyondy & Cundall) with breakage"},
       {"compute", "bond/parallel", "intact/broken counts and per-bond values of parallel bonds"},
+      {"compute", "pipedomain/polygon", "pipe-domain network: domains, voids and pipes from bonds"},
       {"fix", "damping/local", "PFC local damping of forces and moments"},
+      {"command", "write_pipedomain", "write the domain network as legacy VTK"},
       {"command", "create_bonds/contact", "bond touching disks, types by atom type or region"},
   };
   return styles;
@@ -40,8 +45,11 @@ void register_styles(LAMMPS *lmp)
 {
   (*lmp->force->bond_map)["parallel"] = &make_bond<BondParallel>;
   (*lmp->modify->compute_map)["bond/parallel"] = &make_compute<ComputeBondParallel>;
+  (*lmp->modify->compute_map)["pipedomain/polygon"] = &make_compute<ComputePipedomainPolygon>;
+  (*lmp->modify->fix_map)["PIPEDOMAIN/POLYGON/STATE"] = &make_fix<FixPipedomainPolygonState>;
   (*lmp->modify->fix_map)["damping/local"] = &make_fix<FixDampingLocal>;
   (*lmp->modify->fix_map)["BOND/PARALLEL/STATE"] = &make_fix<FixBondParallelState>;
+  (*lmp->input->command_map)["write_pipedomain"] = &make_command<WritePipedomain>;
   (*lmp->input->command_map)["create_bonds/contact"] = &make_command<CreateBondsContact>;
 }
 

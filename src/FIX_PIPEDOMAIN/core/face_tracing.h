@@ -30,6 +30,10 @@ struct TracedFaces {
 TracedFaces trace_faces(const HalfEdgeGraph &g, const std::vector<char> &complete = {},
                         const std::vector<char> &seed = {});
 
+// Face of half-edge h, walking it now if no walk has reached it yet (faces on the far side
+// of a rank's own faces are only traced when asked for).
+int trace_face_from(TracedFaces &t, const HalfEdgeGraph &g, const std::vector<char> &complete, int h);
+
 }    // namespace pipedomain
 
 #endif

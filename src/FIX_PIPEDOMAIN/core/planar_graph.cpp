@@ -54,6 +54,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   const int ne = static_cast<int>(edges.size());
   PlanarityReport rep;
   rep.kept.assign(ne, 1);
+  rep.reason.assign(ne, PlanarityReport::KEPT);
 
   // loops, zero length, then duplicates (best rank of each vertex pair survives)
   std::vector<int> order;
@@ -62,6 +63,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
     const auto &e = edges[k];
     if (e.u == e.v || (x[e.u] == x[e.v] && y[e.u] == y[e.v])) {
       rep.kept[k] = 0;
+      rep.reason[k] = PlanarityReport::DEGENERATE;
       ++rep.degenerate;
     } else {
       order.push_back(k);
@@ -76,6 +78,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
     const auto &e = edges[order[n]], &f = edges[order[n - 1]];
     if (std::minmax(e.u, e.v) == std::minmax(f.u, f.v)) {
       rep.kept[order[n]] = 0;
+      rep.reason[order[n]] = PlanarityReport::DUPLICATE;
       ++rep.duplicates;
     }
   }
@@ -122,6 +125,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   for (int k : live)
     if (loses[k]) {
       rep.kept[k] = 0;
+      rep.reason[k] = PlanarityReport::CONFLICT;
       ++rep.conflicts;
     }
   return rep;

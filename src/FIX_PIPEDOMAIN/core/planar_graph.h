@@ -32,7 +32,9 @@ struct EdgeRank {
 };
 
 struct PlanarityReport {
-  std::vector<char> kept;    // per input edge
+  enum Reason { KEPT = 0, DUPLICATE, DEGENERATE, CONFLICT };
+  std::vector<char> kept;      // per input edge
+  std::vector<char> reason;    // per input edge: why it was dropped
   int duplicates = 0;        // same vertex pair again (the first of equal rank is kept)
   int degenerate = 0;        // zero length or a loop
   int conflicts = 0;         // dropped because they cross or overlap a better-ranked edge

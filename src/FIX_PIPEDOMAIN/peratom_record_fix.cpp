@@ -1,0 +1,79 @@
+#include "peratom_record_fix.h"
+
+#include "atom.h"
+#include "error.h"
+#include "memory.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+PerAtomRecordFix::PerAtomRecordFix(LAMMPS *lmp, int narg, char **arg, int width,
+                                   const char *name) :
+    Fix(lmp, narg, arg), nwidth(width), data(nullptr), what(name)
+{
+  restart_peratom = 1;
+  create_attribute = 1;
+  maxexchange = nwidth;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+PerAtomRecordFix::~PerAtomRecordFix()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(data);
+}
+
+void PerAtomRecordFix::grow_arrays(int nmax)
+{
+  memory->grow(data, nmax, nwidth, "pipedomain:records");
+}
+
+void PerAtomRecordFix::copy_arrays(int i, int j, int /*delflag*/)
+{
+  memcpy(data[j], data[i], sizeof(double) * nwidth);
+}
+
+void PerAtomRecordFix::set_arrays(int i)
+{
+  memset(data[i], 0, sizeof(double) * nwidth);
+}
+
+int PerAtomRecordFix::pack_exchange(int i, double *buf)
+{
+  memcpy(buf, data[i], sizeof(double) * nwidth);
+  return nwidth;
+}
+
+int PerAtomRecordFix::unpack_exchange(int nlocal, double *buf)
+{
+  memcpy(data[nlocal], buf, sizeof(double) * nwidth);
+  return nwidth;
+}
+
+int PerAtomRecordFix::pack_restart(int i, double *buf)
+{
+  buf[0] = nwidth + 1;
+  memcpy(buf + 1, data[i], sizeof(double) * nwidth);
+  return nwidth + 1;
+}
+
+void PerAtomRecordFix::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  const int n = static_cast<int>(extra[nlocal][m]) - 1;
+  if (n != nwidth)
+    error->one(FLERR, "{} in restart file has {} values per atom, expected {}", what, n, nwidth);
+  memcpy(data[nlocal], &extra[nlocal][m + 1], sizeof(double) * n);
+}
+
+double PerAtomRecordFix::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * nwidth * sizeof(double);
+}

@@ -1,0 +1,45 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   FIX_PIPEDOMAIN: base of the package's internal state fixes.
+
+   A fixed number of doubles per atom that migrate with the atom (exchange), are sized with
+   the atom arrays (ghosts included, so owners can forward them) and are written to restart
+   files. A restart file made with another width is refused with a clear message.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PIPEDOMAIN_PERATOM_RECORD_FIX_H
+#define LMP_PIPEDOMAIN_PERATOM_RECORD_FIX_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class PerAtomRecordFix : public Fix {
+ public:
+  // width: doubles per atom; what: name used in messages
+  PerAtomRecordFix(class LAMMPS *, int, char **, int width, const char *what);
+  ~PerAtomRecordFix() override;
+  int setmask() override { return 0; }
+
+  double *row(int i) { return data[i]; }
+  int width() const { return nwidth; }
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override { return nwidth + 1; }
+  int maxsize_restart() override { return nwidth + 1; }
+  double memory_usage() override;
+
+ protected:
+  int nwidth;
+  double **data;    // [nmax][nwidth]
+  const char *what;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

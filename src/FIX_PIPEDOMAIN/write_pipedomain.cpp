@@ -1,0 +1,66 @@
+#include "write_pipedomain.h"
+
+#include "compute_pipedomain_polygon.h"
+#include "vtk_polydata.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+void WritePipedomain::command(int narg, char **arg)
+{
+  if (narg != 2) error->all(FLERR, "Illegal write_pipedomain command: write_pipedomain compute-ID file");
+  const int icompute = modify->find_compute(arg[0]);
+  if (icompute < 0) error->all(FLERR, "write_pipedomain: no compute with ID {}", arg[0]);
+  auto *net = dynamic_cast<ComputePipedomainPolygon *>(modify->compute[icompute]);
+  if (!net) error->all(FLERR, "write_pipedomain: compute {} is not a pipedomain/polygon compute", arg[0]);
+  // the network needs ghost atoms and their bond lists, which exist once a run has set up
+  if (update->first_update == 0) error->all(FLERR, "write_pipedomain needs a run (run 0 will do) first");
+  net->sync_network();
+
+  // per owned domain: id, class, area, n, then n x and n y
+  std::vector<double> mine;
+  const double **x = const_cast<const double **>(atom->x);
+  for (int d = 0; d < net->num_domains(); ++d) {
+    const int n = net->dom_first[d + 1] - net->dom_first[d];
+    mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), 1.0, net->dom_area[d], static_cast<double>(n)});
+    for (int c = 0; c < 2; ++c)
+      for (int k = 0; k < n; ++k) mine.push_back(x[net->side_atom[net->dom_first[d] + k]][c]);
+  }
+  int nmine = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int p = 1; p < comm->nprocs; ++p) displs[p] = displs[p - 1] + counts[p - 1];
+    all.resize(displs.back() + counts.back());
+  }
+  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, world);
+  if (comm->me != 0) return;
+
+  std::vector<pipedomain::VtkCell> domains, voids;
+  for (std::size_t m = 0; m < all.size();) {
+    pipedomain::VtkCell c;
+    const int n = static_cast<int>(all[m + 3]);
+    c.fields = {all[m], all[m + 1], all[m + 2], all[m + 3]};
+    c.x.assign(all.begin() + m + 4, all.begin() + m + 4 + n);
+    c.y.assign(all.begin() + m + 4 + n, all.begin() + m + 4 + 2 * n);
+    domains.push_back(std::move(c));
+    m += 4 + 2 * n;
+  }
+  for (const auto &v : net->voids) {
+    pipedomain::VtkCell c;
+    c.x = v.x;
+    c.y = v.y;
+    c.fields = {static_cast<double>(v.id), static_cast<double>(v.face_class), v.area,
+                static_cast<double>(v.x.size())};
+    voids.push_back(std::move(c));
+  }
+  const std::string title = fmt::format("pipe-domain network of compute {} at step {}", arg[0], update->ntimestep);
+  if (!pipedomain::write_vtk_network(arg[1], title, {"id", "class", "area", "vertices"}, domains, voids))
+    error->one(FLERR, "write_pipedomain: cannot write {}", arg[1]);
+}
