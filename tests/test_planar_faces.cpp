@@ -226,7 +226,8 @@ TEST(DomainNetwork, DegenerateGraphs)
   EXPECT_EQ(n.domains, 3);    // square (with the dangling edge inside), triangle, 5-7-8-9
   EXPECT_EQ(n.components, 2);
   expect_euler(g, n);
-  EXPECT_EQ(n.inner_edges, 2);    // the dangling edge and the bridge
+  // the dangling edge lies inside the square's domain; the bridge lies in the outer face
+  EXPECT_EQ(n.inner_edges, 1);
   for (int f = 0; f < n.faces.num_faces(); ++f)
     if (n.face_class[f] == DOMAIN && n.faces.size(f) == 6) {
       EXPECT_NEAR(n.geometry[f].area, 1.0, 1e-15);

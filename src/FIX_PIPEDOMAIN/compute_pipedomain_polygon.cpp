@@ -133,6 +133,9 @@ void ComputePipedomainPolygon::init()
   const int ifix = modify->find_fix(state_id);
   if (ifix < 0) error->all(FLERR, "Compute pipedomain/polygon lost its fix {}", state_id);
   state = dynamic_cast<State *>(modify->fix[ifix]);
+  // Neighbor::init() restarts its build counter, and commands between runs (delete_bonds,
+  // displace_atoms, create_bonds) change bonds or re-sort atoms: check at the next use
+  last_neigh = -1;
   if (force->newton_bond == 0 && comm->me == 0)
     error->warning(FLERR, "Compute pipedomain/polygon: bonds stored twice (newton_bond off) are "
                           "merged; the network is the same");
@@ -491,24 +494,28 @@ void ComputePipedomainPolygon::rebuild()
   voids.clear();
   for (const auto &s : stitched) {
     const OpenHalfEdge &first = open[s.members.front()];
-    if (!s.closed)
-      error->all(FLERR, "Compute pipedomain/polygon: the face through the pipe {}-{} cannot be closed "
-                 "(ghost cutoff {:.6g}): raise comm_modify cutoff", first.origin, first.target, cutmin_all);
     const int n = static_cast<int>(s.members.size());
-    FaceClass cls = s.wraps ? OUTER : classify_face(n, s.geometry.area, s.geometry.perimeter, rule);
+    const FaceClass cls = !s.closed ? DOMAIN
+        : s.wraps ? OUTER : classify_face(n, s.geometry.area, s.geometry.perimeter, rule);
+    // a face some rank could not close is either a void or too big for the ghost shell; a
+    // broken chain means another rank closed it as a domain: the shell is too small there too
     if (cls == DOMAIN) {
       double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY, px = first.x, py = first.y;
       for (int m : s.members) {
-        xlo = std::min(xlo, px); xhi = std::max(xhi, px);
-        ylo = std::min(ylo, py); yhi = std::max(yhi, py);
+        xlo = std::min(xlo, px);
+        xhi = std::max(xhi, px);
+        ylo = std::min(ylo, py);
+        yhi = std::max(yhi, py);
         px += open[m].dx;
         py += open[m].dy;
       }
       const double span = std::hypot(xhi - xlo, yhi - ylo);
-      error->all(FLERR, "Compute pipedomain/polygon: a domain of {} vertices near ({:.6g}, {:.6g}) spans "
-                 "{:.6g}, more than the ghost shell can hold (cutoff {:.6g}); use comm_modify cutoff "
-                 "{:.6g} or more, or lower void/vertices", n, s.geometry.cx, s.geometry.cy, span,
-                 cutmin_all, span + 3.0 * edge_max + 2.0 * neighbor->skin);
+      // a broken chain is only a piece of the face: its span says little, double the shell
+      const double need = std::max(span + 3.0 * edge_max + 2.0 * neighbor->skin, s.closed ? 0.0 : 2.0 * cutmin_all);
+      error->all(FLERR, "Compute pipedomain/polygon: a domain of {}{} vertices near atom {} spans {}{:.6g}, "
+                 "more than the ghost shell (cutoff {:.6g}) can hold; use comm_modify cutoff {:.6g} or "
+                 "more, or lower void/vertices", s.closed ? "" : "at least ", n, first.origin,
+                 s.closed ? "" : "at least ", span, cutmin_all, need);
     }
     std::vector<std::int64_t> tags(n);
     Void vd;
@@ -524,6 +531,7 @@ void ComputePipedomainPolygon::rebuild()
       py += r.dy;
     }
     vd.id = -1;
+    vd.wraps = s.wraps;
     vd.area = s.geometry.area;
     vd.cx = s.geometry.cx;
     vd.cy = s.geometry.cy;
@@ -692,7 +700,7 @@ void ComputePipedomainPolygon::rebuild()
     if (v.face_class == CAVITY) {
       global[CAVITY_AREA] += v.area;
       smallest = std::min(smallest, static_cast<int>(v.x.size()));
-    } else {
+    } else if (!v.wraps) {
       global[OUTER_AREA] += -v.area;
     }
   }

@@ -57,6 +57,7 @@ class ComputePipedomainPolygon : public Compute {
   struct Void {
     std::int64_t id;
     int face_class;
+    bool wraps;                  // goes around a periodic box: area and centroid undefined
     double area, cx, cy, perimeter;
     std::vector<double> x, y;    // vertex cycle (positions at the last rebuild)
   };
@@ -83,7 +84,7 @@ class ComputePipedomainPolygon : public Compute {
   char *state_id;
 
   bool built, rebuild_requested;
-  bigint last_neigh;         // neighbor->lastcall at the last re-map
+  bigint last_neigh;         // neighbor->ncalls at the last re-map (-1: check at next use)
   std::uint64_t signature;   // of the pipe set at the last rebuild
   double edge_max;           // longest pipe at the last rebuild
 

@@ -53,7 +53,7 @@ DomainNetwork build_domain_network(const std::vector<double> &x, const std::vect
     const int r = net.right[k] = net.faces.face_of[2 * k + 1];
     const bool dl = net.face_class[l] == DOMAIN, dr = net.face_class[r] == DOMAIN;
     if (l == r) {
-      ++net.inner_edges;
+      if (dl) ++net.inner_edges;
     } else if (dl && dr) {
       ++net.pipes;
     } else if (dl || dr) {

@@ -26,7 +26,8 @@ struct DomainNetwork {
   std::vector<FaceClass> face_class;
   std::vector<int> left, right;     // per kept edge: face left of u->v and left of v->u
   int components = 0;               // connected components, isolated vertices included
-  int domains = 0, cavities = 0, outer = 0, pipes = 0, boundary_pipes = 0, inner_edges = 0;
+  int domains = 0, cavities = 0, outer = 0, pipes = 0, boundary_pipes = 0;
+  int inner_edges = 0;              // edges with the same domain on both sides
 };
 
 DomainNetwork build_domain_network(const std::vector<double> &x, const std::vector<double> &y,

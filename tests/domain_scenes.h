@@ -1,0 +1,84 @@
+// Bonded disk scenes for the pipe-domain network tests (test helper).
+#ifndef PIPEDOMAIN_TEST_DOMAIN_SCENES_H
+#define PIPEDOMAIN_TEST_DOMAIN_SCENES_H
+
+#include "compute_pipedomain_polygon.h"
+#include "lammps_session.h"
+
+#include "modify.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+// The model part every scene shares: parallel bonds on touching disks, no contact forces.
+inline std::vector<std::string> bonded_model(double tol = 1e-6)
+{
+  return {"mass * 1.0", "set type * density/disc 2500", "pair_style zero 0.03", "pair_coeff * *",
+          "bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80",
+          "create_bonds/contact all btype 1 tol " + std::to_string(tol), "special_bonds lj/coul 1 1 1",
+          "compute bp all bond/parallel"};
+}
+
+inline std::vector<std::string> header(const std::string &boundary, double cutoff)
+{
+  return {"units si", "dimension 2", "boundary " + boundary, "atom_style hybrid sphere bond", "newton on",
+          "comm_modify vel yes cutoff " + std::to_string(cutoff)};
+}
+
+// Equal disks of radius R = 0.01 on LAMMPS's 2D hex lattice (rows along x, touching):
+// nx disks per row, 2 ny rows.
+inline std::vector<std::string> hex_scene(int nx, int ny, const std::string &boundary = "f f p",
+                                          double cutoff = 0.1)
+{
+  auto s = header(boundary, cutoff);
+  s.insert(s.end(), {"lattice hex 0.02",
+                     "region box block 0 " + std::to_string(nx) + " 0 " + std::to_string(ny) + " -0.5 0.5",
+                     "create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 40",
+                     "create_atoms 1 region box", "set type 1 diameter 0.02"});
+  return s;
+}
+
+inline std::vector<std::string> data_scene(const std::string &data, const std::string &boundary = "f f p",
+                                           double cutoff = 0.15)
+{
+  auto s = header(boundary, cutoff);
+  s.push_back("read_data " + data + " extra/bond/types 1 extra/bond/per/atom 10 extra/special/per/atom 40");
+  return s;
+}
+
+inline LAMMPS_NS::ComputePipedomainPolygon *network(LammpsSession &s, const std::string &id = "net")
+{
+  auto *m = s.lmp->modify;
+  return dynamic_cast<LAMMPS_NS::ComputePipedomainPolygon *>(m->compute[m->find_compute(id)]);
+}
+
+struct DomainRow {
+  double id, area, cx, cy, n;
+  bool operator<(const DomainRow &o) const { return id < o.id; }
+};
+
+// Every domain of the network, from all ranks, sorted by id (on every rank).
+inline std::vector<DomainRow> all_domains(LAMMPS_NS::ComputePipedomainPolygon *net, MPI_Comm comm)
+{
+  net->sync_network();
+  std::vector<double> mine;
+  for (int d = 0; d < net->num_domains(); ++d)
+    mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), net->dom_area[d], net->dom_cx[d],
+                             net->dom_cy[d], static_cast<double>(net->dom_first[d + 1] - net->dom_first[d])});
+  int n = static_cast<int>(mine.size()), np;
+  MPI_Comm_size(comm, &np);
+  std::vector<int> counts(np), displs(np, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int p = 1; p < np; ++p) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(displs.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
+  std::vector<DomainRow> rows;
+  for (std::size_t k = 0; k < all.size(); k += 5) rows.push_back({all[k], all[k + 1], all[k + 2], all[k + 3], all[k + 4]});
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+#endif
