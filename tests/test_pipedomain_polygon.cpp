@@ -262,5 +262,5 @@ TEST(PipedomainPolygonDeath, DomainLargerThanGhostShell)
         LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
         start(s, scene);
       },
-      "a domain of [0-9]+ vertices .* spans .* use comm_modify cutoff");
+      "a domain of .*vertices .* spans .* use comm_modify cutoff 0.2");
 }

@@ -150,6 +150,15 @@ bool ComputePipedomainPolygon::include_bond(int i, int j) const
   return dx * dx + dy * dy <= reach * reach;
 }
 
+// two vertices of a domain are neighbours along its cycle: no farther apart than the
+// longest pipe at the last rebuild, plus what the skin lets them move since
+bool ComputePipedomainPolygon::within_reach(int i, int j) const
+{
+  const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
+  const double reach = edge_max + neighbor->skin;
+  return dx * dx + dy * dy <= reach * reach;
+}
+
 void ComputePipedomainPolygon::grow_lists()
 {
   if (atom->nmax <= nmax_lists) return;
@@ -288,7 +297,9 @@ void ComputePipedomainPolygon::remap()
     for (int k = dom_first[d]; k < dom_first[d + 1]; ++k) {
       const int j = atom->map(static_cast<tagint>(side_tag[k]));
       const int img = prev < 0 ? domain->closest_image(c, j) : domain->closest_image(prev, j);
-      if (img < 0) {
+      // the image next to the previous vertex may be absent (beyond the ghost shell), and
+      // the closest one left is then across the box
+      if (img < 0 || (prev >= 0 && !within_reach(prev, img))) {
         missing = 1;
         break;
       }
@@ -365,7 +376,8 @@ void ComputePipedomainPolygon::rebuild()
     const int n = static_cast<int>(full[i][0]);
     for (int k = 0; k < n; ++k) {
       const int j = domain->closest_image(i, atom->map(static_cast<tagint>(ubuf(full[i][1 + 2 * k]).i)));
-      if (j < 0 || vertex_of[j] < 0) {
+      // the partner's image next to i may be beyond the shell, leaving one across the box
+      if (j < 0 || vertex_of[j] < 0 || !include_bond(i, j)) {
         complete[v] = 0;
         continue;
       }

@@ -104,6 +104,7 @@ class ComputePipedomainPolygon : public Compute {
   void fill_stored_lists();
   void fill_full_lists();
   bool include_bond(int i, int j) const;
+  bool within_reach(int i, int j) const;
   std::vector<std::pair<int, int>> local_contacts(const std::vector<int> &vertices) const;
 };
 

@@ -1,0 +1,143 @@
+// compute pipedomain/polygon on all ranks of this run against one rank: the same domains
+// with the same ids and areas, also after every particle has drifted across every
+// subdomain (periodic box), and after a restart written and read on these ranks.
+#include "domain_scenes.h"
+
+#include "disk_packing.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+namespace {
+int rank() { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
+
+std::string workdir()
+{
+  static std::string dir;
+  if (dir.empty()) {
+    char buf[64] = "/tmp/pipedomain_mpipoly_XXXXXX";
+    if (rank() == 0 && !mkdtemp(buf)) std::perror("mkdtemp");
+    MPI_Bcast(buf, sizeof(buf), MPI_CHAR, 0, MPI_COMM_WORLD);
+    dir = buf;
+  }
+  return dir;
+}
+
+constexpr double W = 0.5, H = 0.4;
+
+std::string packing()
+{
+  const std::string path = workdir() + "/pack.data";
+  if (rank() == 0) {
+    pipedomain::PackingSpec s;
+    s.xhi = W;
+    s.yhi = H;
+    s.seed = 11;
+    pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "mpi polygon test");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return path;
+}
+
+// The sample sits in a box periodic in x (its sides are not bonded across): drifting it
+// by a box length in x takes every particle through every subdomain and back to the start.
+void build(LammpsSession &s, const std::string &data)
+{
+  s.cmds(data_scene(data, "p f p", 0.15));
+  s.cmds(bonded_model());
+  s.cmds({"compute net all pipedomain/polygon", "thermo_style custom step c_net[*]", "thermo 50",
+          "neigh_modify every 1 delay 0 check yes", "timestep 1e-3"});
+  s.cmd("run 0");
+}
+
+void drift(LammpsSession &s)
+{
+  // W / (1 m/s * 1e-3 s) steps: exactly one box length
+  s.cmds({"fix drift all move linear 1.0 0.0 0.0", "run " + std::to_string(static_cast<int>(W / 1e-3)),
+          "unfix drift"});
+}
+
+std::vector<DomainRow> share(std::vector<DomainRow> rows)
+{
+  int n = static_cast<int>(rows.size());
+  MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  rows.resize(n);
+  MPI_Bcast(rows.data(), n * static_cast<int>(sizeof(DomainRow)), MPI_BYTE, 0, MPI_COMM_WORLD);
+  return rows;
+}
+
+void expect_same(const std::vector<DomainRow> &a, const std::vector<DomainRow> &b)
+{
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].id, b[k].id) << "row " << k;
+    EXPECT_NEAR(a[k].area, b[k].area, 1e-12 * b[k].area);
+    EXPECT_EQ(a[k].n, b[k].n);
+    // centroids agree up to a periodic image in x
+    const double dx = a[k].cx - b[k].cx;
+    EXPECT_NEAR(dx - W * std::round(dx / W), 0.0, 1e-12);
+    EXPECT_NEAR(a[k].cy, b[k].cy, 1e-12);
+  }
+}
+}    // namespace
+
+TEST(MpiPolygon, SameNetworkOnOneAndManyRanksBeforeAndAfterDrift)
+{
+  const std::string data = packing();
+  std::vector<DomainRow> ref0, ref1;
+  double counts[4] = {0, 0, 0, 0};
+  if (rank() == 0) {
+    LammpsSession one(MPI_COMM_SELF);
+    build(one, data);
+    ref0 = all_domains(network(one), MPI_COMM_SELF);
+    counts[0] = one.eval("c_net[2]");
+    counts[1] = one.eval("c_net[3]");
+    counts[2] = one.eval("c_net[4]");
+    counts[3] = one.eval("c_net[6]");
+    drift(one);
+    ref1 = all_domains(network(one), MPI_COMM_SELF);
+  }
+  ref0 = share(ref0);
+  ref1 = share(ref1);
+  MPI_Bcast(counts, 4, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+
+  LammpsSession all;
+  build(all, data);
+  expect_same(all_domains(network(all), MPI_COMM_WORLD), ref0);
+  EXPECT_EQ(all.eval("c_net[2]"), counts[0]);
+  EXPECT_EQ(all.eval("c_net[3]"), counts[1]);
+  EXPECT_EQ(all.eval("c_net[4]"), counts[2]);
+  EXPECT_NEAR(all.eval("c_net[6]"), counts[3], 1e-12 * counts[3]);
+  EXPECT_GT(ref0.size(), 200u);
+
+  drift(all);
+  const auto moved = all_domains(network(all), MPI_COMM_WORLD);
+  expect_same(moved, ref1);
+  // a rigid drift changes nothing but the positions: same ids, same areas as at the start
+  expect_same(moved, ref0);
+  RecordProperty("rebuilds_during_drift", std::to_string(all.eval("c_net[9]")));
+}
+
+TEST(MpiPolygon, RestartKeepsIdsOnManyRanks)
+{
+  const std::string data = packing();
+  const std::string restart = workdir() + "/poly.restart";
+  std::vector<DomainRow> before;
+  {
+    LammpsSession s;
+    build(s, data);
+    s.cmds({"region cut block 0.2 0.24 0.15 0.19 INF INF units box", "group cut region cut",
+            "delete_bonds cut multi remove", "run 0"});
+    drift(s);
+    before = all_domains(network(s), MPI_COMM_WORLD);
+    s.cmd("write_restart " + restart);
+  }
+  LammpsSession s;
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
+          "pair_coeff * *", "compute net all pipedomain/polygon", "thermo_style custom step c_net[1]",
+          "run 0"});
+  expect_same(all_domains(network(s), MPI_COMM_WORLD), before);
+}
