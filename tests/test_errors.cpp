@@ -14,14 +14,14 @@ bool parallel_run()
 }
 
 // Two disks in a box; the variations are what the error cases need to get wrong.
-enum Scene { PLAIN, BONDED, NO_RADIUS, THREE_D, NO_GHOST_VELOCITY };
+enum Scene { PLAIN, BONDED, NO_RADIUS, THREE_D, NO_GHOST_VELOCITY, PERIODIC_BONDED };
 
 std::vector<std::string> scene(Scene kind)
 {
   const bool disks = kind != NO_RADIUS;
   std::vector<std::string> s = {"units si"};
   if (kind != THREE_D) s.push_back("dimension 2");
-  s.push_back(kind == THREE_D ? "boundary f f f" : "boundary f f p");
+  s.push_back(kind == THREE_D ? "boundary f f f" : kind == PERIODIC_BONDED ? "boundary p p p" : "boundary f f p");
   s.push_back(disks ? "atom_style hybrid sphere bond" : "atom_style bond");
   s.push_back("newton on");
   s.push_back(kind == NO_GHOST_VELOCITY ? "comm_modify vel no" : "comm_modify vel yes");
@@ -31,7 +31,9 @@ std::vector<std::string> scene(Scene kind)
   s.push_back("create_atoms 1 single 0.02 0 0");
   if (disks) s.push_back("set atom * diameter 0.02");
   if (kind != NO_RADIUS && kind != THREE_D) s.push_back("set atom * density/disc 2500");
-  s.insert(s.end(), {"mass * 1.0", "pair_style zero 0.1", "pair_coeff * *"});
+  // the periodic scene keeps the default ghost cutoff (pair cutoff + skin) small
+  s.insert(s.end(), {"mass * 1.0", kind == PERIODIC_BONDED ? "pair_style zero 0.03" : "pair_style zero 0.1",
+                     "pair_coeff * *"});
   if (kind != PLAIN) {
     s.insert(s.end(), {"bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80"});
     // create_bonds/contact needs radii and 2D: those scenes bond the pair by hand
@@ -77,13 +79,34 @@ const ErrorCase cases[] = {
      "Create_bonds/contact: group rock does not exist"},
     {"CreateBondsIs2DOnly", THREE_D, "create_bonds/contact all btype 1",
      "Create_bonds/contact is 2D only"},
+    {"PolygonUnknownKeyword", BONDED, "compute n all pipedomain/polygon voids 3",
+     "Unknown compute pipedomain/polygon keyword: voids"},
+    {"PolygonBadVoidVertices", BONDED, "compute n all pipedomain/polygon void/vertices 2",
+     "void/vertices must be >= 3"},
+    {"PolygonKeywordWithoutValue", BONDED, "compute n all pipedomain/polygon contacts",
+     "keyword contacts needs a value"},
+    {"PolygonIs2DOnly", THREE_D, "compute n all pipedomain/polygon", "requires a 2d simulation"},
+    {"PolygonNeedsRadius", NO_RADIUS, "compute n all pipedomain/polygon", "requires atom attribute radius"},
+    {"PolygonGroupWithoutBonds", PLAIN,
+     "compute n all pipedomain/polygon\nthermo_style custom step c_n[1]\nrun 0", "group all has no bonds"},
+    {"PolygonGhostCutoffTooSmall", PERIODIC_BONDED,
+     "compute n all pipedomain/polygon\nthermo_style custom step c_n[1]\nrun 0",
+     "ghost cutoff .* is too small for pipes up to .* use comm_modify cutoff"},
+    {"WriteNeedsPolygonCompute", BONDED, "compute c all bond/parallel\nwrite_pipedomain c x.vtk",
+     "compute c is not a pipedomain/polygon compute"},
 };
 
 void run_until_error(const ErrorCase &c)
 {
   LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
   s.cmds(scene(c.setup));
-  s.cmd(c.bad);
+  // several commands, one per line
+  std::size_t start = 0, end;
+  while ((end = c.bad.find('\n', start)) != std::string::npos) {
+    s.cmd(c.bad.substr(start, end - start));
+    start = end + 1;
+  }
+  s.cmd(c.bad.substr(start));
 }
 }    // namespace
 
