@@ -56,3 +56,7 @@ if(PIPEDOMAIN_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Benchmarks: separate commands (tools/bench-*.sh), not tests
+add_executable(bench_polygon bench/bench_polygon.cpp)
+target_link_libraries(bench_polygon PRIVATE pipedomain_styles)

@@ -63,7 +63,7 @@ struct DomainRow {
 // Every domain of the network, from all ranks, sorted by id (on every rank).
 inline std::vector<DomainRow> all_domains(LAMMPS_NS::ComputePipedomainPolygon *net, MPI_Comm comm)
 {
-  net->sync_network();
+  net->sync_network(true);
   std::vector<double> mine;
   for (int d = 0; d < net->num_domains(); ++d)
     mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), net->dom_area[d], net->dom_cx[d],

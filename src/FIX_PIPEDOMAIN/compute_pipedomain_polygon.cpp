@@ -271,7 +271,7 @@ std::uint64_t ComputePipedomainPolygon::pipe_signature()
 
 /* ---------------------------------------------------------------------- */
 
-void ComputePipedomainPolygon::sync_network()
+void ComputePipedomainPolygon::sync_network(bool full)
 {
   if (!built || rebuild_requested) {
     rebuild();
@@ -280,7 +280,7 @@ void ComputePipedomainPolygon::sync_network()
     if (now != signature) rebuild();
     else remap();
   }
-  geometry();
+  geometry(full);
 }
 
 // After re-neighbouring the domains stay on their rank; their vertices are found again by
@@ -311,26 +311,39 @@ void ComputePipedomainPolygon::remap()
   if (any) rebuild();
 }
 
-void ComputePipedomainPolygon::geometry()
+// Shoelace sums relative to each domain's first vertex (see polygon_geometry.h), straight
+// from the atom arrays. Areas are what the flow update needs every step; centroids and
+// perimeters only when something reads them (local output, VTK), so they are a second pass.
+void ComputePipedomainPolygon::geometry(bool full)
 {
   double **x = atom->x;
   const int nd = num_domains();
+  const int *vat = side_atom.data();
   double area = 0.0;
-  std::vector<double> px, py;
   for (int d = 0; d < nd; ++d) {
-    const int n = dom_first[d + 1] - dom_first[d];
-    px.resize(n);
-    py.resize(n);
-    for (int k = 0; k < n; ++k) {
-      px[k] = x[side_atom[dom_first[d] + k]][0];
-      py[k] = x[side_atom[dom_first[d] + k]][1];
+    const int k0 = dom_first[d], k1 = dom_first[d + 1];
+    const double x0 = x[vat[k0]][0], y0 = x[vat[k0]][1];
+    double a2 = 0.0, sx = 0.0, sy = 0.0, per = 0.0, px = 0.0, py = 0.0;
+    for (int k = k0 + 1; k <= k1; ++k) {
+      const double *q = x[vat[k < k1 ? k : k0]];
+      const double qx = q[0] - x0, qy = q[1] - y0;
+      const double cr = px * qy - qx * py;
+      a2 += cr;
+      if (full) {
+        sx += (px + qx) * cr;
+        sy += (py + qy) * cr;
+        per += std::sqrt((qx - px) * (qx - px) + (qy - py) * (qy - py));
+      }
+      px = qx;
+      py = qy;
     }
-    const PolygonGeometry g = polygon_geometry(n, px.data(), py.data());
-    dom_area[d] = g.area;
-    dom_cx[d] = g.cx;
-    dom_cy[d] = g.cy;
-    dom_perimeter[d] = g.perimeter;
-    area += g.area;
+    dom_area[d] = 0.5 * a2;
+    area += 0.5 * a2;
+    if (full) {
+      dom_cx[d] = a2 != 0.0 ? x0 + sx / (3.0 * a2) : x0;
+      dom_cy[d] = a2 != 0.0 ? y0 + sy / (3.0 * a2) : y0;
+      dom_perimeter[d] = per;
+    }
   }
   MPI_Allreduce(&area, &global[DOMAIN_AREA], 1, MPI_DOUBLE, MPI_SUM, world);
 }
@@ -742,7 +755,7 @@ void ComputePipedomainPolygon::compute_vector()
 void ComputePipedomainPolygon::compute_local()
 {
   invoked_local = update->ntimestep;
-  sync_network();
+  sync_network(true);
   const int nd = num_domains();
   const int nv = comm->me == 0 ? static_cast<int>(voids.size()) : 0;
   nrows_local = nd + nv;

@@ -47,9 +47,10 @@ class ComputePipedomainPolygon : public Compute {
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
-  // Bring the network up to date (every consumer calls this first): rebuild if the pipes changed, re-map after
-  // re-neighbouring, recompute the geometry of the owned domains.
-  void sync_network();
+  // Bring the network up to date (every consumer calls this first): rebuild if the pipes
+  // changed, re-map after re-neighbouring, recompute the areas of the owned domains, and
+  // with full also their centroids and perimeters.
+  void sync_network(bool full = false);
   // ask for a rebuild at the next update (a flow model that opened a pipe)
   void request_rebuild() { rebuild_requested = true; }
 
@@ -98,7 +99,7 @@ class ComputePipedomainPolygon : public Compute {
 
   void rebuild();
   void remap();
-  void geometry();
+  void geometry(bool full);
   std::uint64_t pipe_signature();
   void grow_lists();
   void fill_stored_lists();

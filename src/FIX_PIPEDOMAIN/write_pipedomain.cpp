@@ -20,7 +20,7 @@ void WritePipedomain::command(int narg, char **arg)
   if (!net) error->all(FLERR, "write_pipedomain: compute {} is not a pipedomain/polygon compute", arg[0]);
   // the network needs ghost atoms and their bond lists, which exist once a run has set up
   if (update->first_update == 0) error->all(FLERR, "write_pipedomain needs a run (run 0 will do) first");
-  net->sync_network();
+  net->sync_network(true);
 
   // per owned domain: id, class, area, n, then n x and n y
   std::vector<double> mine;

@@ -1,0 +1,114 @@
+// Cost of the pipe-domain network against the mechanical step on one large bonded packing:
+//   bench_polygon [width height] (m; default 8 x 8: ~104,000 disks of radius 0.01-0.015 m)
+// Prints the time of one mechanical step (bonds, contacts, integration, damping), of a
+// network rebuild, of the per-step geometry update, and of a run that updates the network
+// every step, each as a ratio to the mechanical step. tools/bench-polygon.sh runs it.
+#include "compute_pipedomain_polygon.h"
+#include "disk_packing.h"
+#include "pipedomain_register.h"
+
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+namespace {
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}    // namespace
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const double w = argc > 2 ? std::atof(argv[1]) : 8.0, h = argc > 2 ? std::atof(argv[2]) : 8.0;
+  const std::string data = "/tmp/bench_polygon.data";
+  if (me == 0) {
+    pipedomain::PackingSpec s;
+    s.xhi = w;
+    s.yhi = h;
+    s.seed = 1;
+    pipedomain::write_lammps_data(data, s, pipedomain::pack_disks(s), 2500.0, "bench");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const char *args[] = {"lmp", "-log", "none", "-screen", "none", "-nocite"};
+  auto *lmp = new LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
+  pipedomain::register_styles(lmp);
+  auto cmd = [&](const std::string &c) { lmp->input->one(c); };
+  for (const char *c :
+       {"units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond", "newton on",
+        "comm_modify vel yes cutoff 0.15"})
+    cmd(c);
+  cmd("read_data " + data + " extra/bond/types 1 extra/bond/per/atom 10 extra/special/per/atom 40");
+  for (const char *c :
+       {"mass * 1.0", "set type * density/disc 2500", "pair_style granular",
+        "pair_coeff * * hooke 2.0e10 0.0 tangential linear_history 8.0e9 0.0 0.5",
+        "bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80",
+        "create_bonds/contact all btype 1 tol 1e-6", "special_bonds lj/coul 1 1 1",
+        "timestep 2e-7", "fix integrate all nve/sphere disc", "fix damp all damping/local 0.7",
+        "fix plane all enforce2d", "velocity all set 0.0 -1e-3 0.0", "thermo 0",
+        "compute net all pipedomain/polygon", "run 0"})
+    cmd(c);
+
+  const int nsteps = 200;
+  auto timed_run = [&](const std::string &extra) {
+    if (!extra.empty()) cmd(extra);
+    cmd("run 20");    // warm-up
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double t0 = MPI_Wtime();
+    cmd("run " + std::to_string(nsteps));
+    return (MPI_Wtime() - t0) / nsteps;
+  };
+  const double step = timed_run("");
+
+  auto *net = dynamic_cast<ComputePipedomainPolygon *>(lmp->modify->compute[lmp->modify->find_compute("net")]);
+  std::vector<double> rebuild, geometry;
+  for (int k = 0; k < 5; ++k) {
+    net->request_rebuild();
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double t0 = MPI_Wtime();
+    net->sync_network();
+    rebuild.push_back(MPI_Wtime() - t0);
+  }
+  for (int k = 0; k < 50; ++k) {
+    const double t0 = MPI_Wtime();
+    net->sync_network();
+    geometry.push_back(MPI_Wtime() - t0);
+  }
+  // the network followed every step, as the flow fix will (re-map on re-neighbouring steps)
+  const double step_with = timed_run("fix follow all ave/time 1 1 1 c_net[6]");
+  // the same run with the network off again: what the machine's drift alone makes of it
+  const double step_again = timed_run("unfix follow");
+
+  if (me == 0) {
+    int np;
+    MPI_Comm_size(MPI_COMM_WORLD, &np);
+    std::printf("disks %lld  bonds %lld  ranks %d  domains %.0f  voids %.0f  pipes %.0f\n",
+                static_cast<long long>(lmp->atom->natoms), static_cast<long long>(lmp->atom->nbonds), np,
+                net->global[ComputePipedomainPolygon::DOMAINS], net->global[ComputePipedomainPolygon::VOIDS],
+                net->global[ComputePipedomainPolygon::PIPES]);
+    std::printf("%-44s %12s %10s\n", "what", "seconds", "x step");
+    std::printf("%-44s %12.4e %10.3f\n", "mechanical step (median of a 200-step run)", step, 1.0);
+    std::printf("%-44s %12.4e %10.3f\n", "network rebuild (median of 5)", median(rebuild), median(rebuild) / step);
+    std::printf("%-44s %12.4e %10.4f\n", "geometry update (median of 50)", median(geometry), median(geometry) / step);
+    std::printf("%-44s %12.4e %10.4f\n", "step with the network followed every step", step_with, step_with / step);
+    std::printf("%-44s %12.4e %10.4f\n", "mechanical step again, network off", step_again, step_again / step);
+  }
+  delete lmp;
+  MPI_Finalize();
+  return 0;
+}
