@@ -64,7 +64,7 @@ int main(int argc, char **argv)
         "compute net all pipedomain/polygon", "run 0"})
     cmd(c);
 
-  const int nsteps = 200;
+  const int nsteps = 100;
   auto timed_run = [&](const std::string &extra) {
     if (!extra.empty()) cmd(extra);
     cmd("run 20");    // warm-up
@@ -73,22 +73,26 @@ int main(int argc, char **argv)
     cmd("run " + std::to_string(nsteps));
     return (MPI_Wtime() - t0) / nsteps;
   };
-  const double step = timed_run("");
-
   auto *net = dynamic_cast<ComputePipedomainPolygon *>(lmp->modify->compute[lmp->modify->find_compute("net")]);
-  std::vector<double> rebuild, geometry;
-  for (int k = 0; k < 5; ++k) {
+  // rounds of (mechanical steps, rebuild, geometry updates): the machine's speed drifts, so
+  // each ratio is taken within a round and the median over rounds is reported
+  std::vector<double> steps, rebuild, geometry;
+  for (int round = 0; round < 5; ++round) {
+    steps.push_back(timed_run(""));
     net->request_rebuild();
     MPI_Barrier(MPI_COMM_WORLD);
-    const double t0 = MPI_Wtime();
+    double t0 = MPI_Wtime();
     net->sync_network();
-    rebuild.push_back(MPI_Wtime() - t0);
+    rebuild.push_back((MPI_Wtime() - t0) / steps.back());
+    std::vector<double> g;
+    for (int k = 0; k < 20; ++k) {
+      t0 = MPI_Wtime();
+      net->sync_network();
+      g.push_back(MPI_Wtime() - t0);
+    }
+    geometry.push_back(median(g) / steps.back());
   }
-  for (int k = 0; k < 50; ++k) {
-    const double t0 = MPI_Wtime();
-    net->sync_network();
-    geometry.push_back(MPI_Wtime() - t0);
-  }
+  const double step = median(steps);
   // the network followed every step, as the flow fix will (re-map on re-neighbouring steps)
   const double step_with = timed_run("fix follow all ave/time 1 1 1 c_net[6]");
   // the same run with the network off again: what the machine's drift alone makes of it
@@ -102,12 +106,13 @@ int main(int argc, char **argv)
                 net->global[ComputePipedomainPolygon::DOMAINS], net->global[ComputePipedomainPolygon::VOIDS],
                 net->global[ComputePipedomainPolygon::PIPES]);
     std::printf("%-44s %12s %10s\n", "what", "seconds", "x step");
-    std::printf("%-44s %12.4e %10.3f\n", "mechanical step (median of a 200-step run)", step, 1.0);
-    std::printf("%-44s %12.4e %10.3f\n", "network rebuild (median of 5)", median(rebuild), median(rebuild) / step);
-    std::printf("%-44s %12.4e %10.4f\n", "geometry update (median of 50)", median(geometry), median(geometry) / step);
+    std::printf("%-44s %12.4e %10.3f\n", "mechanical step (median of 5 runs of 100)", step, 1.0);
+    std::printf("%-44s %12.4e %10.3f\n", "network rebuild (median ratio of 5)", median(rebuild) * step, median(rebuild));
+    std::printf("%-44s %12.4e %10.4f\n", "area update (median ratio of 5 x 20)", median(geometry) * step, median(geometry));
     std::printf("%-44s %12.4e %10.4f\n", "step with the network followed every step", step_with, step_with / step);
     std::printf("%-44s %12.4e %10.4f\n", "mechanical step again, network off", step_again, step_again / step);
   }
+  if (me == 0) std::printf("rebuilds in all: %.0f\n", net->global[ComputePipedomainPolygon::REBUILDS]);
   delete lmp;
   MPI_Finalize();
   return 0;

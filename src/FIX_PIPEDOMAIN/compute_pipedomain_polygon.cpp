@@ -292,7 +292,8 @@ void ComputePipedomainPolygon::remap()
   int missing = 0;
   const int nd = num_domains();
   for (int d = 0; d < nd && !missing; ++d) {
-    const double c[3] = {dom_cx[d], dom_cy[d], 0.0};
+    // the first vertex: the image nearest to where it was at the last re-map
+    const double c[3] = {dom_ref[2 * d], dom_ref[2 * d + 1], 0.0};
     int prev = -1;
     for (int k = dom_first[d]; k < dom_first[d + 1]; ++k) {
       const int j = atom->map(static_cast<tagint>(side_tag[k]));
@@ -304,6 +305,10 @@ void ComputePipedomainPolygon::remap()
         break;
       }
       side_atom[k] = prev = img;
+    }
+    if (!missing) {
+      dom_ref[2 * d] = atom->x[side_atom[dom_first[d]]][0];
+      dom_ref[2 * d + 1] = atom->x[side_atom[dom_first[d]]][1];
     }
   }
   int any = 0;
@@ -707,6 +712,11 @@ void ComputePipedomainPolygon::rebuild()
   dom_cx.assign(nd, 0.0);
   dom_cy.assign(nd, 0.0);
   dom_perimeter.assign(nd, 0.0);
+  dom_ref.resize(2 * nd);
+  for (int d = 0; d < nd; ++d) {
+    dom_ref[2 * d] = x[side_atom[dom_first[d]]][0];
+    dom_ref[2 * d + 1] = x[side_atom[dom_first[d]]][1];
+  }
 
   // ---- global counts ----
   double sums[4] = {static_cast<double>(nd), pipes_here, boundary_here, inner_here}, all[4];

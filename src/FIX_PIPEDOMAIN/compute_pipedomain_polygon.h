@@ -85,6 +85,7 @@ class ComputePipedomainPolygon : public Compute {
   char *state_id;
 
   bool built, rebuild_requested;
+  std::vector<double> dom_ref;    // first vertex of each domain at the last re-map (x, y)
   bigint last_neigh;         // neighbor->ncalls at the last re-map (-1: check at next use)
   std::uint64_t signature;   // of the pipe set at the last rebuild
   double edge_max;           // longest pipe at the last rebuild
