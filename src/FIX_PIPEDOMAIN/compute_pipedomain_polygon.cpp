@@ -654,7 +654,12 @@ void ComputePipedomainPolygon::rebuild()
   }
 
   // ---- the owned domains as flat arrays, with the face across each pipe ----
-  std::sort(owned_domains.begin(), owned_domains.end(), [](const Owned *p, const Owned *q) { return p->id < q->id; });
+  // in the memory order of the anchors (LAMMPS sorts atoms spatially): the per-step area
+  // loop then walks the atom arrays nearly in order
+  std::sort(owned_domains.begin(), owned_domains.end(), [&](const Owned *p, const Owned *q) {
+    return atom->map(static_cast<tagint>(p->key.origin)) < atom->map(static_cast<tagint>(q->key.origin)) ||
+        (p->key.origin == q->key.origin && p->id < q->id);
+  });
   dom_id.clear();
   dom_first.assign(1, 0);
   side_tag.clear();
