@@ -49,6 +49,22 @@ inline std::vector<std::string> data_scene(const std::string &data, const std::s
   return s;
 }
 
+// Delete the bonds inside a box: the faces there merge (a topology change).
+inline std::vector<std::string> cut_bonds(double x0, double x1, double y0, double y1)
+{
+  return {"region cut block " + std::to_string(x0) + " " + std::to_string(x1) + " " + std::to_string(y0) +
+              " " + std::to_string(y1) + " INF INF units box",
+          "group cut region cut", "delete_bonds cut multi remove", "run 0"};
+}
+
+// A session continued from a restart file, with the network compute defined again.
+inline std::vector<std::string> restarted_scene(const std::string &restart)
+{
+  return {"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
+          "pair_coeff * *", "compute net all pipedomain/polygon", "thermo_style custom step c_net[1]",
+          "run 0"};
+}
+
 inline LAMMPS_NS::ComputePipedomainPolygon *network(LammpsSession &s, const std::string &id = "net")
 {
   auto *m = s.lmp->modify;

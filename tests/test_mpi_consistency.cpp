@@ -1,6 +1,7 @@
 // The same bonded specimen under compression on 1 rank and on all ranks of this run, and a
 // run restarted halfway against the continuous one: per-atom results agree to round-off.
 #include "disk_packing.h"
+#include "mpi_workdir.h"
 #include "lammps_session.h"
 
 #include "library.h"
@@ -13,19 +14,8 @@
 #include <unistd.h>
 
 namespace {
-int rank() { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
-
-std::string workdir()
-{
-  static std::string dir;
-  if (dir.empty()) {
-    char buf[64] = "/tmp/pipedomain_mpi_XXXXXX";
-    if (rank() == 0 && !mkdtemp(buf)) std::perror("mkdtemp");
-    MPI_Bcast(buf, sizeof(buf), MPI_CHAR, 0, MPI_COMM_WORLD);
-    dir = buf;
-  }
-  return dir;
-}
+int rank() { return world_rank(); }
+std::string workdir() { return mpi_workdir(); }
 
 std::string specimen()
 {

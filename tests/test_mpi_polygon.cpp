@@ -4,6 +4,7 @@
 #include "domain_scenes.h"
 
 #include "disk_packing.h"
+#include "mpi_workdir.h"
 
 #include <gtest/gtest.h>
 
@@ -12,19 +13,8 @@
 #include <unistd.h>
 
 namespace {
-int rank() { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
-
-std::string workdir()
-{
-  static std::string dir;
-  if (dir.empty()) {
-    char buf[64] = "/tmp/pipedomain_mpipoly_XXXXXX";
-    if (rank() == 0 && !mkdtemp(buf)) std::perror("mkdtemp");
-    MPI_Bcast(buf, sizeof(buf), MPI_CHAR, 0, MPI_COMM_WORLD);
-    dir = buf;
-  }
-  return dir;
-}
+int rank() { return world_rank(); }
+std::string workdir() { return mpi_workdir(); }
 
 constexpr double W = 0.5, H = 0.4;
 
@@ -129,15 +119,12 @@ TEST(MpiPolygon, RestartKeepsIdsOnManyRanks)
   {
     LammpsSession s;
     build(s, data);
-    s.cmds({"region cut block 0.2 0.24 0.15 0.19 INF INF units box", "group cut region cut",
-            "delete_bonds cut multi remove", "run 0"});
+    s.cmds(cut_bonds(0.2, 0.24, 0.15, 0.19));
     drift(s);
     before = all_domains(network(s), MPI_COMM_WORLD);
     s.cmd("write_restart " + restart);
   }
   LammpsSession s;
-  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
-          "pair_coeff * *", "compute net all pipedomain/polygon", "thermo_style custom step c_net[1]",
-          "run 0"});
+  s.cmds(restarted_scene(restart));
   expect_same(all_domains(network(s), MPI_COMM_WORLD), before);
 }

@@ -212,15 +212,12 @@ TEST(PipedomainPolygon, RestartKeepsIds)
     LammpsSession s;
     start(s, data_scene(random_packing(6, 0.3, 0.3)));
     // a topology change first, so that ids are not just what a fresh build would give
-    s.cmds({"region cut block 0.1 0.14 0.1 0.14 INF INF units box", "group cut region cut",
-            "delete_bonds cut multi remove", "run 0"});
+    s.cmds(cut_bonds(0.1, 0.14, 0.1, 0.14));
     before = all_domains(network(s), MPI_COMM_WORLD);
     s.cmd("write_restart " + restart);
   }
   LammpsSession s;
-  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
-          "pair_coeff * *", "compute net all pipedomain/polygon", "thermo_style custom step c_net[1]",
-          "run 0"});
+  s.cmds(restarted_scene(restart));
   const auto after = all_domains(network(s), MPI_COMM_WORLD);
   ASSERT_EQ(after.size(), before.size());
   for (std::size_t k = 0; k < after.size(); ++k) {
