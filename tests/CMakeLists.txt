@@ -1,10 +1,12 @@
 find_package(GTest REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
 
 # Plain C++ numerics, no LAMMPS, no MPI
 add_executable(test_core test_parallel_bond_law.cpp test_disk_packing.cpp test_contact_search.cpp
-                         test_planar_faces.cpp)
-target_link_libraries(test_core PRIVATE pipedomain_core GTest::gtest GTest::gtest_main)
+                         test_planar_faces.cpp test_seepage.cpp)
+# Eigen gives the tests an independent direct solve of steady states
+target_link_libraries(test_core PRIVATE pipedomain_core GTest::gtest GTest::gtest_main Eigen3::Eigen)
 add_test(NAME core COMMAND test_core)
 
 # In-process LAMMPS instances (serial): physics of the styles and error messages

@@ -252,11 +252,13 @@ void BondParallel::compute(int eflag, int vflag)
       rec[Rec::BREAK_X] = x[i][0] + li * dx / d;
       rec[Rec::BREAK_Y] = x[i][1] + li * dy / d;
       rec[Rec::BOND_TYPE] = type;
+      rec[Rec::FN] = 0.0;
       atom->bond_type[i][m] = 0;
       bondlist[n][2] = 0;
       continue;
     }
 
+    rec[Rec::FN] = r.fn;
     f[i][0] -= r.fx;
     f[i][1] -= r.fy;
     f[j][0] += r.fx;

@@ -24,8 +24,10 @@ namespace LAMMPS_NS {
 class FixBondParallelState : public PerAtomRecordFix {
  public:
   // Fields of one record. STATUS: 0 intact, 1 broken in tension, 2 broken in shear.
+  // FN: normal force of the last evaluation (tension positive, 0 once broken), which the
+  // seepage fix reads for the aperture of the pipe.
   enum Field { PARTNER, D0, NX, NY, ALPHA_I, ALPHA_J, STATUS, BREAK_STEP, BREAK_X, BREAK_Y,
-               BOND_TYPE, NFIELD };
+               BOND_TYPE, FN, NFIELD };
 
   FixBondParallelState(class LAMMPS *, int, char **);
 

@@ -1,0 +1,328 @@
+// Seepage core: aperture law, the exact explicit solutions of method-notes section 4, the
+// stability bound, the fluid force of a uniform pressure, the exact steady flux through a
+// hexagonal lattice, and conservation of fluid volume.
+#include "contact_search.h"
+#include "domain_network.h"
+#include "face_identity.h"
+#include "fluid_force.h"
+#include "pressure_update.h"
+
+#include <Eigen/Sparse>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace pipedomain;
+
+namespace {
+
+// The pipe network of a serial domain network: every domain's sides, each with the index of
+// the domain across it (-1: a void), all pipes of equal aperture a and length 2R.
+struct Network {
+  std::vector<int> first{0}, other;
+  std::vector<double> cond, volume, storage, cy;
+  std::vector<char> fixed;
+  std::vector<int> face_to_domain;
+  DomainSet set() const
+  {
+    DomainSet s;
+    s.n = static_cast<int>(volume.size());
+    s.first = first.data();
+    s.cond = cond.data();
+    s.volume = volume.data();
+    s.storage = storage.data();
+    s.fixed = fixed.data();
+    return s;
+  }
+  void fill_other(const std::vector<double> &p, std::vector<double> &po) const
+  {
+    po.resize(other.size());
+    for (std::size_t k = 0; k < other.size(); ++k) po[k] = other[k] >= 0 ? p[other[k]] : 0.0;
+  }
+};
+
+struct Lattice {
+  std::vector<double> x, y, r;
+  DomainNetwork net;
+};
+
+// Equal disks of radius R; columns run along y (straight side walls), rows zig-zag.
+Lattice hex_columns(int ncol, int nrow, double R)
+{
+  Lattice l;
+  for (int i = 0; i < ncol; ++i)
+    for (int j = 0; j < nrow; ++j) {
+      l.x.push_back(std::sqrt(3.0) * R * i);
+      l.y.push_back(2 * R * j + (i % 2) * R);
+      l.r.push_back(R);
+    }
+  std::vector<GraphEdge> e;
+  std::vector<EdgeRank> rank;
+  for (auto p : find_close_pairs(static_cast<int>(l.x.size()), l.x.data(), l.y.data(), l.r.data(), 1e-9)) {
+    e.push_back({p.first, p.second});
+    rank.push_back({1.0, pair_signature(p.first, p.second)});
+  }
+  l.net = build_domain_network(l.x, l.y, e, rank, VoidRule());
+  return l;
+}
+
+Network pipes_of(const Lattice &l, double a, double mu, double R, double S)
+{
+  Network n;
+  const auto &net = l.net;
+  n.face_to_domain.assign(net.faces.num_faces(), -1);
+  for (int f = 0; f < net.faces.num_faces(); ++f)
+    if (net.face_class[f] == DOMAIN) {
+      n.face_to_domain[f] = static_cast<int>(n.volume.size());
+      n.volume.push_back(net.geometry[f].area);
+      n.cy.push_back(net.geometry[f].cy);
+      n.storage.push_back(S);
+      n.fixed.push_back(0);
+    }
+  const HalfEdgeGraph g(l.x, l.y, net.edges);
+  for (int f = 0; f < net.faces.num_faces(); ++f) {
+    if (net.face_class[f] != DOMAIN) continue;
+    for (int k = 0; k < net.faces.size(f); ++k) {
+      const int h = net.faces.cycle(f)[k];
+      const int o = n.face_to_domain[net.faces.face_of[HalfEdgeGraph::twin(h)]];
+      n.other.push_back(o);
+      n.cond.push_back(o >= 0 ? conductance(a, mu, 2 * R) : 0.0);    // impermeable rim
+    }
+    n.first.push_back(static_cast<int>(n.other.size()));
+  }
+  return n;
+}
+
+}    // namespace
+
+TEST(ApertureLaw, BranchesMeetAtTouchAndHalveAtF0)
+{
+  ApertureLaw law;
+  law.a0 = 1e-5;
+  law.f0 = 2e5;
+  law.lambda = 0.1;
+  EXPECT_DOUBLE_EQ(law.aperture(0.0, 0.0), 1e-5);
+  EXPECT_DOUBLE_EQ(law.aperture(2e5, 0.0), 0.5e-5);
+  EXPECT_DOUBLE_EQ(law.aperture(-1.0, 1e-4), 1e-5 + 1e-5);
+  EXPECT_GT(law.aperture(1e-9, 0.0), law.aperture(1e9, 0.0));
+  law.amax = 1.5e-5;
+  EXPECT_DOUBLE_EQ(law.aperture(-1.0, 1e-3), 1.5e-5);
+  EXPECT_NEAR(conductance(1e-5, 1.0 / 1.2, 0.025), 1e-15 / (12 / 1.2 * 0.025), 1e-30);
+  Storage s;
+  EXPECT_NEAR(s.coefficient(UpdateLaw::FLOW), 2.5667e-10, 1e-14);    // method-notes: 2.567e-10
+}
+
+TEST(PressureUpdate, SingleDomainAgainstReservoirIsExact)
+{
+  // one domain, total conductance C to a reservoir at Pr: P_n = Pr (1 - (1 - dt/tau)^n)
+  const double V = 5e-4, S = 2.5667e-10, C = 3e-15, Pr = 1e6, tau = V * S / C;
+  const std::vector<int> first = {0, 2};
+  const std::vector<double> cond = {C / 3, 2 * C / 3}, po = {Pr, Pr};
+  const std::vector<double> vol = {V}, sto = {S};
+  DomainSet s;
+  s.n = 1;
+  s.first = first.data();
+  s.cond = cond.data();
+  s.volume = vol.data();
+  s.storage = sto.data();
+  EXPECT_NEAR(stable_dt(s), tau, 1e-12 * tau);
+  for (double frac : {0.3, 0.98, 1.5}) {
+    const double dt = frac * tau;
+    double p = 0.0, q;
+    for (int n = 1; n <= 200; ++n) {
+      net_inflow(s, po.data(), &p, &q);
+      explicit_update(s, UpdateLaw::FLOW, dt, &q, nullptr, &p);
+      const double exact = Pr * (1.0 - std::pow(1.0 - frac, n));
+      ASSERT_NEAR(p, exact, 1e-12 * Pr) << "dt/tau " << frac << " step " << n;
+    }
+  }
+}
+
+TEST(PressureUpdate, TwoClosedDomainsConserveAndDecayExactly)
+{
+  const double V = 4e-4, S = 2.5667e-10, C = 2e-15, dt = 0.2 * V * S / C;
+  const std::vector<int> first = {0, 1, 2};
+  const std::vector<double> cond = {C, C}, vol = {V, V}, sto = {S, S};
+  DomainSet s;
+  s.n = 2;
+  s.first = first.data();
+  s.cond = cond.data();
+  s.volume = vol.data();
+  s.storage = sto.data();
+  double p[2] = {3e6, -1e6}, q[2];
+  const double sum0 = p[0] + p[1], diff0 = p[0] - p[1];
+  for (int n = 1; n <= 500; ++n) {
+    const double po[2] = {p[1], p[0]};
+    net_inflow(s, po, p, q);
+    explicit_update(s, UpdateLaw::FLOW, dt, q, nullptr, p);
+    ASSERT_NEAR(p[0] + p[1], sum0, 1e-15 * std::fabs(diff0) * n);
+    ASSERT_NEAR(p[0] - p[1], diff0 * std::pow(1.0 - 2.0 * dt * C / (V * S), n), 1e-12 * diff0);
+  }
+}
+
+TEST(PressureUpdate, ClassicLawRespondsToVolumeChange)
+{
+  // an undrained domain squeezed by dV: dP = -Kf dV / V (the term Eq. 8 does not have)
+  const double V = 1e-3, kf = 2e9;
+  const std::vector<int> first = {0, 0};
+  const std::vector<double> vol = {V}, sto = {Storage{6e9, 0.18, kf}.coefficient(UpdateLaw::CLASSIC)};
+  DomainSet s;
+  s.n = 1;
+  s.first = first.data();
+  s.volume = vol.data();
+  s.storage = sto.data();
+  double p = 0.0;
+  const double q = 0.0, dv = -1e-9;
+  explicit_update(s, UpdateLaw::CLASSIC, 1.0, &q, &dv, &p);
+  EXPECT_NEAR(p, -kf * dv / V, 1e-9);
+  double p8 = 0.0;
+  explicit_update(s, UpdateLaw::FLOW, 1.0, &q, &dv, &p8);
+  EXPECT_EQ(p8, 0.0);
+}
+
+TEST(FluidForce, UniformPressureGivesNoNetForceOnEnclosedParticles)
+{
+  const double R = 0.0125, P = 1e6;
+  const Lattice l = hex_columns(12, 12, R);
+  const HalfEdgeGraph g(l.x, l.y, l.net.edges);
+  std::vector<double> fx(l.x.size(), 0.0), fy(l.x.size(), 0.0);
+  std::vector<int> in_domains(l.x.size(), 0);
+  double gross = 0.0;
+  for (int f = 0; f < l.net.faces.num_faces(); ++f) {
+    if (l.net.face_class[f] != DOMAIN) continue;
+    const int n = l.net.faces.size(f);
+    for (int k = 0; k < n; ++k) {
+      const int w = g.origin(l.net.faces.cycle(f)[(k + n - 1) % n]);
+      const int u = g.origin(l.net.faces.cycle(f)[k]), v = g.target(l.net.faces.cycle(f)[k]);
+      const double xw[2] = {l.x[w], l.y[w]}, xu[2] = {l.x[u], l.y[u]}, xv[2] = {l.x[v], l.y[v]};
+      double ff[2] = {0, 0};
+      corner_force(P, xw, R, xu, R, xv, R, ff);
+      fx[u] += ff[0];
+      fy[u] += ff[1];
+      gross = std::max(gross, std::hypot(ff[0], ff[1]));
+      ++in_domains[u];
+    }
+  }
+  // a corner of a triangle of touching disks: segment R long, force P R pointing into u
+  EXPECT_NEAR(gross, P * R, 1e-9 * P * R);
+  int interior = 0;
+  for (std::size_t i = 0; i < l.x.size(); ++i)
+    if (in_domains[i] == 6) {
+      ++interior;
+      EXPECT_NEAR(fx[i], 0.0, 1e-12 * P * R);
+      EXPECT_NEAR(fy[i], 0.0, 1e-12 * P * R);
+    }
+  EXPECT_GT(interior, 50);
+}
+
+TEST(PressureUpdate, HexLatticeSteadyFluxIsExact)
+{
+  // fixed pressure in the domains of the top and bottom bands, impermeable straight sides:
+  // the steady field is linear and the flux per unit width is a^3 / (24 sqrt(3) mu R) dP/dz
+  const double R = 0.0125, a = 1e-5, mu = 1.0 / 1.2, P0 = 1e6;
+  const Lattice l = hex_columns(9, 30, R);
+  Network n = pipes_of(l, a, mu, R, 1.0);
+  const double ytop = *std::max_element(n.cy.begin(), n.cy.end());
+  const double ybot = *std::min_element(n.cy.begin(), n.cy.end());
+  const int nd = static_cast<int>(n.volume.size());
+  std::vector<double> pfix(nd, 0.0);
+  double hi = -1e300, lo = 1e300;
+  for (int d = 0; d < nd; ++d) {
+    if (n.cy[d] > ytop - 2.5 * R) n.fixed[d] = 1, pfix[d] = P0;
+    if (n.cy[d] < ybot + 2.5 * R) n.fixed[d] = 1, pfix[d] = 0.0;
+  }
+  for (int d = 0; d < nd; ++d) {
+    if (n.fixed[d] && pfix[d] == P0) lo = std::min(lo, n.cy[d]);
+    if (n.fixed[d] && pfix[d] == 0.0) hi = std::max(hi, n.cy[d]);
+  }
+  // steady state by a direct sparse solve (Eigen), independent of the explicit update
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(nd);
+  for (int d = 0; d < nd; ++d) {
+    if (n.fixed[d]) {
+      t.emplace_back(d, d, 1.0);
+      b[d] = pfix[d];
+      continue;
+    }
+    for (int k = n.first[d]; k < n.first[d + 1]; ++k) {
+      if (n.other[k] < 0) continue;
+      t.emplace_back(d, d, n.cond[k]);
+      t.emplace_back(d, n.other[k], -n.cond[k]);
+    }
+  }
+  Eigen::SparseMatrix<double> A(nd, nd);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+  const Eigen::VectorXd p = lu.solve(b);
+  // flux through the mid-height: pipes from domains above to domains below
+  const double ymid = 0.5 * (lo + hi);
+  double flux = 0.0;
+  for (int d = 0; d < nd; ++d)
+    for (int k = n.first[d]; k < n.first[d + 1]; ++k) {
+      const int o = n.other[k];
+      if (o >= 0 && n.cy[d] > ymid && n.cy[o] < ymid) flux += n.cond[k] * (p[d] - p[o]);
+    }
+  const double width = std::sqrt(3.0) * R * 8;    // between the straight side columns
+  const double sigma = a * a * a / (24.0 * std::sqrt(3.0) * mu * R);
+  EXPECT_NEAR(flux, sigma * P0 / (lo - hi) * width, 1e-9 * flux);
+  // and the field is linear in between
+  for (int d = 0; d < nd; ++d)
+    if (!n.fixed[d]) {
+      EXPECT_NEAR(p[d], P0 * (n.cy[d] - hi) / (lo - hi), 1e-6 * P0);
+    }
+}
+
+TEST(PressureUpdate, BoundIsSharpOnTheHexLattice)
+{
+  const double R = 0.0125, a = 1e-5, mu = 1.0 / 1.2, S = 2.5667e-10;
+  const Lattice l = hex_columns(16, 16, R);
+  const Network n = pipes_of(l, a, mu, R, S);
+  const DomainSet s = n.set();
+  // the interior bound, V S / (3 C), is the global one (rim domains have fewer pipes)
+  const double dtc = stable_dt(s);
+  EXPECT_NEAR(dtc, std::sqrt(3.0) * R * R * S / (3 * conductance(a, mu, 2 * R)), 1e-12 * dtc);
+  auto growth = [&](double frac) {
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<double> p(s.n), po, q(s.n);
+    for (auto &v : p) v = u(gen);
+    for (int step = 0; step < 3000; ++step) {
+      n.fill_other(p, po);
+      net_inflow(s, po.data(), p.data(), q.data());
+      explicit_update(s, UpdateLaw::FLOW, frac * dtc, q.data(), nullptr, p.data());
+    }
+    double mean = 0.0, dev = 0.0;
+    for (double v : p) mean += v / s.n;
+    for (double v : p) dev = std::max(dev, std::fabs(v - mean));
+    return dev;
+  };
+  EXPECT_LT(growth(0.98), 1.0);
+  EXPECT_GT(growth(1.02), 1e6);
+}
+
+TEST(PressureUpdate, ClosedNetworkConservesFluidVolume)
+{
+  const double R = 0.0125, S = 2.5667e-10;
+  const Lattice l = hex_columns(10, 14, R);
+  const Network n = pipes_of(l, 1e-5, 0.8333, R, S);
+  const DomainSet s = n.set();
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(0.0, 1e6);
+  std::vector<double> p(s.n), po, q(s.n);
+  for (auto &v : p) v = u(gen);
+  auto volume = [&] {
+    double v = 0.0;
+    for (int d = 0; d < s.n; ++d) v += n.volume[d] * n.storage[d] * p[d];
+    return v;
+  };
+  const double v0 = volume();
+  double added = 0.0;
+  for (int step = 0; step < 20000; ++step) {
+    n.fill_other(p, po);
+    net_inflow(s, po.data(), p.data(), q.data());
+    added += explicit_update(s, UpdateLaw::FLOW, 0.9 * stable_dt(s), q.data(), nullptr, p.data());
+  }
+  EXPECT_NEAR(volume(), v0, 1e-12 * v0);
+  EXPECT_NEAR(added, 0.0, 1e-12 * v0);
+}
