@@ -63,6 +63,7 @@ class ComputePipedomainPolygon : public Compute {
     std::vector<double> x, y;    // vertex cycle (positions at the last rebuild)
   };
   int num_domains() const { return static_cast<int>(dom_id.size()); }
+  int max_pipes() const { return maxslot; }
   std::vector<std::int64_t> dom_id;
   std::vector<double> dom_area, dom_cx, dom_cy, dom_perimeter;
   std::vector<int> dom_first;              // CSR offsets into the per-side arrays

@@ -1,0 +1,803 @@
+#include "fix_pipedomain.h"
+
+#include "bond_parallel.h"
+#include "compute_pipedomain_polygon.h"
+#include "fix_bond_parallel_state.h"
+#include "fix_pipedomain_pressure.h"
+
+#include "fluid_force.h"
+#include "pressure_update.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "input.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "region.h"
+#include "update.h"
+#include "utils.h"
+#include "variable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace pipedomain;
+
+namespace {
+constexpr int NOUT = 4;    // per-atom scratch: pressure sum, domain count, fx, fy
+}
+
+FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), compute_id(nullptr), net(nullptr), table(nullptr), mu(1e-3),
+    law(UpdateLaw::FLOW), contact_kn(0.0), forces_on(1), every(1), safety(0.9), p_initial(0.0),
+    local_pipes(0), last_rebuilds(-1.0), have_state(false), fluid_time(0.0), inflow_total(0.0),
+    stored_added(0.0), dvolume_total(0.0), dt_bound(0.0), substeps(0), comm_mode(COMM_TABLE),
+    nslot(0), nmax_loads(0), loads(nullptr), nmax_out(0), out(nullptr), out_atom(nullptr),
+    nrows(0), rows(nullptr)
+{
+  if (narg < 4) error->all(FLERR, "Illegal fix pipedomain command: fix ID group pipedomain compute-ID ...");
+  if (domain->dimension != 2) error->all(FLERR, "Fix pipedomain requires a 2d simulation");
+  compute_id = utils::strdup(arg[3]);
+  int local_every = 0;
+
+  auto need = [&](int iarg, int n, const char *kw) {
+    if (iarg + n >= narg) error->all(FLERR, "Fix pipedomain keyword {} needs {} value(s)", kw, n);
+  };
+  auto positive = [&](const char *s, const char *what) {
+    const double v = utils::numeric(FLERR, s, false, lmp);
+    if (!(v > 0.0)) error->all(FLERR, "Fix pipedomain: {} must be > 0", what);
+    return v;
+  };
+  auto porosity = [&](const char *s) {
+    const double v = utils::numeric(FLERR, s, false, lmp);
+    if (!(v > 0.0 && v < 1.0)) error->all(FLERR, "Fix pipedomain: porosity must be in (0, 1)");
+    return v;
+  };
+  int iarg = 4;
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (kw == "mu") {
+      need(iarg, 1, "mu");
+      mu = positive(arg[iarg + 1], "mu");
+      iarg += 2;
+    } else if (kw == "law") {
+      need(iarg, 1, "law");
+      const std::string v = arg[iarg + 1];
+      if (v == "flow") law = UpdateLaw::FLOW;
+      else if (v == "incompressible") law = UpdateLaw::INCOMPRESSIBLE;
+      else if (v == "classic") law = UpdateLaw::CLASSIC;
+      else error->all(FLERR, "Fix pipedomain law must be flow, incompressible or classic");
+      iarg += 2;
+    } else if (kw == "aperture") {
+      need(iarg, 3, "aperture");
+      aperture_law.a0 = positive(arg[iarg + 1], "a0");
+      aperture_law.f0 = positive(arg[iarg + 2], "F0");
+      aperture_law.lambda = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (aperture_law.lambda < 0.0) error->all(FLERR, "Fix pipedomain: lambda must be >= 0");
+      iarg += 4;
+    } else if (kw == "aperture/type") {
+      need(iarg, 2, "aperture/type");
+      const int t = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (t < 1) error->all(FLERR, "Fix pipedomain: aperture/type needs a bond type >= 1");
+      if (static_cast<int>(a0_type.size()) <= t) a0_type.resize(t + 1, -1.0);
+      a0_type[t] = positive(arg[iarg + 2], "a0");
+      iarg += 3;
+    } else if (kw == "amax") {
+      need(iarg, 1, "amax");
+      aperture_law.amax = positive(arg[iarg + 1], "amax");
+      iarg += 2;
+    } else if (kw == "storage" || kw == "storage/type") {
+      const bool typed = kw == "storage/type";
+      need(iarg, typed ? 4 : 3, kw.c_str());
+      int t = 0;
+      if (typed) {
+        t = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+        if (t < 1) error->all(FLERR, "Fix pipedomain: storage/type needs a bond type >= 1");
+      }
+      const int o = iarg + (typed ? 2 : 1);
+      Storage s{positive(arg[o], "Ks"), porosity(arg[o + 1]), positive(arg[o + 2], "Kf")};
+      if (typed) {
+        if (static_cast<int>(storage_type.size()) <= t) storage_type.resize(t + 1, Storage{-1, 0, 0});
+        storage_type[t] = s;
+      } else {
+        storage_all = s;
+      }
+      iarg = o + 3;
+    } else if (kw == "contact/kn") {
+      need(iarg, 1, "contact/kn");
+      contact_kn = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (contact_kn < 0.0) error->all(FLERR, "Fix pipedomain: contact/kn must be >= 0");
+      iarg += 2;
+    } else if (kw == "pressure" || kw == "boundary" || kw == "inject") {
+      need(iarg, 2, kw.c_str());
+      Condition c;
+      c.kind = kw == "pressure" ? BC_DOMAIN : kw == "boundary" ? BC_VOID : BC_INJECT;
+      c.region = arg[iarg + 1];
+      c.value = arg[iarg + 2];
+      if (domain->find_region(c.region) < 0)
+        error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
+      if (c.value.rfind("v_", 0) != 0) c.current = utils::numeric(FLERR, c.value.c_str(), false, lmp);
+      conditions.push_back(c);
+      iarg += 3;
+    } else if (kw == "forces") {
+      need(iarg, 1, "forces");
+      const std::string v = arg[iarg + 1];
+      if (v != "yes" && v != "no") error->all(FLERR, "Fix pipedomain forces must be yes or no");
+      forces_on = v == "yes";
+      iarg += 2;
+    } else if (kw == "every") {
+      need(iarg, 1, "every");
+      every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (every < 1) error->all(FLERR, "Fix pipedomain: every must be >= 1");
+      iarg += 2;
+    } else if (kw == "safety") {
+      need(iarg, 1, "safety");
+      safety = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(safety > 0.0 && safety <= 1.0)) error->all(FLERR, "Fix pipedomain: safety must be in (0, 1]");
+      iarg += 2;
+    } else if (kw == "initial") {
+      need(iarg, 1, "initial");
+      p_initial = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (kw == "monitor") {
+      need(iarg, 2, "monitor");
+      monitors.push_back({utils::numeric(FLERR, arg[iarg + 1], false, lmp),
+                          utils::numeric(FLERR, arg[iarg + 2], false, lmp)});
+      iarg += 3;
+    } else if (kw == "local") {
+      need(iarg, 2, "local");
+      const std::string v = arg[iarg + 1];
+      if (v != "domains" && v != "pipes") error->all(FLERR, "Fix pipedomain local must be domains or pipes");
+      local_pipes = v == "pipes";
+      local_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      if (local_every < 1) error->all(FLERR, "Fix pipedomain: local output interval must be >= 1");
+      iarg += 3;
+    } else {
+      error->all(FLERR, "Unknown fix pipedomain keyword: {}", kw);
+    }
+  }
+
+  vector_flag = 1;
+  size_vector = NBASE + static_cast<int>(conditions.size() + monitors.size());
+  global_freq = 1;
+  extvector = 0;
+  peratom_flag = 1;
+  size_peratom_cols = 3;
+  peratom_freq = 1;
+  if (local_every > 0) {
+    local_flag = 1;
+    size_local_cols = 6;
+    local_freq = local_every;
+  }
+  restart_global = 1;
+}
+
+FixPipedomain::~FixPipedomain()
+{
+  if (modify && !table_id.empty() && modify->find_fix(table_id) >= 0) modify->delete_fix(table_id);
+  delete[] compute_id;
+  memory->destroy(loads);
+  memory->destroy(out);
+  memory->destroy(out_atom);
+  memory->destroy(rows);
+}
+
+int FixPipedomain::setmask()
+{
+  return PRE_REVERSE;
+}
+
+void FixPipedomain::attach()
+{
+  const int icompute = modify->find_compute(compute_id);
+  if (icompute < 0) error->all(FLERR, "Fix pipedomain: no compute with ID {}", compute_id);
+  net = dynamic_cast<ComputePipedomainPolygon *>(modify->compute[icompute]);
+  if (!net) error->all(FLERR, "Fix pipedomain: compute {} is not a pipedomain/polygon compute", compute_id);
+}
+
+// The pressure tables live in an internal fix so that read_restart hands them back.
+void FixPipedomain::post_constructor()
+{
+  attach();
+  nslot = net->max_pipes();
+  table_id = std::string(id) + "_PRESSURE";
+  if (modify->find_fix(table_id) < 0)
+    modify->add_fix(fmt::format("{} all PIPEDOMAIN/PRESSURE {}", table_id, nslot));
+  table = dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(table_id)]);
+  comm_forward = std::max(1 + 3 * std::max(atom->bond_per_atom, 1), table->width());
+  comm_reverse = std::max(NOUT, table->width());
+}
+
+void FixPipedomain::init()
+{
+  attach();
+  table = dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(table_id)]);
+  if (!force->newton_pair) error->all(FLERR, "Fix pipedomain requires newton on");
+  for (auto &c : conditions) {
+    if (domain->find_region(c.region) < 0) error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
+    if (c.value.rfind("v_", 0) == 0) {
+      const int ivar = input->variable->find(c.value.c_str() + 2);
+      if (ivar < 0) error->all(FLERR, "Fix pipedomain: variable {} does not exist", c.value.substr(2));
+      if (!input->variable->equalstyle(ivar))
+        error->all(FLERR, "Fix pipedomain: variable {} is not equal-style", c.value.substr(2));
+    }
+  }
+  if (force->bond && !dynamic_cast<BondParallel *>(force->bond) && comm->me == 0)
+    error->warning(FLERR, "Fix pipedomain: bond style is not parallel; apertures see contact forces only");
+}
+
+// boundary values at this step (variables may ramp); fixed domains take theirs
+void FixPipedomain::apply_conditions()
+{
+  for (auto &c : conditions) c.current = value_of(c);
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d)
+    if (fixed[d]) pressure[d] = conditions[fixed_by[d]].current;
+}
+
+double FixPipedomain::value_of(const Condition &c)
+{
+  if (c.value.rfind("v_", 0) != 0) return c.current;
+  return input->variable->compute_equal(input->variable->find(c.value.c_str() + 2));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
+{
+  // atoms were re-sorted and ghosts rebuilt: owners' tables are current, ghosts' are not
+  comm_mode = COMM_TABLE;
+  comm->forward_comm_fix(this);
+  net->sync_network();
+  sync_state();
+  apply_conditions();
+  fill_loads();
+  update_conductances();
+  publish();
+  pre_reverse_forces();
+  (void) eflag;
+  (void) vflag;
+}
+
+void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
+{
+  if (neighbor->ago == 0) {
+    comm_mode = COMM_TABLE;
+    comm->forward_comm_fix(this);
+  }
+  net->sync_network();
+  sync_state();
+  if (update->ntimestep % every == 0) {
+    apply_conditions();
+    fill_loads();
+    update_conductances();
+    const DomainSet s = domain_set();
+    double bound_here = pipedomain::stable_dt(s), bound = 0.0;
+    MPI_Allreduce(&bound_here, &bound, 1, MPI_DOUBLE, MPI_MIN, world);
+    dt_bound = bound;
+    const double dtf = every * update->dt;
+    substeps = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
+    const int nd = net->num_domains();
+    for (int d = 0; d < nd; ++d) {
+      dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
+      volume_prev[d] = net->dom_area[d];
+    }
+    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
+    fluid_time += dtf;
+  }
+  pre_reverse_forces();
+}
+
+/* ---------------------------------------------------------------------- */
+
+DomainSet FixPipedomain::domain_set() const
+{
+  DomainSet s;
+  s.n = net->num_domains();
+  s.first = net->dom_first.data();
+  s.cond = cond.data();
+  s.volume = net->dom_area.data();
+  s.storage = storage.data();
+  s.fixed = fixed.data();
+  return s;
+}
+
+// After a rebuild of the network the domains are new arrays: pressures come back by id from
+// the tables. A domain that did not exist before (faces merged or split) starts at the mean
+// of the pressures found on its vertices.
+void FixPipedomain::sync_state()
+{
+  if (have_state && net->global[ComputePipedomainPolygon::REBUILDS] == last_rebuilds) return;
+  last_rebuilds = net->global[ComputePipedomainPolygon::REBUILDS];
+  const int nd = net->num_domains();
+  const int nside = net->dom_first[nd];
+  pressure.assign(nd, p_initial);
+  volume_prev.assign(net->dom_area.begin(), net->dom_area.end());
+  storage.assign(nd, 0.0);
+  inflow.assign(nd, 0.0);
+  dvolume.assign(nd, 0.0);
+  fixed.assign(nd, 0);
+  fixed_by.assign(nd, -1);
+  inject_by.assign(nd, -1);
+  inject_share.assign(nd, 0.0);
+  cond.assign(nside, 0.0);
+  aperture.assign(nside, 0.0);
+  p_other.assign(nside, 0.0);
+  void_bc.assign(nside, -1);
+  for (int d = 0; d < nd; ++d) {
+    bool found = false;
+    double sum = 0.0, p;
+    int nfound = 0;
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1] && !found; ++k) {
+      if (table->get(net->side_atom[k], net->dom_id[d], p)) {
+        pressure[d] = p;
+        found = true;
+      }
+    }
+    if (found) continue;
+    // a new domain: the mean of what its vertices knew (nothing on a first run)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      const double *row = table->row(net->side_atom[k]);
+      for (int q = 0; q < table->slots() && row[2 * q] != 0.0; ++q) {
+        sum += row[2 * q + 1];
+        ++nfound;
+      }
+    }
+    if (nfound) pressure[d] = sum / nfound;
+  }
+  classify_sides();
+  have_state = true;
+}
+
+// Storage per domain (mean over its pipes' bond types), fixed-pressure and injection
+// domains by centroid, boundary conditions of void sides by pipe midpoint.
+void FixPipedomain::classify_sides()
+{
+  net->sync_network(true);    // centroids
+  double **x = atom->x;
+  const int nd = net->num_domains();
+  std::vector<double> region_area(conditions.size(), 0.0);
+  for (auto &c : conditions) domain->regions[domain->find_region(c.region)]->prematch();
+  for (int d = 0; d < nd; ++d) {
+    double s = 0.0;
+    int n = 0;
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k, ++n) {
+      const int t = net->side_type[k];
+      const Storage &st = t > 0 && t < static_cast<int>(storage_type.size()) && storage_type[t].ks > 0
+          ? storage_type[t] : storage_all;
+      s += st.coefficient(law);
+    }
+    storage[d] = s / std::max(n, 1);
+    for (std::size_t b = 0; b < conditions.size(); ++b) {
+      const auto &c = conditions[b];
+      Region *r = domain->regions[domain->find_region(c.region)];
+      if (c.kind == BC_VOID || !r->match(net->dom_cx[d], net->dom_cy[d], 0.0)) continue;
+      if (c.kind == BC_DOMAIN && !fixed[d]) {
+        fixed[d] = 1;
+        fixed_by[d] = static_cast<int>(b);
+      } else if (c.kind == BC_INJECT && inject_by[d] < 0) {
+        inject_by[d] = static_cast<int>(b);
+        region_area[b] += net->dom_area[d];
+      }
+    }
+  }
+  std::vector<double> all_area(conditions.size(), 0.0);
+  MPI_Allreduce(region_area.data(), all_area.data(), static_cast<int>(conditions.size()), MPI_DOUBLE,
+                MPI_SUM, world);
+  for (int d = 0; d < nd; ++d)
+    if (inject_by[d] >= 0) inject_share[d] = net->dom_area[d] / all_area[inject_by[d]];
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      if (!net->side_void[k]) continue;
+      const int u = net->side_atom[k];
+      const int v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
+      const double mx = 0.5 * (x[u][0] + x[v][0]), my = 0.5 * (x[u][1] + x[v][1]);
+      for (std::size_t b = 0; b < conditions.size(); ++b) {
+        const auto &c = conditions[b];
+        if (c.kind != BC_VOID) continue;
+        if (domain->regions[domain->find_region(c.region)]->match(mx, my, 0.0)) {
+          void_bc[k] = static_cast<int>(b);
+          break;
+        }
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+// Compressive normal force of every intact bond, from the atom that stores it, sent to
+// ghosts so that both sides of a pipe read the same value.
+void FixPipedomain::fill_loads()
+{
+  const int nb = std::max(atom->bond_per_atom, 1);
+  if (atom->nmax > nmax_loads) {
+    nmax_loads = atom->nmax;
+    memory->destroy(loads);
+    memory->create(loads, nmax_loads, 1 + 3 * nb, "pipedomain:loads");
+  }
+  auto *bp = dynamic_cast<BondParallel *>(force->bond);
+  FixBondParallelState *st = bp ? bp->state_fix() : nullptr;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    int n = 0;
+    for (int m = 0; m < atom->num_bond[i]; ++m) {
+      const int type = atom->bond_type[i][m];
+      double force = 0.0, orig = std::abs(type);
+      if (st) {
+        const double *rec = st->raw(i, m);
+        if (static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m]) {
+          if (type > 0) force = std::max(0.0, -rec[FixBondParallelState::FN]);
+          if (rec[FixBondParallelState::BOND_TYPE] > 0) orig = rec[FixBondParallelState::BOND_TYPE];
+        }
+      }
+      loads[i][1 + 3 * n] = ubuf(atom->bond_atom[i][m]).d;
+      loads[i][2 + 3 * n] = force;
+      loads[i][3 + 3 * n] = orig;
+      ++n;
+    }
+    loads[i][0] = n;
+  }
+  comm_mode = COMM_LOADS;
+  comm->forward_comm_fix(this);
+}
+
+// Apertures (Eqs. 3, 4) and conductances (Eq. 2) of every side from the current positions.
+void FixPipedomain::update_conductances()
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  const int nd = net->num_domains();
+  auto bond_of = [&](int i, tagint partner, double &force, double &type) {
+    const int n = static_cast<int>(loads[i][0]);
+    for (int q = 0; q < n; ++q)
+      if (static_cast<tagint>(ubuf(loads[i][1 + 3 * q]).i) == partner) {
+        force = loads[i][2 + 3 * q];
+        type = loads[i][3 + 3 * q];
+        return true;
+      }
+    return false;
+  };
+  for (int d = 0; d < nd; ++d) {
+    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
+    for (int k = k0; k < k1; ++k) {
+      if (net->side_void[k] && void_bc[k] < 0) {
+        cond[k] = aperture[k] = 0.0;    // impermeable
+        continue;
+      }
+      const int u = net->side_atom[k], v = net->side_atom[k + 1 < k1 ? k + 1 : k0];
+      const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
+      const double dist = std::sqrt(dx * dx + dy * dy), L = radius[u] + radius[v];
+      double fb = 0.0, type = 0.0;
+      if (!bond_of(u, tag[v], fb, type)) bond_of(v, tag[u], fb, type);
+      const double force = fb + contact_kn * std::max(0.0, L - dist);
+      ApertureLaw law_k = aperture_law;
+      const int t = static_cast<int>(type);
+      if (t > 0 && t < static_cast<int>(a0_type.size()) && a0_type[t] > 0.0) law_k.a0 = a0_type[t];
+      aperture[k] = law_k.aperture(force, dist - L);
+      cond[k] = conductance(aperture[k], mu, L);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+// Every domain's pressure into the tables of all its vertices, then ghosts -> owners
+// (merge), owners -> ghosts (copy): afterwards each vertex knows all its domains.
+void FixPipedomain::publish()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) table->clear(i);
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+      if (!table->put(net->side_atom[k], net->dom_id[d], pressure[d]))
+        error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
+                   "of compute {}", atom->tag[net->side_atom[k]], table->slots(), compute_id);
+  comm_mode = COMM_TABLE;
+  comm->reverse_comm_fix(this);
+  comm->forward_comm_fix(this);
+}
+
+double FixPipedomain::table_lookup(int i, std::int64_t id) const
+{
+  double p;
+  if (!table->get(i, id, p))
+    error->one(FLERR, "Fix pipedomain: no pressure of domain {} at atom {}; raise comm_modify cutoff",
+               id, atom->tag[i]);
+  return p;
+}
+
+void FixPipedomain::gather_other_pressures()
+{
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      if (net->side_void[k]) p_other[k] = void_bc[k] >= 0 ? conditions[void_bc[k]].current : pressure[d];
+      else p_other[k] = table_lookup(net->side_atom[k], net->side_other[k]);
+    }
+}
+
+void FixPipedomain::fluid_step(double dt)
+{
+  const DomainSet s = domain_set();
+  gather_other_pressures();
+  net_inflow(s, p_other.data(), pressure.data(), inflow.data());
+  const int nd = net->num_domains();
+  std::vector<double> rate(conditions.size() + 1, 0.0);
+  for (int d = 0; d < nd; ++d) {
+    if (inject_by[d] >= 0 && !fixed[d]) {
+      const double q = conditions[inject_by[d]].current * inject_share[d];
+      inflow[d] += q;
+      rate[inject_by[d]] += q;
+    }
+    if (fixed[d]) {
+      rate[fixed_by[d]] -= inflow[d];    // what leaves a fixed domain enters the sample
+      continue;
+    }
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+      if (void_bc[k] >= 0) rate[void_bc[k]] += cond[k] * (p_other[k] - pressure[d]);
+  }
+  double dv = 0.0;
+  if (law == UpdateLaw::CLASSIC)
+    for (int d = 0; d < nd; ++d)
+      if (!fixed[d]) dv += dvolume[d];
+  rate.back() = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data());
+  std::vector<double> all(rate.size());
+  MPI_Allreduce(rate.data(), all.data(), static_cast<int>(rate.size()), MPI_DOUBLE, MPI_SUM, world);
+  double total = 0.0;
+  for (std::size_t b = 0; b < conditions.size(); ++b) {
+    conditions[b].rate = all[b];
+    total += all[b];
+  }
+  inflow_total += total * dt;
+  stored_added += all.back();
+  double dv_all = 0.0;
+  if (law == UpdateLaw::CLASSIC) MPI_Allreduce(&dv, &dv_all, 1, MPI_DOUBLE, MPI_SUM, world);
+  dvolume_total += dv_all;
+  publish();
+}
+
+// Eq. 1 on every vertex of every owned domain. Forces on ghost vertices are summed onto
+// their owners by LAMMPS's reverse communication, which follows pre_reverse.
+void FixPipedomain::pre_reverse_forces()
+{
+  if (atom->nmax > nmax_out) {
+    nmax_out = atom->nmax;
+    memory->destroy(out);
+    memory->destroy(out_atom);
+    memory->create(out, nmax_out, NOUT, "pipedomain:out");
+    memory->create(out_atom, nmax_out, 3, "pipedomain:out_atom");
+    array_atom = out_atom;
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) std::fill(out[i], out[i] + NOUT, 0.0);
+  double **x = atom->x, **f = atom->f;
+  double *radius = atom->radius;
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d) {
+    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1], n = k1 - k0;
+    for (int k = 0; k < n; ++k) {
+      const int w = net->side_atom[k0 + (k + n - 1) % n], u = net->side_atom[k0 + k],
+                v = net->side_atom[k0 + (k + 1) % n];
+      double fu[2] = {0.0, 0.0};
+      corner_force(pressure[d], x[w], radius[w], x[u], radius[u], x[v], radius[v], fu);
+      out[u][0] += pressure[d];
+      out[u][1] += 1.0;
+      out[u][2] += fu[0];
+      out[u][3] += fu[1];
+      if (forces_on) {
+        f[u][0] += fu[0];
+        f[u][1] += fu[1];
+      }
+    }
+  }
+  comm_mode = COMM_OUTPUT;
+  comm->reverse_comm_fix(this);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    out_atom[i][0] = out[i][1] > 0.0 ? out[i][0] / out[i][1] : 0.0;
+    out_atom[i][1] = out[i][2];
+    out_atom[i][2] = out[i][3];
+  }
+  if (local_flag && update->ntimestep % local_freq == 0) fill_local();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPipedomain::fill_local()
+{
+  const int nd = net->num_domains();
+  const int n = local_pipes ? net->dom_first[nd] : nd;
+  if (n > nrows) {
+    nrows = n;
+    memory->destroy(rows);
+    memory->create(rows, nrows, size_local_cols, "pipedomain:local");
+  }
+  if (!local_pipes) net->sync_network(true);
+  for (int d = 0; d < nd; ++d) {
+    if (!local_pipes) {
+      double *r = rows[d];
+      r[0] = static_cast<double>(net->dom_id[d]);
+      r[1] = pressure[d];
+      r[2] = net->dom_area[d];
+      r[3] = net->dom_cx[d];
+      r[4] = net->dom_cy[d];
+      r[5] = inflow[d];
+      continue;
+    }
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      double *r = rows[k];
+      r[0] = static_cast<double>(net->dom_id[d]);
+      r[1] = static_cast<double>(net->side_other[k]);
+      r[2] = net->side_void[k];
+      r[3] = aperture[k];
+      r[4] = cond[k];
+      r[5] = cond[k] * (p_other[k] - pressure[d]);
+    }
+  }
+  size_local_rows = n;
+  array_local = rows;
+}
+
+double FixPipedomain::compute_vector(int n)
+{
+  const int nd = net->num_domains();
+  if (n == STORED || n == PMIN || n == PMAX || n == PMEAN || n == NDOMAINS || n == BALANCE_ERROR) {
+    double s[3] = {0.0, 0.0, 0.0}, mm[2] = {-INFINITY, -INFINITY};
+    for (int d = 0; d < nd; ++d) {
+      if (!fixed[d]) s[0] += net->dom_area[d] * storage[d] * pressure[d];
+      s[1] += net->dom_area[d] * pressure[d];
+      s[2] += net->dom_area[d];
+      mm[0] = std::max(mm[0], -pressure[d]);
+      mm[1] = std::max(mm[1], pressure[d]);
+    }
+    double sa[3], ma[2];
+    MPI_Allreduce(s, sa, 3, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(mm, ma, 2, MPI_DOUBLE, MPI_MAX, world);
+    switch (n) {
+      case STORED: return sa[0];
+      case PMIN: return -ma[0];
+      case PMAX: return ma[1];
+      case PMEAN: return sa[2] > 0.0 ? sa[1] / sa[2] : 0.0;
+      case NDOMAINS: return net->global[ComputePipedomainPolygon::DOMAINS];
+      default: return stored_added - (inflow_total - dvolume_total);
+    }
+  }
+  switch (n) {
+    case INFLOW_RATE: {
+      double t = 0.0;
+      for (const auto &c : conditions) t += c.rate;
+      return t;
+    }
+    case INFLOW_TOTAL: return inflow_total;
+    case DT_BOUND: return dt_bound;
+    case SUBSTEPS: return substeps;
+    case FLUID_TIME: return fluid_time;
+    default: break;
+  }
+  const int b = n - NBASE;
+  if (b < static_cast<int>(conditions.size())) return conditions[b].rate;
+  // monitor: the pressure of the domain that contains the point
+  const Monitor &m = monitors[b - conditions.size()];
+  double **x = atom->x;
+  double best = -INFINITY;
+  for (int d = 0; d < nd; ++d) {
+    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
+    bool inside = false;
+    for (int k = k0; k < k1; ++k) {
+      const double *a = x[net->side_atom[k]], *c = x[net->side_atom[k + 1 < k1 ? k + 1 : k0]];
+      if ((a[1] > m.y) != (c[1] > m.y) && m.x < a[0] + (m.y - a[1]) * (c[0] - a[0]) / (c[1] - a[1]))
+        inside = !inside;
+    }
+    if (inside) best = std::max(best, pressure[d]);
+  }
+  double all;
+  MPI_Allreduce(&best, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return std::isfinite(all) ? all : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPipedomain::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  if (comm_mode == COMM_LOADS) {
+    const int w = 1 + 3 * std::max(atom->bond_per_atom, 1);
+    for (int k = 0; k < n; ++k) {
+      std::memcpy(buf + m, loads[list[k]], sizeof(double) * w);
+      m += w;
+    }
+    return m;
+  }
+  const int w = table->width();
+  for (int k = 0; k < n; ++k) {
+    std::memcpy(buf + m, table->row(list[k]), sizeof(double) * w);
+    m += w;
+  }
+  return m;
+}
+
+void FixPipedomain::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  if (comm_mode == COMM_LOADS) {
+    const int w = 1 + 3 * std::max(atom->bond_per_atom, 1);
+    for (int i = first; i < first + n; ++i) {
+      std::memcpy(loads[i], buf + m, sizeof(double) * w);
+      m += w;
+    }
+    return;
+  }
+  const int w = table->width();
+  for (int i = first; i < first + n; ++i) {
+    std::memcpy(table->row(i), buf + m, sizeof(double) * w);
+    m += w;
+  }
+}
+
+int FixPipedomain::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  if (comm_mode == COMM_OUTPUT) {
+    for (int i = first; i < first + n; ++i)
+      for (int c = 0; c < NOUT; ++c) buf[m++] = out[i][c];
+    return m;
+  }
+  const int w = table->width();
+  for (int i = first; i < first + n; ++i) {
+    std::memcpy(buf + m, table->row(i), sizeof(double) * w);
+    m += w;
+  }
+  return m;
+}
+
+void FixPipedomain::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  if (comm_mode == COMM_OUTPUT) {
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < NOUT; ++c) out[list[k]][c] += buf[m++];
+    return;
+  }
+  const int w = table->width();
+  for (int k = 0; k < n; ++k, m += w) {
+    const double *row = buf + m;
+    for (int q = 0; q < table->slots() && row[2 * q] != 0.0; ++q)
+      if (!table->put(list[k], static_cast<std::int64_t>(row[2 * q]) - 1, row[2 * q + 1]))
+        error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains", atom->tag[list[k]],
+                   table->slots());
+  }
+}
+
+void FixPipedomain::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double list[4] = {fluid_time, inflow_total, stored_added, dvolume_total};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 4, fp);
+}
+
+void FixPipedomain::restart(char *buf)
+{
+  const double *list = reinterpret_cast<double *>(buf);
+  fluid_time = list[0];
+  inflow_total = list[1];
+  stored_added = list[2];
+  dvolume_total = list[3];
+}
+
+double FixPipedomain::memory_usage()
+{
+  double bytes = static_cast<double>(nmax_loads) * (1 + 3 * std::max(atom->bond_per_atom, 1)) * sizeof(double);
+  bytes += static_cast<double>(nmax_out) * (NOUT + 3) * sizeof(double);
+  bytes += (pressure.size() * 8 + cond.size() * 4) * sizeof(double);
+  return bytes;
+}

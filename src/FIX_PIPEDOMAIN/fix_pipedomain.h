@@ -1,0 +1,135 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   FIX_PIPEDOMAIN: fix pipedomain
+
+   Seepage through the pipe-domain network of a compute pipedomain/polygon, coupled to the
+   particles (paper's Eqs. 1-10; doc/fix_pipedomain.rst):
+     per pipe:    aperture from the normal force it carries (Eqs. 3, 4), cubic-law
+                  conductance (Eq. 2)
+     per domain:  explicit pressure update (Eq. 8, Eq. 9 or the classic PFC form), sub-cycled
+                  below the stable step (method-notes section 2)
+     per particle: fluid force of every domain around it (Eq. 1)
+   Pressures cross subdomains through per-atom tables (domain id, pressure) on the domains'
+   vertex atoms: each rank writes its domains' pressures, a reverse and a forward
+   communication make every table complete, and the other side of every pipe is read
+   there. The tables migrate with the atoms and go to restart files.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(pipedomain,FixPipedomain);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PIPEDOMAIN_H
+#define LMP_FIX_PIPEDOMAIN_H
+
+#include "fix.h"
+
+#include "pressure_update.h"
+#include "seepage_law.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixPipedomain : public Fix {
+ public:
+  enum Output { STORED, INFLOW_RATE, INFLOW_TOTAL, BALANCE_ERROR, PMIN, PMAX, PMEAN, DT_BOUND,
+                SUBSTEPS, FLUID_TIME, NDOMAINS, NBASE };
+
+  FixPipedomain(class LAMMPS *, int, char **);
+  ~FixPipedomain() override;
+  int setmask() override;
+  void post_constructor() override;
+  void init() override;
+  void setup_pre_reverse(int, int) override;
+  void pre_reverse(int, int) override;
+  double compute_vector(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+
+ private:
+  enum CommMode { COMM_LOADS, COMM_TABLE, COMM_OUTPUT };
+  enum BcKind { BC_DOMAIN, BC_VOID, BC_INJECT };
+  struct Condition {
+    BcKind kind;
+    std::string region;
+    std::string value;    // number, or v_name of an equal-style variable
+    double current = 0.0;
+    double rate = 0.0;    // fluid volume per time into the sample (m^2/s)
+  };
+  struct Monitor {
+    double x, y;
+  };
+
+  char *compute_id;
+  class ComputePipedomainPolygon *net;
+  class FixPipedomainPressure *table;    // per atom: (domain id + 1, pressure) x slots
+  std::string table_id;
+
+  double mu;
+  pipedomain::UpdateLaw law;
+  pipedomain::ApertureLaw aperture_law;
+  std::vector<double> a0_type;    // per bond type (index 0: contacts and types out of range)
+  pipedomain::Storage storage_all;
+  std::vector<pipedomain::Storage> storage_type;
+  double contact_kn;
+  int forces_on, every;
+  double safety, p_initial;
+  int local_pipes;
+  std::vector<Condition> conditions;
+  std::vector<Monitor> monitors;
+
+  // per owned domain (aligned with the compute's arrays)
+  std::vector<double> pressure, volume_prev, storage, inflow, dvolume;
+  std::vector<char> fixed;
+  std::vector<int> fixed_by, inject_by;
+  std::vector<double> inject_share;
+  // per side
+  std::vector<double> cond, aperture, p_other;
+  std::vector<int> void_bc;    // condition index of a void side, -1 impermeable
+  double last_rebuilds;
+  bool have_state;
+
+  // global bookkeeping (restart_global)
+  double fluid_time, inflow_total, stored_added, dvolume_total;
+  double dt_bound;
+  int substeps;
+
+  int comm_mode;
+  int nslot;
+  int nmax_loads;
+  double **loads;    // [nmax][1 + 2 maxbond]: n, then (partner tag, compressive bond force)
+  int nmax_out;
+  double **out;      // [nmax][4]: pressure sum, domain count, fx, fy (per-atom output)
+  double **out_atom; // [nmax][3]: pore pressure, fx, fy
+  int nrows;
+  double **rows;
+
+  void attach();
+  void sync_state();
+  void classify_sides();
+  void fill_loads();
+  void update_conductances();
+  void publish();
+  void gather_other_pressures();
+  void fluid_step(double dt);
+  void pre_reverse_forces();
+  pipedomain::DomainSet domain_set() const;
+  double value_of(const Condition &c);
+  void apply_conditions();
+  double table_lookup(int atom_index, std::int64_t id) const;
+  void fill_local();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

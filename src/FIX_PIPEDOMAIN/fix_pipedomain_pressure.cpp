@@ -1,0 +1,55 @@
+#include "fix_pipedomain_pressure.h"
+
+#include "error.h"
+#include "utils.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+int slots_or_fail(LAMMPS *lmp, int narg, char **arg)
+{
+  if (narg != 4) lmp->error->all(FLERR, "Illegal fix PIPEDOMAIN/PRESSURE command (internal fix)");
+  const int n = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (n < 1) lmp->error->all(FLERR, "Fix PIPEDOMAIN/PRESSURE needs at least one slot");
+  return n;
+}
+}    // namespace
+
+FixPipedomainPressure::FixPipedomainPressure(LAMMPS *lmp, int narg, char **arg) :
+    PerAtomRecordFix(lmp, narg, arg, 2 * slots_or_fail(lmp, narg, arg), "Pipe-domain pressures"),
+    nslot(width() / 2)
+{
+}
+
+void FixPipedomainPressure::clear(int i)
+{
+  std::memset(data[i], 0, sizeof(double) * nwidth);
+}
+
+bool FixPipedomainPressure::put(int i, std::int64_t id, double p)
+{
+  double *row = data[i];
+  const double key = static_cast<double>(id + 1);
+  for (int k = 0; k < nslot; ++k) {
+    if (row[2 * k] == key || row[2 * k] == 0.0) {
+      row[2 * k] = key;
+      row[2 * k + 1] = p;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool FixPipedomainPressure::get(int i, std::int64_t id, double &p) const
+{
+  const double *row = data[i];
+  const double key = static_cast<double>(id + 1);
+  for (int k = 0; k < nslot && row[2 * k] != 0.0; ++k)
+    if (row[2 * k] == key) {
+      p = row[2 * k + 1];
+      return true;
+    }
+  return false;
+}
