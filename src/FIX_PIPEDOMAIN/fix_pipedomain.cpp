@@ -260,6 +260,7 @@ void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
   apply_conditions();
   fill_loads();
   update_conductances();
+  update_bound();
   publish();
   pre_reverse_forces();
   (void) eflag;
@@ -278,10 +279,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     apply_conditions();
     fill_loads();
     update_conductances();
-    const DomainSet s = domain_set();
-    double bound_here = pipedomain::stable_dt(s), bound = 0.0;
-    MPI_Allreduce(&bound_here, &bound, 1, MPI_DOUBLE, MPI_MIN, world);
-    dt_bound = bound;
+    const double bound = update_bound();
     const double dtf = every * update->dt;
     substeps = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
     const int nd = net->num_domains();
@@ -293,6 +291,15 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     fluid_time += dtf;
   }
   pre_reverse_forces();
+}
+
+// the stable explicit step over all ranks (method-notes section 2), for the conductances now
+double FixPipedomain::update_bound()
+{
+  double here = pipedomain::stable_dt(domain_set()), all = 0.0;
+  MPI_Allreduce(&here, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  dt_bound = all;
+  return all;
 }
 
 /* ---------------------------------------------------------------------- */

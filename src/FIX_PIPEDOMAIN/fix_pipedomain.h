@@ -55,6 +55,9 @@ class FixPipedomain : public Fix {
   void restart(char *) override;
   double memory_usage() override;
 
+  // pressure of each owned domain, aligned with the compute's domain arrays
+  const std::vector<double> &domain_pressures() const { return pressure; }
+
  private:
   enum CommMode { COMM_LOADS, COMM_TABLE, COMM_OUTPUT };
   enum BcKind { BC_DOMAIN, BC_VOID, BC_INJECT };
@@ -125,6 +128,7 @@ class FixPipedomain : public Fix {
   pipedomain::DomainSet domain_set() const;
   double value_of(const Condition &c);
   void apply_conditions();
+  double update_bound();
   double table_lookup(int atom_index, std::int64_t id) const;
   void fill_local();
 };

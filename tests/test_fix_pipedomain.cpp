@@ -1,0 +1,180 @@
+// fix pipedomain in LAMMPS (serial): the exact steady flux of a hexagonal column, zero net
+// fluid force under uniform pressure, stability by sub-cycling at 10x the bound, the mass
+// balance, and a restart that continues the uninterrupted run.
+#include "pipedomain_flow_scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <unistd.h>
+
+namespace {
+
+std::string tmp(const std::string &name)
+{
+  static std::string dir;
+  if (dir.empty()) {
+    char buf[] = "/tmp/pipedomain_flow_XXXXXX";
+    dir = mkdtemp(buf);
+  }
+  return dir + "/" + name;
+}
+
+constexpr double R = 0.0125, A0 = 1e-5, MU = 0.8, P0 = 1e6;    // MU prints exactly
+
+std::vector<std::string> flow_model(const std::string &data, const std::string &fix_args,
+                                    const std::vector<std::string> &regions)
+{
+  auto s = data_scene(data, "f f p", 0.15);
+  s.insert(s.end(), regions.begin(), regions.end());
+  auto m = bonded_model();
+  s.insert(s.end(), m.begin(), m.end());
+  s.push_back("compute net all pipedomain/polygon");
+  s.push_back("fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + fix_args);
+  s.push_back("thermo_style custom step f_flow[*]");
+  s.push_back("thermo 100");
+  return s;
+}
+
+std::vector<std::string> column_regions()
+{
+  return {"region top block INF INF 0.57 INF INF INF units box",
+          "region bot block INF INF INF 0.03 INF INF units box"};
+}
+
+std::string random_column()
+{
+  const std::string path = tmp("column.data");
+  pipedomain::PackingSpec s;
+  s.xhi = 0.2;
+  s.yhi = 0.6;
+  s.seed = 2;
+  pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "flow test");
+  return path;
+}
+
+}    // namespace
+
+TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
+{
+  const int ncol = 7, nrow = 40;
+  const std::string data = tmp("hex.data");
+  write_hex_columns(data, ncol, nrow, R);
+  const double ytop = 2 * R * (nrow - 1) - 2.5 * R, ybot = 2.5 * R;
+  LammpsSession s;
+  s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no",
+                    {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
+                     "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
+  s.cmd("timestep 1000");
+  s.cmd("run 300");
+  // the innermost fixed levels: the domain centroids nearest to the bands' edges
+  double lo = 1e300, hi = -1e300;
+  for (const auto &d : all_domains(network(s), MPI_COMM_WORLD)) {
+    if (d.cy > ytop) lo = std::min(lo, d.cy);
+    if (d.cy < ybot) hi = std::max(hi, d.cy);
+  }
+  const double sigma = A0 * A0 * A0 / (24.0 * std::sqrt(3.0) * MU * R);
+  const double width = std::sqrt(3.0) * R * (ncol - 1);
+  const double exact = sigma * P0 / (lo - hi) * width;
+  EXPECT_NEAR(s.eval("f_flow[12]"), exact, 1e-9 * exact);     // in at the top
+  EXPECT_NEAR(s.eval("f_flow[13]"), -exact, 1e-9 * exact);    // out at the bottom
+  EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
+}
+
+TEST(FixPipedomain, UniformPressureGivesNoNetForceInside)
+{
+  const int ncol = 9, nrow = 12;
+  const std::string data = tmp("hexu.data");
+  write_hex_columns(data, ncol, nrow, R);
+  LammpsSession s;
+  s.cmds(flow_model(data, "pressure everywhere 1e6", {"region everywhere block INF INF INF INF INF INF"}));
+  s.cmd("run 0");
+  auto *fix = flow_fix(s);
+  double **x = s.lmp->atom->x;
+  const double w = std::sqrt(3.0) * R * (ncol - 1), h = 2 * R * (nrow - 1);
+  int inside = 0, rim = 0;
+  for (int i = 0; i < s.lmp->atom->nlocal; ++i) {
+    const double *f = fix->array_atom[i];
+    EXPECT_NEAR(f[0], P0, 1e-9 * P0);    // pore pressure: the mean of its domains
+    if (x[i][0] > 0.5 * R && x[i][0] < w - 0.5 * R && x[i][1] > 1.5 * R && x[i][1] < h - 1.5 * R) {
+      ++inside;
+      EXPECT_NEAR(f[1], 0.0, 1e-12 * P0 * R);
+      EXPECT_NEAR(f[2], 0.0, 1e-12 * P0 * R);
+    } else if (std::hypot(f[1], f[2]) > 0.1 * P0 * R) {
+      ++rim;    // pushed outwards: nothing balances the pore pressure there
+    }
+  }
+  EXPECT_GT(inside, 50);
+  EXPECT_GT(rim, 20);
+}
+
+TEST(FixPipedomain, SubcyclesTenTimesOverTheBoundAndBalancesMass)
+{
+  LammpsSession s;
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no", column_regions()));
+  s.cmd("run 0");
+  const double bound = s.eval("f_flow[8]");
+  ASSERT_GT(bound, 0.0);
+  s.cmd("timestep " + std::to_string(10 * bound));
+  for (int k = 0; k < 10; ++k) {
+    s.cmd("run 50");
+    EXPECT_GE(s.eval("f_flow[9]"), 10);
+    EXPECT_GE(s.eval("f_flow[5]"), -1e-9 * P0);
+    EXPECT_LE(s.eval("f_flow[6]"), P0 * (1 + 1e-12));
+  }
+  // the fluid that came in is stored: round-off only
+  EXPECT_GT(s.eval("f_flow[3]"), 0.0);
+  EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
+  EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-9 * s.eval("f_flow[3]"));
+}
+
+TEST(FixPipedomain, JustBelowTheBoundIsStableWithoutSubcycling)
+{
+  LammpsSession s;
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no safety 1", column_regions()));
+  s.cmd("run 0");
+  s.cmd("timestep " + std::to_string(0.98 * s.eval("f_flow[8]")));
+  s.cmd("run 2000");
+  EXPECT_EQ(s.eval("f_flow[9]"), 1);
+  EXPECT_GE(s.eval("f_flow[5]"), -1e-9 * P0);    // monotone: no under- or overshoot
+  EXPECT_LE(s.eval("f_flow[6]"), P0 * (1 + 1e-12));
+  EXPECT_GT(s.eval("f_flow[7]"), 0.1 * P0);
+}
+
+TEST(FixPipedomain, RestartContinuesTheRun)
+{
+  const std::string data = random_column(), restart = tmp("flow.restart");
+  const std::vector<std::string> regions = column_regions();
+  const std::string args = "pressure top 1e6 pressure bot 0";
+  std::vector<DomainPressure> cont;
+  double balance = 0.0;
+  {
+    LammpsSession s;
+    s.cmds(flow_model(data, args, regions));
+    s.cmds({"timestep 20", "run 200"});
+    cont = all_pressures(s, MPI_COMM_WORLD);
+    balance = s.eval("f_flow[3]");
+  }
+  {
+    LammpsSession s;
+    s.cmds(flow_model(data, args, regions));
+    s.cmds({"timestep 20", "run 100",
+            "write_restart " + restart});
+  }
+  LammpsSession s;
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *"});
+  s.cmds(regions);
+  s.cmds({"compute net all pipedomain/polygon",
+          "fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + args,
+          "thermo_style custom step f_flow[*]",
+          "run 100"});
+  const auto after = all_pressures(s, MPI_COMM_WORLD);
+  ASSERT_EQ(after.size(), cont.size());
+  double pmax = 0.0;
+  for (const auto &c : cont) pmax = std::max(pmax, c.p);
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    ASSERT_EQ(after[k].id, cont[k].id);
+    EXPECT_NEAR(after[k].p, cont[k].p, 1e-12 * pmax);
+  }
+  EXPECT_NEAR(s.eval("f_flow[3]"), balance, 1e-12 * balance);
+}
