@@ -17,7 +17,7 @@ add_test(NAME styles COMMAND test_styles)
 target_compile_definitions(test_styles PRIVATE PIPEDOMAIN_POTENTIALS_DIR="${PROJECT_SOURCE_DIR}/potentials")
 
 # The same checks on 1, 2 and 4 ranks, each compared with a 1-rank run of the same scene
-add_executable(test_mpi test_main.cpp test_mpi_consistency.cpp test_mpi_polygon.cpp)
+add_executable(test_mpi test_main.cpp test_mpi_consistency.cpp test_mpi_polygon.cpp test_mpi_flow.cpp)
 target_link_libraries(test_mpi PRIVATE pipedomain_styles GTest::gtest)
 foreach(np 1 2 4)
   add_test(NAME mpi_np${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root

@@ -1,0 +1,105 @@
+// fix pipedomain on all ranks of this run against one rank, coupled to the particles:
+// the same pressures by domain id and the same trajectories, to round-off.
+#include "mpi_workdir.h"
+#include "pipedomain_flow_scenes.h"
+
+#include "library.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+std::string packing()
+{
+  const std::string path = mpi_workdir() + "/flow.data";
+  if (world_rank() == 0) {
+    pipedomain::PackingSpec s;
+    s.xhi = 0.5;
+    s.yhi = 0.4;
+    s.seed = 12;
+    pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "mpi flow test");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return path;
+}
+
+// A fast fluid (mu 1e-9 Pa s) so that pressures and their forces change within a short
+// mechanical run: ~30 fluid sub-steps per step of 2e-7 s.
+void build(LammpsSession &s, const std::string &data)
+{
+  s.cmds(data_scene(data, "f f p", 0.15));
+  s.cmds({"region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box"});
+  s.cmds(bonded_model());
+  s.cmds({"compute net all pipedomain/polygon",
+          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0",
+          "fix nve all nve/sphere disc", "fix plane all enforce2d", "timestep 2e-7",
+          "thermo_style custom step f_flow[*]", "thermo 50", "run 200"});
+}
+
+std::string sci(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3e", v);
+  return buf;
+}
+
+std::vector<double> positions(LammpsSession &s)
+{
+  std::vector<double> x(3 * s.lmp->atom->natoms);
+  lammps_gather_atoms(s.lmp, (char *)"x", 1, 3, x.data());
+  return x;
+}
+}    // namespace
+
+TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
+{
+  const std::string data = packing();
+  std::vector<DomainPressure> ref;
+  std::vector<double> xref;
+  int n = 0, nx = 0;
+  if (world_rank() == 0) {
+    LammpsSession one(MPI_COMM_SELF);
+    build(one, data);
+    ref = all_pressures(one, MPI_COMM_SELF);
+    xref = positions(one);
+    n = static_cast<int>(ref.size());
+    nx = static_cast<int>(xref.size());
+  }
+  MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Bcast(&nx, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  ref.resize(n);
+  xref.resize(nx);
+  MPI_Bcast(ref.data(), n * static_cast<int>(sizeof(DomainPressure)), MPI_BYTE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(xref.data(), nx, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+
+  LammpsSession all;
+  build(all, data);
+  const auto par = all_pressures(all, MPI_COMM_WORLD);
+  const auto x = positions(all);
+  ASSERT_EQ(par.size(), ref.size());
+  double pmax = 0.0, dp = 0.0, dx = 0.0, moved = 0.0;
+  for (std::size_t k = 0; k < par.size(); ++k) {
+    ASSERT_EQ(par[k].id, ref[k].id);
+    pmax = std::max(pmax, std::fabs(ref[k].p));
+    dp = std::max(dp, std::fabs(par[k].p - ref[k].p));
+  }
+  std::vector<double> x0;
+  {
+    LammpsSession start(MPI_COMM_WORLD);
+    start.cmds(data_scene(data, "f f p", 0.15));
+    x0 = positions(start);
+  }
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    dx = std::max(dx, std::fabs(x[k] - xref[k]));
+    moved = std::max(moved, std::fabs(xref[k] - x0[k]));
+  }
+  EXPECT_GT(pmax, 1e5);       // the fluid got in
+  EXPECT_GT(moved, 1e-12);    // and pushed the particles
+  EXPECT_LT(dp, 1e-10 * pmax);
+  EXPECT_LT(dx, 1e-10 * moved);
+  RecordProperty("rel_diff_pressure", sci(dp / pmax));
+  RecordProperty("rel_diff_positions", sci(moved > 0 ? dx / moved : 0.0));
+}
