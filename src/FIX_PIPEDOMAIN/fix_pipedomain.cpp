@@ -415,6 +415,20 @@ void FixPipedomain::classify_sides()
         }
       }
     }
+  // a condition whose region holds no domain (or no void side) acts on nothing: say so
+  std::vector<double> hits(conditions.size(), 0.0), all_hits(conditions.size(), 0.0);
+  for (int d = 0; d < nd; ++d) {
+    if (fixed_by[d] >= 0) hits[fixed_by[d]] += 1.0;
+    if (inject_by[d] >= 0) hits[inject_by[d]] += 1.0;
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+      if (void_bc[k] >= 0) hits[void_bc[k]] += 1.0;
+  }
+  MPI_Allreduce(hits.data(), all_hits.data(), static_cast<int>(hits.size()), MPI_DOUBLE, MPI_SUM, world);
+  static const char *kinds[] = {"pressure", "boundary", "inject"};
+  for (std::size_t b = 0; b < conditions.size(); ++b)
+    if (all_hits[b] == 0.0 && comm->me == 0)
+      error->warning(FLERR, "Fix pipedomain: {} region {} matches no {}", kinds[conditions[b].kind],
+                     conditions[b].region, conditions[b].kind == BC_VOID ? "void pipe" : "domain");
 }
 
 /* ---------------------------------------------------------------------- */
