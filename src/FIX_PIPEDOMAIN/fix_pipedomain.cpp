@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <unordered_map>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -37,7 +38,7 @@ constexpr int NOUT = 4;    // per-atom scratch: pressure sum, domain count, fx, 
 FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), compute_id(nullptr), net(nullptr), table(nullptr), mu(1e-3),
     law(UpdateLaw::FLOW), contact_kn(0.0), forces_on(1), every(1), safety(0.9), p_initial(0.0),
-    local_pipes(0), last_rebuilds(-1.0), have_state(false), fluid_time(0.0), inflow_total(0.0),
+    local_pipes(0), last_rebuilds(-1.0), have_state(false), tables_fresh(false), fluid_time(0.0), inflow_total(0.0),
     stored_added(0.0), dvolume_total(0.0), dt_bound(0.0), substeps(0), comm_mode(COMM_TABLE),
     nslot(0), nmax_loads(0), loads(nullptr), nmax_out(0), out(nullptr), out_atom(nullptr),
     nrows(0), rows(nullptr)
@@ -261,7 +262,7 @@ void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
   fill_loads();
   update_conductances();
   update_bound();
-  publish();
+  publish(true);
   pre_reverse_forces();
   (void) eflag;
   (void) vflag;
@@ -287,7 +288,8 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
       dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
       volume_prev[d] = net->dom_area[d];
     }
-    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
+    // the last sub-step leaves every domain's pressure in the tables (restart, rebuilds)
+    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps, n == substeps - 1);
     fluid_time += dtf;
   }
   pre_reverse_forces();
@@ -338,6 +340,27 @@ void FixPipedomain::sync_state()
   aperture.assign(nside, 0.0);
   p_other.assign(nside, 0.0);
   void_bc.assign(nside, -1);
+  own_slot.assign(nside, 0);
+  other_slot.assign(nside, 0);
+  tables_fresh = false;
+  // neighbours on this rank are read directly; only domains next to another rank's need
+  // their pressure sent on every sub-step
+  {
+    std::unordered_map<std::int64_t, int> local_of;
+    for (int d = 0; d < nd; ++d) local_of[net->dom_id[d]] = d;
+    other_local.assign(nside, -1);
+    shared_domains.clear();
+    for (int d = 0; d < nd; ++d) {
+      bool shared = false;
+      for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+        if (net->side_void[k]) continue;
+        auto it = local_of.find(net->side_other[k]);
+        if (it != local_of.end()) other_local[k] = it->second;
+        else shared = true;
+      }
+      if (shared) shared_domains.push_back(d);
+    }
+  }
   for (int d = 0; d < nd; ++d) {
     bool found = false;
     double sum = 0.0, p;
@@ -511,26 +534,35 @@ void FixPipedomain::update_conductances()
 /* ---------------------------------------------------------------------- */
 
 // Every domain's pressure into the tables of all its vertices, then ghosts -> owners
-// (merge), owners -> ghosts (copy): afterwards each vertex knows all its domains.
-void FixPipedomain::publish()
+// (merge), owners -> ghosts (copy): afterwards each vertex knows all its domains. Ghost
+// tables are cleared first (they must carry only this rank's domains back); owned tables
+// only when the set of domains changed, since every entry is rewritten in place otherwise.
+void FixPipedomain::publish(bool all)
 {
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; ++i) table->clear(i);
-  const int nd = net->num_domains();
-  for (int d = 0; d < nd; ++d)
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = tables_fresh ? nlocal : 0; i < nall; ++i) table->clear(i);
+  auto put_domain = [&](int d) {
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
-      if (!table->put(net->side_atom[k], net->dom_id[d], pressure[d]))
+      if (!table->put(net->side_atom[k], net->dom_id[d], pressure[d], own_slot[k]))
         error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
                    "of compute {}", atom->tag[net->side_atom[k]], table->slots(), compute_id);
+  };
+  if (all || !tables_fresh) {
+    const int nd = net->num_domains();
+    for (int d = 0; d < nd; ++d) put_domain(d);
+  } else {
+    for (int d : shared_domains) put_domain(d);
+  }
   comm_mode = COMM_TABLE;
   comm->reverse_comm_fix(this);
   comm->forward_comm_fix(this);
+  tables_fresh = true;
 }
 
-double FixPipedomain::table_lookup(int i, std::int64_t id) const
+double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
 {
   double p;
-  if (!table->get(i, id, p))
+  if (!table->get(i, id, p, hint))
     error->one(FLERR, "Fix pipedomain: no pressure of domain {} at atom {}; raise comm_modify cutoff",
                id, atom->tag[i]);
   return p;
@@ -542,11 +574,12 @@ void FixPipedomain::gather_other_pressures()
   for (int d = 0; d < nd; ++d)
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
       if (net->side_void[k]) p_other[k] = void_bc[k] >= 0 ? conditions[void_bc[k]].current : pressure[d];
-      else p_other[k] = table_lookup(net->side_atom[k], net->side_other[k]);
+      else if (other_local[k] >= 0) p_other[k] = pressure[other_local[k]];
+      else p_other[k] = table_lookup(net->side_atom[k], net->side_other[k], other_slot[k]);
     }
 }
 
-void FixPipedomain::fluid_step(double dt)
+void FixPipedomain::fluid_step(double dt, bool last)
 {
   const DomainSet s = domain_set();
   gather_other_pressures();
@@ -583,7 +616,7 @@ void FixPipedomain::fluid_step(double dt)
   double dv_all = 0.0;
   if (law == UpdateLaw::CLASSIC) MPI_Allreduce(&dv, &dv_all, 1, MPI_DOUBLE, MPI_SUM, world);
   dvolume_total += dv_all;
-  publish();
+  publish(last);
 }
 
 // Eq. 1 on every vertex of every owned domain. Forces on ghost vertices are summed onto

@@ -98,8 +98,12 @@ class FixPipedomain : public Fix {
   // per side
   std::vector<double> cond, aperture, p_other;
   std::vector<int> void_bc;    // condition index of a void side, -1 impermeable
+  std::vector<int> own_slot, other_slot;    // table slots last used per side (hints)
+  std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
+  std::vector<int> shared_domains;          // domains with a neighbour on another rank
   double last_rebuilds;
   bool have_state;
+  bool tables_fresh;                        // owned tables hold exactly the current domains
 
   // global bookkeeping (restart_global)
   double fluid_time, inflow_total, stored_added, dvolume_total;
@@ -121,15 +125,15 @@ class FixPipedomain : public Fix {
   void classify_sides();
   void fill_loads();
   void update_conductances();
-  void publish();
+  void publish(bool all);
   void gather_other_pressures();
-  void fluid_step(double dt);
+  void fluid_step(double dt, bool last);
   void pre_reverse_forces();
   pipedomain::DomainSet domain_set() const;
   double value_of(const Condition &c);
   void apply_conditions();
   double update_bound();
-  double table_lookup(int atom_index, std::int64_t id) const;
+  double table_lookup(int atom_index, std::int64_t id, int &hint) const;
   void fill_local();
 };
 

@@ -28,10 +28,21 @@ class FixPipedomainPressure : public PerAtomRecordFix {
   FixPipedomainPressure(class LAMMPS *, int, char **);
   int slots() const { return nslot; }
   void clear(int i);
-  // set the pressure of domain id in atom i's table; false if the table is full
-  bool put(int i, std::int64_t id, double p);
+  // set the pressure of domain id in atom i's table; false if the table is full. hint: the
+  // slot it had last time (tables are filled in the same order every step), updated.
+  bool put(int i, std::int64_t id, double p, int &hint);
+  bool put(int i, std::int64_t id, double p)
+  {
+    int hint = 0;
+    return put(i, id, p, hint);
+  }
   // pressure of domain id in atom i's table; false if absent
-  bool get(int i, std::int64_t id, double &p) const;
+  bool get(int i, std::int64_t id, double &p, int &hint) const;
+  bool get(int i, std::int64_t id, double &p) const
+  {
+    int hint = 0;
+    return get(i, id, p, hint);
+  }
 
  private:
   int nslot;
