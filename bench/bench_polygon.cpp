@@ -8,6 +8,7 @@
 #include "pipedomain_register.h"
 
 #include "atom.h"
+#include "fix.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
@@ -98,6 +99,25 @@ int main(int argc, char **argv)
   // the same run with the network off again: what the machine's drift alone makes of it
   const double step_again = timed_run("unfix follow");
 
+  // seepage coupled to every step: water (mu 1e-3 Pa s), a0 1e-5 m, 1 MPa at the top; the
+  // stable fluid step (~4e-3 s) is far above dt, so one fluid step per mechanical step.
+  // Rounds again alternate runs with and without the fix.
+  cmd("region top block INF INF " + std::to_string(h - 0.03) + " INF INF INF units box");
+  cmd("region bot block INF INF INF 0.03 INF INF units box");
+  std::vector<double> flow_ratio, flow10_ratio;
+  double nsub = 0.0;
+  const std::string flow = "fix flow all pipedomain net mu 1e-3 aperture 1e-5 1e6 0.1 pressure top 1e6 pressure bot 0";
+  for (int round = 0; round < 3; ++round) {
+    const double off = timed_run("");
+    const double on = timed_run(flow);
+    nsub = lmp->modify->fix[lmp->modify->find_fix("flow")]->compute_vector(8);
+    cmd("unfix flow");
+    const double on10 = timed_run(flow + " every 10");
+    cmd("unfix flow");
+    flow_ratio.push_back(on / off);
+    flow10_ratio.push_back(on10 / off);
+  }
+
   if (me == 0) {
     int np;
     MPI_Comm_size(MPI_COMM_WORLD, &np);
@@ -111,6 +131,10 @@ int main(int argc, char **argv)
     std::printf("%-44s %12.4e %10.4f\n", "area update (median ratio of 5 x 20)", median(geometry) * step, median(geometry));
     std::printf("%-44s %12.4e %10.4f\n", "step with the network followed every step", step_with, step_with / step);
     std::printf("%-44s %12.4e %10.4f\n", "mechanical step again, network off", step_again, step_again / step);
+    std::printf("%-44s %12.4e %10.4f  (median of 3 on/off pairs; %.0f fluid sub-step per step)\n",
+                "step with fix pipedomain, forces on", median(flow_ratio) * step, median(flow_ratio), nsub);
+    std::printf("%-44s %12.4e %10.4f  (fluid updated every 10 steps, forces every step)\n",
+                "step with fix pipedomain every 10", median(flow10_ratio) * step, median(flow10_ratio));
   }
   if (me == 0) std::printf("rebuilds in all: %.0f\n", net->global[ComputePipedomainPolygon::REBUILDS]);
   delete lmp;

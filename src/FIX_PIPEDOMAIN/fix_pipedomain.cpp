@@ -270,13 +270,20 @@ void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
 
 void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
 {
-  if (neighbor->ago == 0) {
+  const bool fluid = update->ntimestep % every == 0;
+  const bool reneighbored = neighbor->ago == 0;
+  if (reneighbored) {
     comm_mode = COMM_TABLE;
     comm->forward_comm_fix(this);
   }
-  net->sync_network();
-  sync_state();
-  if (update->ntimestep % every == 0) {
+  // between fluid updates nothing moves the pressures: the network is only brought up to
+  // date (re-map, rebuild) when atoms were re-neighboured, and the fluid forces of the last
+  // update are applied again (local indices hold until re-neighbouring)
+  if (fluid || reneighbored) {
+    net->sync_network();
+    sync_state();
+  }
+  if (fluid) {
     apply_conditions();
     fill_loads();
     update_conductances();
@@ -292,7 +299,17 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps, n == substeps - 1);
     fluid_time += dtf;
   }
-  pre_reverse_forces();
+  if (fluid || reneighbored) pre_reverse_forces();
+  else if (forces_on) add_fluid_forces();
+}
+
+void FixPipedomain::add_fluid_forces()
+{
+  double **f = atom->f;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    f[i][0] += out_atom[i][1];
+    f[i][1] += out_atom[i][2];
+  }
 }
 
 // the stable explicit step over all ranks (method-notes section 2), for the conductances now
@@ -349,6 +366,8 @@ void FixPipedomain::sync_state()
     std::unordered_map<std::int64_t, int> local_of;
     for (int d = 0; d < nd; ++d) local_of[net->dom_id[d]] = d;
     other_local.assign(nside, -1);
+    twin_side.assign(nside, -1);
+    load_hint.assign(nside, 0);
     shared_domains.clear();
     for (int d = 0; d < nd; ++d) {
       bool shared = false;
@@ -360,6 +379,17 @@ void FixPipedomain::sync_state()
       }
       if (shared) shared_domains.push_back(d);
     }
+    // the side of the same pipe in the other domain: u -> v here is v -> u there
+    for (int d = 0; d < nd; ++d)
+      for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+        const int o = other_local[k];
+        if (o < 0) continue;
+        const int kn = k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d];
+        for (int q = net->dom_first[o]; q < net->dom_first[o + 1]; ++q) {
+          const int qn = q + 1 < net->dom_first[o + 1] ? q + 1 : net->dom_first[o];
+          if (net->side_tag[q] == net->side_tag[kn] && net->side_tag[qn] == net->side_tag[k]) twin_side[k] = q;
+        }
+      }
   }
   for (int d = 0; d < nd; ++d) {
     bool found = false;
@@ -492,23 +522,33 @@ void FixPipedomain::fill_loads()
   comm->forward_comm_fix(this);
 }
 
-// Apertures (Eqs. 3, 4) and conductances (Eq. 2) of every side from the current positions.
+// Apertures (Eqs. 3, 4) and conductances (Eq. 2) of every pipe from the current positions;
+// a pipe between two of this rank's domains is evaluated once and copied to its twin side.
 void FixPipedomain::update_conductances()
 {
   double **x = atom->x;
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   const int nd = net->num_domains();
-  auto bond_of = [&](int i, tagint partner, double &force, double &type) {
-    const int n = static_cast<int>(loads[i][0]);
+  // the bond's row in the loads table: on u (partner v) or on v (partner u); hint = slot
+  auto bond_of = [&](int i, tagint partner, int &hint, double &force, double &type) {
+    const double *row = loads[i];
+    const int n = static_cast<int>(row[0]);
+    if (hint < n && static_cast<tagint>(ubuf(row[1 + 3 * hint]).i) == partner) {
+      force = row[2 + 3 * hint];
+      type = row[3 + 3 * hint];
+      return true;
+    }
     for (int q = 0; q < n; ++q)
-      if (static_cast<tagint>(ubuf(loads[i][1 + 3 * q]).i) == partner) {
-        force = loads[i][2 + 3 * q];
-        type = loads[i][3 + 3 * q];
+      if (static_cast<tagint>(ubuf(row[1 + 3 * q]).i) == partner) {
+        hint = q;
+        force = row[2 + 3 * q];
+        type = row[3 + 3 * q];
         return true;
       }
     return false;
   };
+  const bool typed = !a0_type.empty();
   for (int d = 0; d < nd; ++d) {
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
     for (int k = k0; k < k1; ++k) {
@@ -516,17 +556,30 @@ void FixPipedomain::update_conductances()
         cond[k] = aperture[k] = 0.0;    // impermeable
         continue;
       }
+      const int tw = twin_side[k];
+      if (tw >= 0 && other_local[k] < d) {    // done from the other domain already
+        cond[k] = cond[tw];
+        aperture[k] = aperture[tw];
+        continue;
+      }
       const int u = net->side_atom[k], v = net->side_atom[k + 1 < k1 ? k + 1 : k0];
       const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
       const double dist = std::sqrt(dx * dx + dy * dy), L = radius[u] + radius[v];
       double fb = 0.0, type = 0.0;
-      if (!bond_of(u, tag[v], fb, type)) bond_of(v, tag[u], fb, type);
+      int &hint = load_hint[k];
+      if (!bond_of(u, tag[v], hint, fb, type)) bond_of(v, tag[u], hint, fb, type);
       const double force = fb + contact_kn * std::max(0.0, L - dist);
-      ApertureLaw law_k = aperture_law;
+      double a;
       const int t = static_cast<int>(type);
-      if (t > 0 && t < static_cast<int>(a0_type.size()) && a0_type[t] > 0.0) law_k.a0 = a0_type[t];
-      aperture[k] = law_k.aperture(force, dist - L);
-      cond[k] = conductance(aperture[k], mu, L);
+      if (typed && t > 0 && t < static_cast<int>(a0_type.size()) && a0_type[t] > 0.0) {
+        ApertureLaw law_k = aperture_law;
+        law_k.a0 = a0_type[t];
+        a = law_k.aperture(force, dist - L);
+      } else {
+        a = aperture_law.aperture(force, dist - L);
+      }
+      aperture[k] = a;
+      cond[k] = conductance(a, mu, L);
     }
   }
 }
@@ -619,8 +672,9 @@ void FixPipedomain::fluid_step(double dt, bool last)
   publish(last);
 }
 
-// Eq. 1 on every vertex of every owned domain. Forces on ghost vertices are summed onto
-// their owners by LAMMPS's reverse communication, which follows pre_reverse.
+// Eq. 1 on every vertex of every owned domain. Contributions to ghost vertices go to their
+// owners by a reverse communication of the fix's own per-atom array; each owner then adds
+// its total, which is kept for the steps until the next fluid update.
 void FixPipedomain::pre_reverse_forces()
 {
   if (atom->nmax > nmax_out) {
@@ -633,7 +687,7 @@ void FixPipedomain::pre_reverse_forces()
   }
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; ++i) std::fill(out[i], out[i] + NOUT, 0.0);
-  double **x = atom->x, **f = atom->f;
+  double **x = atom->x;
   double *radius = atom->radius;
   const int nd = net->num_domains();
   for (int d = 0; d < nd; ++d) {
@@ -647,10 +701,6 @@ void FixPipedomain::pre_reverse_forces()
       out[u][1] += 1.0;
       out[u][2] += fu[0];
       out[u][3] += fu[1];
-      if (forces_on) {
-        f[u][0] += fu[0];
-        f[u][1] += fu[1];
-      }
     }
   }
   comm_mode = COMM_OUTPUT;
@@ -660,6 +710,7 @@ void FixPipedomain::pre_reverse_forces()
     out_atom[i][1] = out[i][2];
     out_atom[i][2] = out[i][3];
   }
+  if (forces_on) add_fluid_forces();
   if (local_flag && update->ntimestep % local_freq == 0) fill_local();
 }
 

@@ -100,6 +100,8 @@ class FixPipedomain : public Fix {
   std::vector<int> void_bc;    // condition index of a void side, -1 impermeable
   std::vector<int> own_slot, other_slot;    // table slots last used per side (hints)
   std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
+  std::vector<int> twin_side;               // per side: the same pipe in that domain, else -1
+  std::vector<int> load_hint;               // per side: slot of the bond in the loads table
   std::vector<int> shared_domains;          // domains with a neighbour on another rank
   double last_rebuilds;
   bool have_state;
@@ -129,6 +131,7 @@ class FixPipedomain : public Fix {
   void gather_other_pressures();
   void fluid_step(double dt, bool last);
   void pre_reverse_forces();
+  void add_fluid_forces();
   pipedomain::DomainSet domain_set() const;
   double value_of(const Condition &c);
   void apply_conditions();

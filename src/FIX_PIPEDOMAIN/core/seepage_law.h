@@ -14,7 +14,11 @@ struct ApertureLaw {
   double f0 = 1e6;         // force that halves the aperture (N per metre of thickness)
   double lambda = 0.1;     // gap multiplier
   double amax = 1e300;     // optional cap (m)
-  double aperture(double force, double gap) const;
+  double aperture(double force, double gap) const
+  {
+    const double a = force > 0.0 ? a0 * f0 / (force + f0) : a0 + lambda * gap;
+    return a < 0.0 ? 0.0 : (a > amax ? amax : a);
+  }
 };
 
 // Eq. 2, cubic law: q = C dP with C = a^3 / (12 mu L), L = R1 + R2.
