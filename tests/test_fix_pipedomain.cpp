@@ -3,6 +3,8 @@
 // balance, and a restart that continues the uninterrupted run.
 #include "pipedomain_flow_scenes.h"
 
+#include "update.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -177,4 +179,42 @@ TEST(FixPipedomain, RestartContinuesTheRun)
     EXPECT_NEAR(after[k].p, cont[k].p, 1e-12 * pmax);
   }
   EXPECT_NEAR(s.eval("f_flow[3]"), balance, 1e-12 * balance);
+}
+
+TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
+{
+  // a closed column (no pressure conditions) fed at a constant rate: every injected m^2 is
+  // stored; the rate is an equal-style variable switched on at step 10
+  LammpsSession s;
+  s.cmds(flow_model(random_column(), "inject mid v_q forces no",
+                    {"region mid block INF INF 0.25 0.35 INF INF units box", "variable q equal (step>=10)*1e-9"}));
+  s.cmd("run 0");
+  s.cmd("timestep " + std::to_string(0.5 * s.eval("f_flow[8]")));
+  s.cmd("run 9");
+  EXPECT_EQ(s.eval("f_flow[3]"), 0.0);
+  s.cmd("run 400");
+  const double dt = s.lmp->update->dt;
+  EXPECT_NEAR(s.eval("f_flow[12]"), 1e-9, 1e-21);                  // the condition's rate
+  EXPECT_NEAR(s.eval("f_flow[3]"), 1e-9 * 400 * dt, 1e-12 * 1e-9 * 400 * dt);
+  EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-10 * s.eval("f_flow[3]"));
+  EXPECT_GT(s.eval("f_flow[6]"), 0.0);
+  EXPECT_GE(s.eval("f_flow[5]"), 0.0);
+}
+
+TEST(FixPipedomain, BoundaryPipesCarryTheReservoirPressure)
+{
+  // the reservoir behind the top face and the drain below the bottom reach the sample
+  // through the boundary pipes of the outer void only
+  LammpsSession s;
+  s.cmds(flow_model(random_column(), "boundary top 1e6 boundary bot 0 forces no", column_regions()));
+  s.cmd("run 0");
+  s.cmd("timestep " + std::to_string(20 * s.eval("f_flow[8]")));
+  s.cmd("run 3000");
+  const double in = s.eval("f_flow[12]"), out = s.eval("f_flow[13]");
+  EXPECT_GT(in, 0.0);
+  EXPECT_NEAR(in, -out, 1e-6 * in);    // steady: what enters at the top leaves at the bottom
+  EXPECT_GT(s.eval("f_flow[5]"), 0.0);
+  EXPECT_LT(s.eval("f_flow[6]"), P0);
+  EXPECT_NEAR(s.eval("f_flow[7]"), 0.5 * P0, 0.1 * P0);
+  EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
 }
