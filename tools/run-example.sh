@@ -6,5 +6,6 @@ cd "$(dirname "$0")/.."
 tools/setup-debian.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPIPEDOMAIN_TESTS=OFF
 cmake --build build -j "$(nproc)"
+examples/column/run.sh
 examples/compression/run.sh
 examples/domains/run.sh
