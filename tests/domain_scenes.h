@@ -76,6 +76,19 @@ struct DomainRow {
   bool operator<(const DomainRow &o) const { return id < o.id; }
 };
 
+// Rows of ncol doubles from every rank, concatenated in rank order, on every rank.
+inline std::vector<double> gather_rows(const std::vector<double> &mine, MPI_Comm comm)
+{
+  int n = static_cast<int>(mine.size()), np;
+  MPI_Comm_size(comm, &np);
+  std::vector<int> counts(np), displs(np, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int p = 1; p < np; ++p) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(displs.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
+  return all;
+}
+
 // Every domain of the network, from all ranks, sorted by id (on every rank).
 inline std::vector<DomainRow> all_domains(LAMMPS_NS::ComputePipedomainPolygon *net, MPI_Comm comm)
 {
@@ -84,13 +97,7 @@ inline std::vector<DomainRow> all_domains(LAMMPS_NS::ComputePipedomainPolygon *n
   for (int d = 0; d < net->num_domains(); ++d)
     mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), net->dom_area[d], net->dom_cx[d],
                              net->dom_cy[d], static_cast<double>(net->dom_first[d + 1] - net->dom_first[d])});
-  int n = static_cast<int>(mine.size()), np;
-  MPI_Comm_size(comm, &np);
-  std::vector<int> counts(np), displs(np, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int p = 1; p < np; ++p) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> all(displs.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
+  const std::vector<double> all = gather_rows(mine, comm);
   std::vector<DomainRow> rows;
   for (std::size_t k = 0; k < all.size(); k += 5) rows.push_back({all[k], all[k + 1], all[k + 2], all[k + 3], all[k + 4]});
   std::sort(rows.begin(), rows.end());

@@ -43,13 +43,7 @@ inline std::vector<DomainPressure> all_pressures(LammpsSession &s, MPI_Comm comm
   const auto &p = flow_fix(s)->domain_pressures();
   std::vector<double> mine;
   for (int d = 0; d < net->num_domains(); ++d) mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), p[d]});
-  int n = static_cast<int>(mine.size()), np;
-  MPI_Comm_size(comm, &np);
-  std::vector<int> counts(np), displs(np, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int q = 1; q < np; ++q) displs[q] = displs[q - 1] + counts[q - 1];
-  std::vector<double> all(displs.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
+  const std::vector<double> all = gather_rows(mine, comm);
   std::vector<DomainPressure> rows;
   for (std::size_t k = 0; k < all.size(); k += 2) rows.push_back({all[k], all[k + 1]});
   std::sort(rows.begin(), rows.end());

@@ -17,19 +17,7 @@ namespace {
 int rank() { return world_rank(); }
 std::string workdir() { return mpi_workdir(); }
 
-std::string specimen()
-{
-  const std::string path = workdir() + "/specimen.data";
-  if (rank() == 0) {
-    pipedomain::PackingSpec s;
-    s.xhi = 0.25;
-    s.yhi = 0.5;
-    s.seed = 5;
-    pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "test specimen");
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
-  return path;
-}
+std::string specimen() { return shared_packing("specimen.data", 0.25, 0.5, 5); }
 
 // Model definition shared by the fresh and the restarted run (pair style after read_restart).
 // contacts: granular contact in parallel with the bonds, or bonds alone.

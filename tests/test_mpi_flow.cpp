@@ -12,19 +12,7 @@
 
 namespace {
 
-std::string packing()
-{
-  const std::string path = mpi_workdir() + "/flow.data";
-  if (world_rank() == 0) {
-    pipedomain::PackingSpec s;
-    s.xhi = 0.5;
-    s.yhi = 0.4;
-    s.seed = 12;
-    pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "mpi flow test");
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
-  return path;
-}
+std::string packing() { return shared_packing("flow.data", 0.5, 0.4, 12); }
 
 // A fast fluid (mu 1e-9 Pa s) so that pressures and their forces change within a short
 // mechanical run: ~30 fluid sub-steps per step of 2e-7 s.

@@ -18,19 +18,7 @@ std::string workdir() { return mpi_workdir(); }
 
 constexpr double W = 0.5, H = 0.4;
 
-std::string packing()
-{
-  const std::string path = workdir() + "/pack.data";
-  if (rank() == 0) {
-    pipedomain::PackingSpec s;
-    s.xhi = W;
-    s.yhi = H;
-    s.seed = 11;
-    pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "mpi polygon test");
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
-  return path;
-}
+std::string packing() { return shared_packing("pack.data", W, H, 11); }
 
 // The sample sits in a box periodic in x (its sides are not bonded across): drifting it
 // by a box length in x takes every particle through every subdomain and back to the start.

@@ -1,24 +1,11 @@
 #include "fix_pipedomain_pressure.h"
 
-#include "error.h"
-#include "utils.h"
-
 #include <cstring>
 
 using namespace LAMMPS_NS;
 
-namespace {
-int slots_or_fail(LAMMPS *lmp, int narg, char **arg)
-{
-  if (narg != 4) lmp->error->all(FLERR, "Illegal fix PIPEDOMAIN/PRESSURE command (internal fix)");
-  const int n = utils::inumeric(FLERR, arg[3], false, lmp);
-  if (n < 1) lmp->error->all(FLERR, "Fix PIPEDOMAIN/PRESSURE needs at least one slot");
-  return n;
-}
-}    // namespace
-
 FixPipedomainPressure::FixPipedomainPressure(LAMMPS *lmp, int narg, char **arg) :
-    PerAtomRecordFix(lmp, narg, arg, 2 * slots_or_fail(lmp, narg, arg), "Pipe-domain pressures"),
+    PerAtomRecordFix(lmp, narg, arg, 2 * slots_argument(lmp, narg, arg), "Pipe-domain pressures"),
     nslot(width() / 2)
 {
 }

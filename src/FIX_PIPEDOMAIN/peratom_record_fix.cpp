@@ -3,6 +3,7 @@
 #include "atom.h"
 #include "error.h"
 #include "memory.h"
+#include "utils.h"
 
 #include <cstring>
 
@@ -26,6 +27,14 @@ PerAtomRecordFix::~PerAtomRecordFix()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(data);
+}
+
+int PerAtomRecordFix::slots_argument(LAMMPS *lmp, int narg, char **arg)
+{
+  if (narg != 4) lmp->error->all(FLERR, "Illegal fix {} command (internal fix)", narg > 2 ? arg[2] : "");
+  const int n = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (n < 1) lmp->error->all(FLERR, "Fix {} needs at least one slot", arg[2]);
+  return n;
 }
 
 void PerAtomRecordFix::grow_arrays(int nmax)

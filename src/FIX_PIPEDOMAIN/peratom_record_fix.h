@@ -21,6 +21,8 @@ class PerAtomRecordFix : public Fix {
   int setmask() override { return 0; }
 
   double *row(int i) { return data[i]; }
+  // the slot count of an internal fix "ID group STYLE N", checked
+  static int slots_argument(class LAMMPS *lmp, int narg, char **arg);
   int width() const { return nwidth; }
 
   void grow_arrays(int) override;
