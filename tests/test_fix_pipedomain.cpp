@@ -218,3 +218,23 @@ TEST(FixPipedomain, BoundaryPipesCarryTheReservoirPressure)
   EXPECT_NEAR(s.eval("f_flow[7]"), 0.5 * P0, 0.1 * P0);
   EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
 }
+
+TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
+{
+  LammpsSession s;
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no", column_regions()));
+  s.cmds({"timestep 50", "run 300"});
+  const auto before = all_pressures(s, MPI_COMM_WORLD);
+  s.cmds(cut_bonds(0.08, 0.12, 0.28, 0.32));    // the faces there merge: a rebuild
+  EXPECT_EQ(s.eval("c_net[9]"), 2);
+  const auto after = all_pressures(s, MPI_COMM_WORLD);
+  int kept = 0;
+  for (const auto &a : after) {
+    auto it = std::lower_bound(before.begin(), before.end(), a);
+    if (it == before.end() || it->id != a.id) continue;
+    ++kept;
+    EXPECT_EQ(a.p, it->p);
+  }
+  EXPECT_GT(kept, static_cast<int>(after.size()) * 9 / 10);
+  EXPECT_LT(after.size(), before.size());
+}

@@ -17,6 +17,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "output.h"
 #include "region.h"
 #include "update.h"
 #include "utils.h"
@@ -38,7 +39,8 @@ constexpr int NOUT = 4;    // per-atom scratch: pressure sum, domain count, fx, 
 FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), compute_id(nullptr), net(nullptr), table(nullptr), mu(1e-3),
     law(UpdateLaw::FLOW), contact_kn(0.0), forces_on(1), every(1), safety(0.9), p_initial(0.0),
-    local_pipes(0), last_rebuilds(-1.0), have_state(false), tables_fresh(false), fluid_time(0.0), inflow_total(0.0),
+    local_pipes(0), last_rebuilds(-1.0), have_state(false), tables_fresh(false),
+ fluid_time(0.0), inflow_total(0.0),
     stored_added(0.0), dvolume_total(0.0), dt_bound(0.0), substeps(0), comm_mode(COMM_TABLE),
     nslot(0), nmax_loads(0), loads(nullptr), nmax_out(0), out(nullptr), out_atom(nullptr),
     nrows(0), rows(nullptr)
@@ -165,6 +167,9 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
+  load_ptr_valid = false;
+  tables_complete = false;
+  load_width = 1;
   vector_flag = 1;
   size_vector = NBASE + static_cast<int>(conditions.size() + monitors.size());
   global_freq = 1;
@@ -273,8 +278,13 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   const bool fluid = update->ntimestep % every == 0;
   const bool reneighbored = neighbor->ago == 0;
   if (reneighbored) {
-    comm_mode = COMM_TABLE;
-    comm->forward_comm_fix(this);
+    load_ptr_valid = false;
+    if (tables_complete) {
+      comm_mode = COMM_TABLE;
+      comm->forward_comm_fix(this);
+    } else {
+      publish_by_tag();    // a rebuild may follow and reads every pressure from the tables
+    }
   }
   // between fluid updates nothing moves the pressures: the network is only brought up to
   // date (re-map, rebuild) when atoms were re-neighboured, and the fluid forces of the last
@@ -367,7 +377,8 @@ void FixPipedomain::sync_state()
     for (int d = 0; d < nd; ++d) local_of[net->dom_id[d]] = d;
     other_local.assign(nside, -1);
     twin_side.assign(nside, -1);
-    load_hint.assign(nside, 0);
+    load_ptr.assign(nside, nullptr);
+    load_ptr_valid = false;
     shared_domains.clear();
     for (int d = 0; d < nd; ++d) {
       bool shared = false;
@@ -490,17 +501,23 @@ void FixPipedomain::classify_sides()
 // ghosts so that both sides of a pipe read the same value.
 void FixPipedomain::fill_loads()
 {
-  const int nb = std::max(atom->bond_per_atom, 1);
-  if (atom->nmax > nmax_loads) {
-    nmax_loads = atom->nmax;
+  const int nlocal = atom->nlocal;
+  int most = 0, most_all = 0;
+  for (int i = 0; i < nlocal; ++i) most = std::max(most, atom->num_bond[i]);
+  MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
+  const int width = 1 + 3 * std::max(most_all, 1);
+  if (atom->nmax > nmax_loads || width != load_width) {
+    nmax_loads = std::max(nmax_loads, atom->nmax);
+    load_width = width;
     memory->destroy(loads);
-    memory->create(loads, nmax_loads, 1 + 3 * nb, "pipedomain:loads");
+    memory->create(loads, nmax_loads, load_width, "pipedomain:loads");
+    load_ptr_valid = false;
   }
   auto *bp = dynamic_cast<BondParallel *>(force->bond);
   FixBondParallelState *st = bp ? bp->state_fix() : nullptr;
-  const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i) {
     int n = 0;
+    double *row = loads[i];
     for (int m = 0; m < atom->num_bond[i]; ++m) {
       const int type = atom->bond_type[i][m];
       double force = 0.0, orig = std::abs(type);
@@ -511,12 +528,12 @@ void FixPipedomain::fill_loads()
           if (rec[FixBondParallelState::BOND_TYPE] > 0) orig = rec[FixBondParallelState::BOND_TYPE];
         }
       }
-      loads[i][1 + 3 * n] = ubuf(atom->bond_atom[i][m]).d;
-      loads[i][2 + 3 * n] = force;
-      loads[i][3 + 3 * n] = orig;
+      row[1 + 3 * n] = ubuf(atom->bond_atom[i][m]).d;
+      row[2 + 3 * n] = force;
+      row[3 + 3 * n] = orig;
       ++n;
     }
-    loads[i][0] = n;
+    row[0] = n;
   }
   comm_mode = COMM_LOADS;
   comm->forward_comm_fix(this);
@@ -530,24 +547,23 @@ void FixPipedomain::update_conductances()
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   const int nd = net->num_domains();
-  // the bond's row in the loads table: on u (partner v) or on v (partner u); hint = slot
-  auto bond_of = [&](int i, tagint partner, int &hint, double &force, double &type) {
+  // the bond's (force, type) in the loads table: on u (partner v) or on v (partner u)
+  auto find_bond = [&](int i, tagint partner) -> const double * {
     const double *row = loads[i];
     const int n = static_cast<int>(row[0]);
-    if (hint < n && static_cast<tagint>(ubuf(row[1 + 3 * hint]).i) == partner) {
-      force = row[2 + 3 * hint];
-      type = row[3 + 3 * hint];
-      return true;
-    }
     for (int q = 0; q < n; ++q)
-      if (static_cast<tagint>(ubuf(row[1 + 3 * q]).i) == partner) {
-        hint = q;
-        force = row[2 + 3 * q];
-        type = row[3 + 3 * q];
-        return true;
-      }
-    return false;
+      if (static_cast<tagint>(ubuf(row[1 + 3 * q]).i) == partner) return row + 2 + 3 * q;
+    return nullptr;
   };
+  if (!load_ptr_valid) {
+    for (int d = 0; d < nd; ++d)
+      for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+        const int u = net->side_atom[k], v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
+        const double *p = find_bond(u, tag[v]);
+        load_ptr[k] = p ? p : find_bond(v, tag[u]);
+      }
+    load_ptr_valid = true;
+  }
   const bool typed = !a0_type.empty();
   for (int d = 0; d < nd; ++d) {
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
@@ -565,9 +581,8 @@ void FixPipedomain::update_conductances()
       const int u = net->side_atom[k], v = net->side_atom[k + 1 < k1 ? k + 1 : k0];
       const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
       const double dist = std::sqrt(dx * dx + dy * dy), L = radius[u] + radius[v];
-      double fb = 0.0, type = 0.0;
-      int &hint = load_hint[k];
-      if (!bond_of(u, tag[v], hint, fb, type)) bond_of(v, tag[u], hint, fb, type);
+      const double *load = load_ptr[k];
+      const double fb = load ? load[0] : 0.0, type = load ? load[1] : 0.0;
       const double force = fb + contact_kn * std::max(0.0, L - dist);
       double a;
       const int t = static_cast<int>(type);
@@ -600,7 +615,8 @@ void FixPipedomain::publish(bool all)
         error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
                    "of compute {}", atom->tag[net->side_atom[k]], table->slots(), compute_id);
   };
-  if (all || !tables_fresh) {
+  const bool every_domain = all || !tables_fresh;
+  if (every_domain) {
     const int nd = net->num_domains();
     for (int d = 0; d < nd; ++d) put_domain(d);
   } else {
@@ -610,6 +626,25 @@ void FixPipedomain::publish(bool all)
   comm->reverse_comm_fix(this);
   comm->forward_comm_fix(this);
   tables_fresh = true;
+  tables_complete = every_domain;
+}
+
+// After re-neighbouring the domains' vertex indices are stale until the compute re-maps
+// them; the pressures go to the vertices found by tag (any image: ghosts are merged).
+void FixPipedomain::publish_by_tag()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = nlocal; i < nall; ++i) table->clear(i);
+  const int nd = static_cast<int>(pressure.size());
+  for (int d = 0; d < nd && d < net->num_domains(); ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      const int i = atom->map(static_cast<tagint>(net->side_tag[k]));
+      if (i >= 0) table->put(i, net->dom_id[d], pressure[d]);
+    }
+  comm_mode = COMM_TABLE;
+  comm->reverse_comm_fix(this);
+  comm->forward_comm_fix(this);
+  tables_complete = true;
 }
 
 double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
@@ -669,7 +704,10 @@ void FixPipedomain::fluid_step(double dt, bool last)
   double dv_all = 0.0;
   if (law == UpdateLaw::CLASSIC) MPI_Allreduce(&dv, &dv_all, 1, MPI_DOUBLE, MPI_SUM, world);
   dvolume_total += dv_all;
-  publish(last);
+  // all pressures into the tables at the end of a run and before a restart file; otherwise
+  // only those other ranks read (re-neighbouring steps complete the tables by tag)
+  const bool complete = last && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep);
+  publish(complete);
 }
 
 // Eq. 1 on every vertex of every owned domain. Contributions to ghost vertices go to their
@@ -814,7 +852,7 @@ int FixPipedomain::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fl
 {
   int m = 0;
   if (comm_mode == COMM_LOADS) {
-    const int w = 1 + 3 * std::max(atom->bond_per_atom, 1);
+    const int w = load_width;
     for (int k = 0; k < n; ++k) {
       std::memcpy(buf + m, loads[list[k]], sizeof(double) * w);
       m += w;
@@ -833,7 +871,7 @@ void FixPipedomain::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   if (comm_mode == COMM_LOADS) {
-    const int w = 1 + 3 * std::max(atom->bond_per_atom, 1);
+    const int w = load_width;
     for (int i = first; i < first + n; ++i) {
       std::memcpy(loads[i], buf + m, sizeof(double) * w);
       m += w;
@@ -901,7 +939,7 @@ void FixPipedomain::restart(char *buf)
 
 double FixPipedomain::memory_usage()
 {
-  double bytes = static_cast<double>(nmax_loads) * (1 + 3 * std::max(atom->bond_per_atom, 1)) * sizeof(double);
+  double bytes = static_cast<double>(nmax_loads) * load_width * sizeof(double);
   bytes += static_cast<double>(nmax_out) * (NOUT + 3) * sizeof(double);
   bytes += (pressure.size() * 8 + cond.size() * 4) * sizeof(double);
   return bytes;

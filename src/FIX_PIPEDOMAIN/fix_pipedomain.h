@@ -101,7 +101,10 @@ class FixPipedomain : public Fix {
   std::vector<int> own_slot, other_slot;    // table slots last used per side (hints)
   std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
   std::vector<int> twin_side;               // per side: the same pipe in that domain, else -1
-  std::vector<int> load_hint;               // per side: slot of the bond in the loads table
+  std::vector<const double *> load_ptr;     // per side: the bond's (force, type) in loads, or null
+  bool load_ptr_valid;                      // until re-neighbouring or a new loads array
+  bool tables_complete;                     // every domain's pressure is in the tables
+  int load_width;                           // 1 + 3 x most bonds stored on one atom
   std::vector<int> shared_domains;          // domains with a neighbour on another rank
   double last_rebuilds;
   bool have_state;
@@ -128,6 +131,7 @@ class FixPipedomain : public Fix {
   void fill_loads();
   void update_conductances();
   void publish(bool all);
+  void publish_by_tag();
   void gather_other_pressures();
   void fluid_step(double dt, bool last);
   void pre_reverse_forces();
