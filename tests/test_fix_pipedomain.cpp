@@ -238,3 +238,18 @@ TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
   EXPECT_GT(kept, static_cast<int>(after.size()) * 9 / 10);
   EXPECT_LT(after.size(), before.size());
 }
+
+TEST(FixPipedomain, ClassicLawBuildsUndrainedPressureEqEightDoesNot)
+{
+  // a closed sample squeezed affinely by 0.1 % in x and y: the classic update gives every
+  // domain dP = Kf (V/V' - 1) at once; Eq. 8 has no mechanical volume term
+  for (const std::string law : {"classic", "flow"}) {
+    LammpsSession s;
+    s.cmds(flow_model(random_column(), "law " + law + " storage 6e9 0.18 2e9 forces no", {}));
+    s.cmds({"timestep 1e-3", "run 1", "change_box all x scale 0.999 y scale 0.999 remap", "run 1"});
+    const double expect = law == "classic" ? 2e9 * (1.0 / (0.999 * 0.999) - 1.0) : 0.0;
+    EXPECT_NEAR(s.eval("f_flow[5]"), expect, 1e-6 * 2e9 * 2e-3) << law;
+    EXPECT_NEAR(s.eval("f_flow[6]"), expect, 1e-6 * 2e9 * 2e-3) << law;
+    EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12) << law;
+  }
+}
