@@ -91,3 +91,38 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
   RecordProperty("rel_diff_pressure", sci(dp / pmax));
   RecordProperty("rel_diff_positions", sci(moved > 0 ? dx / moved : 0.0));
 }
+
+TEST(MpiFlow, RestartOnManyRanksContinuesTheRun)
+{
+  const std::string data = packing(), restart = mpi_workdir() + "/flow.restart";
+  std::vector<DomainPressure> cont;
+  {
+    LammpsSession s;
+    build(s, data);
+    s.cmd("run 100");
+    cont = all_pressures(s, MPI_COMM_WORLD);
+  }
+  {
+    LammpsSession s;
+    build(s, data);
+    s.cmd("write_restart " + restart);
+  }
+  LammpsSession s;
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *",
+          "region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box",
+          "compute net all pipedomain/polygon",
+          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0",
+          "fix nve all nve/sphere disc", "fix plane all enforce2d", "thermo_style custom step f_flow[*]",
+          "run 100"});
+  const auto after = all_pressures(s, MPI_COMM_WORLD);
+  ASSERT_EQ(after.size(), cont.size());
+  double pmax = 0.0, dp = 0.0;
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    ASSERT_EQ(after[k].id, cont[k].id);
+    pmax = std::max(pmax, std::fabs(cont[k].p));
+    dp = std::max(dp, std::fabs(after[k].p - cont[k].p));
+  }
+  // velocity-dependent forces are absent (no damping): only the order of sums can differ
+  EXPECT_LT(dp, 1e-10 * pmax);
+  RecordProperty("rel_diff_pressure", sci(dp / pmax));
+}

@@ -258,7 +258,9 @@ double FixPipedomain::value_of(const Condition &c)
 
 void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
 {
-  // atoms were re-sorted and ghosts rebuilt: owners' tables are current, ghosts' are not
+  // atoms were re-sorted and ghosts rebuilt: owners' tables are current, ghosts' are not,
+  // and pointers into per-atom rows are stale
+  load_ptr_valid = false;
   comm_mode = COMM_TABLE;
   comm->forward_comm_fix(this);
   net->sync_network();
