@@ -253,3 +253,45 @@ TEST(FixPipedomain, ClassicLawBuildsUndrainedPressureEqEightDoesNot)
     EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12) << law;
   }
 }
+
+TEST(FixPipedomain, CavityPressurePushesItsRimOutwards)
+{
+  // a pressurised hole in a hexagonal block, domains still at 0: only the rim is pushed,
+  // away from the hole, and the pushes of a closed cavity add up to zero
+  const std::string data = tmp("hexhole.data");
+  write_hex_columns(data, 30, 30, R);
+  const double xc = std::sqrt(3.0) * R * 14.5, yc = 2 * R * 15;
+  const std::string c = std::to_string(xc) + " " + std::to_string(yc);
+  LammpsSession s;
+  auto scene = data_scene(data, "f f p", 0.15);
+  scene.insert(scene.end(), {"region hole cylinder z " + c + " 0.12 INF INF units box", "delete_atoms region hole",
+                             "region rim cylinder z " + c + " 0.16 INF INF units box"});
+  auto m = bonded_model();
+  scene.insert(scene.end(), m.begin(), m.end());
+  // the hole has ~30 vertices: below the default void/vertices, so say it is a cavity
+  scene.insert(scene.end(), {"compute net all pipedomain/polygon void/vertices 20",
+                             "fix flow all pipedomain net mu 0.8 boundary rim 1e6",
+                             "thermo_style custom step f_flow[*] c_net[2] c_net[11]", "run 0"});
+  s.cmds(scene);
+  ASSERT_EQ(s.eval("c_net[2]"), 2);    // the outer boundary and the cavity
+  auto *fix = flow_fix(s);
+  double **x = s.lmp->atom->x;
+  double fx = 0.0, fy = 0.0, gross = 0.0;
+  int pushed = 0;
+  for (int i = 0; i < s.lmp->atom->nlocal; ++i) {
+    const double *f = fix->array_atom[i];
+    fx += f[1];
+    fy += f[2];
+    const double mag = std::hypot(f[1], f[2]);
+    gross += mag;
+    if (mag > 1e-9 * P0 * R) {
+      ++pushed;
+      const double rx = x[i][0] - xc, ry = x[i][1] - yc;
+      EXPECT_GT(f[1] * rx + f[2] * ry, 0.9 * mag * std::hypot(rx, ry) * 0.5);    // outwards
+      EXPECT_LT(std::hypot(rx, ry), 0.16);                                      // on the rim
+    }
+  }
+  EXPECT_GT(pushed, 20);
+  EXPECT_NEAR(fx, 0.0, 1e-12 * gross);
+  EXPECT_NEAR(fy, 0.0, 1e-12 * gross);
+}

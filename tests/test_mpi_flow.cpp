@@ -22,7 +22,7 @@ void build(LammpsSession &s, const std::string &data)
   s.cmds({"region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box"});
   s.cmds(bonded_model());
   s.cmds({"compute net all pipedomain/polygon",
-          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0",
+          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0 boundary top 5e6",
           "fix nve all nve/sphere disc", "fix plane all enforce2d", "timestep 2e-7",
           "thermo_style custom step f_flow[*]", "thermo 50", "run 200"});
 }
@@ -111,7 +111,7 @@ TEST(MpiFlow, RestartOnManyRanksContinuesTheRun)
   s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *",
           "region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box",
           "compute net all pipedomain/polygon",
-          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0",
+          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0 boundary top 5e6",
           "fix nve all nve/sphere disc", "fix plane all enforce2d", "thermo_style custom step f_flow[*]",
           "run 100"});
   const auto after = all_pressures(s, MPI_COMM_WORLD);

@@ -311,6 +311,19 @@ void ComputePipedomainPolygon::remap()
       dom_ref[2 * d + 1] = atom->x[side_atom[dom_first[d]]][1];
     }
   }
+  // void corners: the corner by tag (the prev atom is owned here), its neighbours next to it
+  for (int cn = 0; cn < num_corners() && !missing; ++cn) {
+    const int prev = atom->map(static_cast<tagint>(corner_tag[3 * cn]));
+    const int mid = prev < 0 ? -1 : domain->closest_image(prev, atom->map(static_cast<tagint>(corner_tag[3 * cn + 1])));
+    const int next = mid < 0 ? -1 : domain->closest_image(mid, atom->map(static_cast<tagint>(corner_tag[3 * cn + 2])));
+    if (next < 0 || !within_reach(prev, mid) || !within_reach(mid, next)) {
+      missing = 1;
+      break;
+    }
+    corner_atom[3 * cn] = prev;
+    corner_atom[3 * cn + 1] = mid;
+    corner_atom[3 * cn + 2] = next;
+  }
   int any = 0;
   MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) rebuild();
@@ -490,6 +503,10 @@ void ComputePipedomainPolygon::rebuild()
 
   // ---- faces no rank can close alone, and voids: stitched from every rank's half-edges ----
   std::vector<double> mine;
+  struct Corner {
+    int prev, corner, next;    // local vertices
+  };
+  std::vector<Corner> corner_candidates;
   for (int v = 0; v < nv; ++v) {
     if (!seed[v]) continue;
     const int *out = graph.outgoing(v);
@@ -504,6 +521,7 @@ void ComputePipedomainPolygon::rebuild()
       const double rec[RECORD_DOUBLES] = {ubuf(vtag(v)).d, ubuf(vtag(t)).d, ubuf(vtag(w)).d,
                                           vx[v], vy[v], vx[t] - vx[v], vy[t] - vy[v]};
       mine.insert(mine.end(), rec, rec + RECORD_DOUBLES);
+      corner_candidates.push_back({v, t, w});
     }
   }
   int nmine = static_cast<int>(mine.size());
@@ -568,6 +586,17 @@ void ComputePipedomainPolygon::rebuild()
     vd.perimeter = s.geometry.perimeter;
     void_keys.push_back(face_key(n, tags.data()));
     voids.push_back(std::move(vd));
+  }
+
+  corner_tag.clear();
+  corner_atom.clear();
+  corner_void.clear();
+  for (const auto &cr : corner_candidates) {
+    auto it = void_of_half_edge.find(pair_key(vtag(cr.prev), vtag(cr.corner)));
+    if (it == void_of_half_edge.end()) continue;
+    corner_tag.insert(corner_tag.end(), {vtag(cr.prev), vtag(cr.corner), vtag(cr.next)});
+    corner_atom.insert(corner_atom.end(), {vertices[cr.prev], vertices[cr.corner], vertices[cr.next]});
+    corner_void.push_back(it->second);
   }
 
   // ---- ids: kept from the anchor's records while the cycle is unchanged ----

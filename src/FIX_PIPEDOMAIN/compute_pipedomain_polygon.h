@@ -73,6 +73,12 @@ class ComputePipedomainPolygon : public Compute {
   std::vector<char> side_void;             // 1 if that face is a void
   std::vector<int> side_type;              // bond type at the last rebuild (0 broken, -1 contact)
   std::vector<Void> voids;                 // all voids, the same on every rank
+  // void corners of this rank (the void half-edge prev -> corner leaves an owned atom):
+  // a corner particle between two void pipes, where a void pressure pushes it (Eq. 1)
+  int num_corners() const { return static_cast<int>(corner_void.size()); }
+  std::vector<std::int64_t> corner_tag;    // 3 per corner: prev, corner, next
+  std::vector<int> corner_atom;            // 3 per corner, local indices
+  std::vector<int> corner_void;            // index into voids
   double global[NOUTPUT];
 
  private:

@@ -481,6 +481,20 @@ void FixPipedomain::classify_sides()
         }
       }
     }
+  // void corners: the boundary condition of each of their two void pipes, by midpoint
+  const int nc = net->num_corners();
+  corner_bc.assign(2 * nc, -1);
+  auto void_condition = [&](double mx, double my) {
+    for (std::size_t b = 0; b < conditions.size(); ++b)
+      if (conditions[b].kind == BC_VOID && domain->regions[domain->find_region(conditions[b].region)]->match(mx, my, 0.0))
+        return static_cast<int>(b);
+    return -1;
+  };
+  for (int cn = 0; cn < nc; ++cn) {
+    const int a = net->corner_atom[3 * cn], m = net->corner_atom[3 * cn + 1], b = net->corner_atom[3 * cn + 2];
+    corner_bc[2 * cn] = void_condition(0.5 * (x[a][0] + x[m][0]), 0.5 * (x[a][1] + x[m][1]));
+    corner_bc[2 * cn + 1] = void_condition(0.5 * (x[m][0] + x[b][0]), 0.5 * (x[m][1] + x[b][1]));
+  }
   // a condition whose region holds no domain (or no void side) acts on nothing: say so
   std::vector<double> hits(conditions.size(), 0.0), all_hits(conditions.size(), 0.0);
   for (int d = 0; d < nd; ++d) {
@@ -742,6 +756,18 @@ void FixPipedomain::pre_reverse_forces()
       out[u][2] += fu[0];
       out[u][3] += fu[1];
     }
+  }
+  // a void at a boundary pressure pushes the particles on its rim (the mean of its two pipes)
+  const int nc = net->num_corners();
+  for (int cn = 0; cn < nc; ++cn) {
+    const int b1 = corner_bc[2 * cn], b2 = corner_bc[2 * cn + 1];
+    if (b1 < 0 && b2 < 0) continue;
+    const double p = 0.5 * ((b1 >= 0 ? conditions[b1].current : 0.0) + (b2 >= 0 ? conditions[b2].current : 0.0));
+    const int w = net->corner_atom[3 * cn], u = net->corner_atom[3 * cn + 1], v = net->corner_atom[3 * cn + 2];
+    double fu[2] = {0.0, 0.0};
+    corner_force(p, x[w], radius[w], x[u], radius[u], x[v], radius[v], fu);
+    out[u][2] += fu[0];
+    out[u][3] += fu[1];
   }
   comm_mode = COMM_OUTPUT;
   comm->reverse_comm_fix(this);

@@ -98,6 +98,7 @@ class FixPipedomain : public Fix {
   // per side
   std::vector<double> cond, aperture, p_other;
   std::vector<int> void_bc;    // condition index of a void side, -1 impermeable
+  std::vector<int> corner_bc;  // per void corner: conditions of its two void pipes (-1: none)
   std::vector<int> own_slot, other_slot;    // table slots last used per side (hints)
   std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
   std::vector<int> twin_side;               // per side: the same pipe in that domain, else -1
