@@ -426,6 +426,21 @@ void FixPipedomain::sync_state()
     if (nfound) pressure[d] = sum / nfound;
   }
   classify_sides();
+  double *radius = atom->radius;
+  cond_factor.assign(nside, 0.0);
+  frac_prev.assign(nside, 0.0);
+  frac_next.assign(nside, 0.0);
+  for (int d = 0; d < nd; ++d) {
+    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
+    for (int k = k0; k < k1; ++k) {
+      const int prev = k == k0 ? k1 - 1 : k - 1, next = k + 1 == k1 ? k0 : k + 1;
+      const double ru = radius[net->side_atom[k]], rp = radius[net->side_atom[prev]],
+                   rn = radius[net->side_atom[next]];
+      cond_factor[k] = 1.0 / (12.0 * mu * (ru + rn));
+      frac_prev[k] = ru / (ru + rp);
+      frac_next[k] = ru / (ru + rn);
+    }
+  }
   have_state = true;
 }
 
@@ -610,7 +625,7 @@ void FixPipedomain::update_conductances()
         a = aperture_law.aperture(force, dist - L);
       }
       aperture[k] = a;
-      cond[k] = conductance(a, mu, L);
+      cond[k] = a * a * a * cond_factor[k];    // Eq. 2 with L = R1 + R2
     }
   }
 }
@@ -672,54 +687,47 @@ double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
   return p;
 }
 
-void FixPipedomain::gather_other_pressures()
-{
-  const int nd = net->num_domains();
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
-      if (net->side_void[k]) p_other[k] = void_bc[k] >= 0 ? conditions[void_bc[k]].current : pressure[d];
-      else if (other_local[k] >= 0) p_other[k] = pressure[other_local[k]];
-      else p_other[k] = table_lookup(net->side_atom[k], net->side_other[k], other_slot[k]);
-    }
-}
-
 void FixPipedomain::fluid_step(double dt, bool last)
 {
   const DomainSet s = domain_set();
-  gather_other_pressures();
-  net_inflow(s, p_other.data(), pressure.data(), inflow.data());
   const int nd = net->num_domains();
-  std::vector<double> rate(conditions.size() + 1, 0.0);
+  const int nb = static_cast<int>(conditions.size());
+  // per condition: rate into the sample; then the volume stored and the classic law's dV
+  std::vector<double> sums(nb + 2, 0.0);
+  // one pass: the pressure across every pipe, the net inflow, and the boundary rates
   for (int d = 0; d < nd; ++d) {
+    const double pd = pressure[d];
+    double q = 0.0;
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      double po;
+      if (net->side_void[k]) po = void_bc[k] >= 0 ? conditions[void_bc[k]].current : pd;
+      else if (other_local[k] >= 0) po = pressure[other_local[k]];
+      else po = table_lookup(net->side_atom[k], net->side_other[k], other_slot[k]);
+      p_other[k] = po;
+      const double dq = cond[k] * (po - pd);
+      q += dq;
+      if (void_bc[k] >= 0 && !fixed[d]) sums[void_bc[k]] += dq;
+    }
     if (inject_by[d] >= 0 && !fixed[d]) {
-      const double q = conditions[inject_by[d]].current * inject_share[d];
-      inflow[d] += q;
-      rate[inject_by[d]] += q;
+      const double qi = conditions[inject_by[d]].current * inject_share[d];
+      q += qi;
+      sums[inject_by[d]] += qi;
     }
-    if (fixed[d]) {
-      rate[fixed_by[d]] -= inflow[d];    // what leaves a fixed domain enters the sample
-      continue;
-    }
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
-      if (void_bc[k] >= 0) rate[void_bc[k]] += cond[k] * (p_other[k] - pressure[d]);
+    if (fixed[d]) sums[fixed_by[d]] -= q;    // what leaves a fixed domain enters the sample
+    else if (law == UpdateLaw::CLASSIC) sums[nb + 1] += dvolume[d];
+    inflow[d] = q;
   }
-  double dv = 0.0;
-  if (law == UpdateLaw::CLASSIC)
-    for (int d = 0; d < nd; ++d)
-      if (!fixed[d]) dv += dvolume[d];
-  rate.back() = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data());
-  std::vector<double> all(rate.size());
-  MPI_Allreduce(rate.data(), all.data(), static_cast<int>(rate.size()), MPI_DOUBLE, MPI_SUM, world);
+  sums[nb] = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data());
+  std::vector<double> all(sums.size());
+  MPI_Allreduce(sums.data(), all.data(), nb + 2, MPI_DOUBLE, MPI_SUM, world);
   double total = 0.0;
-  for (std::size_t b = 0; b < conditions.size(); ++b) {
+  for (int b = 0; b < nb; ++b) {
     conditions[b].rate = all[b];
     total += all[b];
   }
   inflow_total += total * dt;
-  stored_added += all.back();
-  double dv_all = 0.0;
-  if (law == UpdateLaw::CLASSIC) MPI_Allreduce(&dv, &dv_all, 1, MPI_DOUBLE, MPI_SUM, world);
-  dvolume_total += dv_all;
+  stored_added += all[nb];
+  dvolume_total += all[nb + 1];
   // all pressures into the tables at the end of a run and before a restart file; otherwise
   // only those other ranks read (re-neighbouring steps complete the tables by tag)
   const bool complete = last && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep);
@@ -744,14 +752,15 @@ void FixPipedomain::pre_reverse_forces()
   double **x = atom->x;
   double *radius = atom->radius;
   const int nd = net->num_domains();
+  const int *vat = net->side_atom.data();
   for (int d = 0; d < nd; ++d) {
-    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1], n = k1 - k0;
-    for (int k = 0; k < n; ++k) {
-      const int w = net->side_atom[k0 + (k + n - 1) % n], u = net->side_atom[k0 + k],
-                v = net->side_atom[k0 + (k + 1) % n];
+    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
+    const double p = pressure[d];
+    for (int k = k0; k < k1; ++k) {
+      const int w = vat[k == k0 ? k1 - 1 : k - 1], u = vat[k], v = vat[k + 1 == k1 ? k0 : k + 1];
       double fu[2] = {0.0, 0.0};
-      corner_force(pressure[d], x[w], radius[w], x[u], radius[u], x[v], radius[v], fu);
-      out[u][0] += pressure[d];
+      corner_force_at(p, x[w], x[u], x[v], frac_prev[k], frac_next[k], fu);
+      out[u][0] += p;
       out[u][1] += 1.0;
       out[u][2] += fu[0];
       out[u][3] += fu[1];

@@ -99,6 +99,9 @@ class FixPipedomain : public Fix {
   std::vector<double> cond, aperture, p_other;
   std::vector<int> void_bc;    // condition index of a void side, -1 impermeable
   std::vector<int> corner_bc;  // per void corner: conditions of its two void pipes (-1: none)
+  // per side, from the radii (fixed): 1/(12 mu L) of its pipe, and where the vertex's contact
+  // points sit on its two pipes (R_u/(R_u + R_prev), R_u/(R_u + R_next))
+  std::vector<double> cond_factor, frac_prev, frac_next;
   std::vector<int> own_slot, other_slot;    // table slots last used per side (hints)
   std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
   std::vector<int> twin_side;               // per side: the same pipe in that domain, else -1
@@ -133,7 +136,6 @@ class FixPipedomain : public Fix {
   void update_conductances();
   void publish(bool all);
   void publish_by_tag();
-  void gather_other_pressures();
   void fluid_step(double dt, bool last);
   void pre_reverse_forces();
   void add_fluid_forces();
