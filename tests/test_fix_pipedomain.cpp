@@ -81,6 +81,14 @@ TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
   EXPECT_NEAR(s.eval("f_flow[12]"), exact, 1e-9 * exact);     // in at the top
   EXPECT_NEAR(s.eval("f_flow[13]"), -exact, 1e-9 * exact);    // out at the bottom
   EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
+
+  // a0 by bond type: twice the aperture, 8 times the flux (cubic law)
+  LammpsSession t;
+  t.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no aperture/type 1 2e-5",
+                    {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
+                     "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
+  t.cmds({"timestep 1000", "run 300"});
+  EXPECT_NEAR(t.eval("f_flow[12]"), 8 * exact, 1e-9 * 8 * exact);
 }
 
 TEST(FixPipedomain, UniformPressureGivesNoNetForceInside)

@@ -261,3 +261,21 @@ TEST(PipedomainPolygonDeath, DomainLargerThanGhostShell)
       },
       "a domain of .*vertices .* spans .* use comm_modify cutoff 0.2");
 }
+
+TEST(PipedomainPolygon, ContactsKeywordMakesTouchingPairsPipes)
+{
+  // the same packing bonded, and unbonded with contacts as pipes: the same network
+  const std::string data = random_packing(8, 0.3, 0.3);
+  LammpsSession bonded;
+  start(bonded, data_scene(data));
+  const auto ref = all_domains(network(bonded), MPI_COMM_WORLD);
+  LammpsSession touching;
+  touching.cmds(data_scene(data));
+  touching.cmds({"mass * 1.0", "set type * density/disc 2500", "pair_style zero 0.03", "pair_coeff * *",
+                 "bond_style zero", "bond_coeff *", "compute net all pipedomain/polygon contacts yes tol 1e-6",
+                 "thermo_style custom step c_net[*]", "run 0"});
+  const auto got = all_domains(network(touching), MPI_COMM_WORLD);
+  ASSERT_EQ(got.size(), ref.size());
+  expect_same_areas(sorted_areas(got), sorted_areas(ref));
+  EXPECT_EQ(touching.eval("c_net[3]"), bonded.eval("c_net[3]"));
+}

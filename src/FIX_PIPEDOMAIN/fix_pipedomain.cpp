@@ -235,6 +235,9 @@ void FixPipedomain::init()
         error->all(FLERR, "Fix pipedomain: variable {} is not equal-style", c.value.substr(2));
     }
   }
+  law_type.assign(a0_type.size(), aperture_law);
+  for (std::size_t t = 0; t < a0_type.size(); ++t)
+    if (a0_type[t] > 0.0) law_type[t].a0 = a0_type[t];
   if (force->bond && !dynamic_cast<BondParallel *>(force->bond) && comm->me == 0)
     error->warning(FLERR, "Fix pipedomain: bond style is not parallel; apertures see contact forces only");
 }
@@ -609,20 +612,18 @@ void FixPipedomain::update_conductances()
         aperture[k] = aperture[tw];
         continue;
       }
-      const int u = net->side_atom[k], v = net->side_atom[k + 1 < k1 ? k + 1 : k0];
-      const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
-      const double dist = std::sqrt(dx * dx + dy * dy), L = radius[u] + radius[v];
       const double *load = load_ptr[k];
       const double fb = load ? load[0] : 0.0, type = load ? load[1] : 0.0;
-      const double force = fb + contact_kn * std::max(0.0, L - dist);
-      double a;
       const int t = static_cast<int>(type);
-      if (typed && t > 0 && t < static_cast<int>(a0_type.size()) && a0_type[t] > 0.0) {
-        ApertureLaw law_k = aperture_law;
-        law_k.a0 = a0_type[t];
-        a = law_k.aperture(force, dist - L);
+      const ApertureLaw &law_k = typed && t > 0 && t < static_cast<int>(law_type.size()) ? law_type[t] : aperture_law;
+      double a;
+      if (fb > 0.0 && contact_kn == 0.0) {
+        a = law_k.aperture(fb, 0.0);    // compressed bond (Eq. 3): no distance needed
       } else {
-        a = aperture_law.aperture(force, dist - L);
+        const int u = net->side_atom[k], v = net->side_atom[k + 1 < k1 ? k + 1 : k0];
+        const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
+        const double dist = std::sqrt(dx * dx + dy * dy), L = radius[u] + radius[v];
+        a = law_k.aperture(fb + contact_kn * std::max(0.0, L - dist), dist - L);
       }
       aperture[k] = a;
       cond[k] = a * a * a * cond_factor[k];    // Eq. 2 with L = R1 + R2
@@ -828,6 +829,8 @@ void FixPipedomain::fill_local()
 
 double FixPipedomain::compute_vector(int n)
 {
+  // another consumer of the compute may have rebuilt the network since our last update
+  if (static_cast<int>(pressure.size()) != net->num_domains()) sync_state();
   const int nd = net->num_domains();
   if (n == STORED || n == PMIN || n == PMAX || n == PMEAN || n == NDOMAINS || n == BALANCE_ERROR) {
     double s[3] = {0.0, 0.0, 0.0}, mm[2] = {-INFINITY, -INFINITY};

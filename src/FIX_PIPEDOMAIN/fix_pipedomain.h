@@ -81,6 +81,7 @@ class FixPipedomain : public Fix {
   pipedomain::UpdateLaw law;
   pipedomain::ApertureLaw aperture_law;
   std::vector<double> a0_type;    // per bond type (index 0: contacts and types out of range)
+  std::vector<pipedomain::ApertureLaw> law_type;    // the aperture law of each bond type
   pipedomain::Storage storage_all;
   std::vector<pipedomain::Storage> storage_type;
   double contact_kn;
