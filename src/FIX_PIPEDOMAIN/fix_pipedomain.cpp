@@ -311,7 +311,18 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
       volume_prev[d] = net->dom_area[d];
     }
     // the last sub-step leaves every domain's pressure in the tables (restart, rebuilds)
+    update_sums.assign(conditions.size() + 2, 0.0);
     for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps, n == substeps - 1);
+    // one global sum per update: boundary volumes, stored volume, mechanical dV
+    const int nb = static_cast<int>(conditions.size());
+    std::vector<double> all(nb + 2);
+    MPI_Allreduce(update_sums.data(), all.data(), nb + 2, MPI_DOUBLE, MPI_SUM, world);
+    for (int b = 0; b < nb; ++b) {
+      conditions[b].rate = all[b] / dtf;    // mean rate over the update
+      inflow_total += all[b];
+    }
+    stored_added += all[nb];
+    dvolume_total += all[nb + 1];
     fluid_time += dtf;
   }
   if (fluid || reneighbored) pre_reverse_forces();
@@ -719,16 +730,11 @@ void FixPipedomain::fluid_step(double dt, bool last)
     inflow[d] = q;
   }
   sums[nb] = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data());
-  std::vector<double> all(sums.size());
-  MPI_Allreduce(sums.data(), all.data(), nb + 2, MPI_DOUBLE, MPI_SUM, world);
-  double total = 0.0;
-  for (int b = 0; b < nb; ++b) {
-    conditions[b].rate = all[b];
-    total += all[b];
-  }
-  inflow_total += total * dt;
-  stored_added += all[nb];
-  dvolume_total += all[nb + 1];
+  // this rank's share of the update's volumes; summed over ranks once per update
+  if (update_sums.size() != sums.size()) update_sums.assign(sums.size(), 0.0);
+  for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
+  update_sums[nb] += sums[nb];
+  update_sums[nb + 1] += sums[nb + 1];
   // all pressures into the tables at the end of a run and before a restart file; otherwise
   // only those other ranks read (re-neighbouring steps complete the tables by tag)
   const bool complete = last && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep);

@@ -119,6 +119,7 @@ class FixPipedomain : public Fix {
   double fluid_time, inflow_total, stored_added, dvolume_total;
   double dt_bound;
   int substeps;
+  std::vector<double> update_sums;    // this rank's volumes over the sub-steps of an update
 
   int comm_mode;
   int nslot;
