@@ -640,29 +640,19 @@ void ComputePipedomainPolygon::rebuild()
     std::sort(list.begin(), list.end(), [](const Owned &p, const Owned &q) { return p.key.target < q.key.target; });
     if (static_cast<int>(list.size()) > ns)
       error->one(FLERR, "Compute pipedomain/polygon: atom {} anchors more than {} faces; raise maxpipes", tag[i], ns);
-    std::vector<char> used(ns, 0);
-    for (auto &o : list)
-      for (int k = 0; k < ns; ++k) {
-        const double *r = old.data() + k * State::NFIELD;
-        if (r[State::ID] > 0.0 && static_cast<std::int64_t>(r[State::TARGET]) == o.key.target &&
-            double_as_hash(r[State::HASH]) == o.key.hash) {
-          o.id = static_cast<std::int64_t>(r[State::ID]) - 1;
-          used[o.id % ns] = 1;
-          break;
-        }
-      }
-    // new faces: slot from the rank of the anchor's successor among its partners, so a
-    // fresh build gives the same ids on any number of ranks
+    std::vector<FaceRecord> previous, now;
+    for (int k = 0; k < ns; ++k) {
+      const double *r = old.data() + k * State::NFIELD;
+      if (r[State::ID] > 0.0)
+        previous.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
+                            static_cast<std::int64_t>(r[State::ID]) - 1});
+    }
+    for (const auto &o : list) now.push_back({o.key.target, o.key.hash, -1});
     std::vector<std::int64_t> partners;
     for (int q = 0; q < static_cast<int>(full[i][0]); ++q) partners.push_back(ubuf(full[i][1 + 2 * q]).i);
     std::sort(partners.begin(), partners.end());
-    for (auto &o : list) {
-      if (o.id >= 0) continue;
-      int s = static_cast<int>(std::lower_bound(partners.begin(), partners.end(), o.key.target) - partners.begin()) % ns;
-      while (used[s]) s = (s + 1) % ns;
-      used[s] = 1;
-      o.id = static_cast<std::int64_t>(tag[i]) * ns + s;
-    }
+    const auto ids = assign_face_ids(tag[i], ns, previous, now, partners);
+    for (std::size_t k = 0; k < list.size(); ++k) list[k].id = ids[k];
     for (std::size_t k = 0; k < list.size(); ++k) {
       double *r = row + k * State::NFIELD;
       r[State::ID] = static_cast<double>(list[k].id + 1);

@@ -1,5 +1,6 @@
 #include "face_identity.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace pipedomain {
@@ -33,6 +34,31 @@ FaceKey face_key(int n, const std::int64_t *tags)
   for (int k = 0; k < n; ++k) h = mix(h ^ static_cast<std::uint64_t>(tags[(key.start + k) % n]));
   key.hash = h;
   return key;
+}
+
+std::vector<std::int64_t> assign_face_ids(std::int64_t anchor, int slots,
+                                          const std::vector<FaceRecord> &old,
+                                          const std::vector<FaceRecord> &faces,
+                                          const std::vector<std::int64_t> &sorted_partners)
+{
+  std::vector<std::int64_t> ids(faces.size(), -1);
+  std::vector<char> used(slots, 0);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (const auto &r : old)
+      if (r.id >= 0 && r.target == faces[f].target && r.hash == faces[f].hash) {
+        ids[f] = r.id;
+        used[r.id % slots] = 1;
+        break;
+      }
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (ids[f] >= 0) continue;
+    const auto pos = std::lower_bound(sorted_partners.begin(), sorted_partners.end(), faces[f].target);
+    int s = static_cast<int>(pos - sorted_partners.begin()) % slots;
+    while (used[s]) s = (s + 1) % slots;
+    used[s] = 1;
+    ids[f] = anchor * slots + s;
+  }
+  return ids;
 }
 
 std::uint64_t pair_signature(std::int64_t a, std::int64_t b)

@@ -23,6 +23,24 @@ struct FaceKey {
 // tags[k] is the origin of half-edge k of a cycle of n half-edges (target: tags[k+1 mod n]).
 FaceKey face_key(int n, const std::int64_t *tags);
 
+// A face an atom anchored before: the target after the anchor, the cycle hash, its id.
+struct FaceRecord {
+  std::int64_t target;
+  std::uint64_t hash;
+  std::int64_t id;
+};
+
+// Ids of the faces anchored at one atom (tag anchor), given as (target, hash) pairs.
+// - A face keeps the id of the old record with the same target and hash.
+// - A new face gets anchor * slots + s. Here s is the rank of its target among the
+//   anchor's partners (sorted tags), or the next free slot. So a fresh build gives the same
+//   ids on any number of ranks.
+// Needs faces.size() <= slots (an atom anchors at most one face per pipe).
+std::vector<std::int64_t> assign_face_ids(std::int64_t anchor, int slots,
+                                          const std::vector<FaceRecord> &old,
+                                          const std::vector<FaceRecord> &faces,
+                                          const std::vector<std::int64_t> &sorted_partners);
+
 // Order-independent signature of a set of undirected pairs: sum of a mixed hash of each
 // pair, modulo 2^64, so partial sums from MPI ranks add up to the same value in any order.
 std::uint64_t pair_signature(std::int64_t a, std::int64_t b);
