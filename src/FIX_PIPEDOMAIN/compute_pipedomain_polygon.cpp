@@ -331,13 +331,12 @@ void ComputePipedomainPolygon::remap()
 
 // Shoelace sums relative to each domain's first vertex (see polygon_geometry.h), straight
 // from the atom arrays. Areas are what the flow update needs every step; centroids and
-// perimeters only when something reads them (local output, VTK), so they are a second pass.
+// perimeters only when something reads them (local output, VTK).
 void ComputePipedomainPolygon::geometry(bool full)
 {
   double **x = atom->x;
   const int nd = num_domains();
   const int *vat = side_atom.data();
-  double area = 0.0;
   for (int d = 0; d < nd; ++d) {
     const int k0 = dom_first[d], k1 = dom_first[d + 1];
     const double x0 = x[vat[k0]][0], y0 = x[vat[k0]][1];
@@ -356,14 +355,12 @@ void ComputePipedomainPolygon::geometry(bool full)
       py = qy;
     }
     dom_area[d] = 0.5 * a2;
-    area += 0.5 * a2;
     if (full) {
       dom_cx[d] = a2 != 0.0 ? x0 + sx / (3.0 * a2) : x0;
       dom_cy[d] = a2 != 0.0 ? y0 + sy / (3.0 * a2) : y0;
       dom_perimeter[d] = per;
     }
   }
-  MPI_Allreduce(&area, &global[DOMAIN_AREA], 1, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -784,6 +781,10 @@ void ComputePipedomainPolygon::compute_vector()
 {
   invoked_vector = update->ntimestep;
   sync_network();
+  // the total area is output only: summed here, not on the per-step path of sync_network
+  double area = 0.0;
+  for (double a : dom_area) area += a;
+  MPI_Allreduce(&area, &global[DOMAIN_AREA], 1, MPI_DOUBLE, MPI_SUM, world);
 }
 
 void ComputePipedomainPolygon::compute_local()

@@ -169,6 +169,7 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
 
   load_ptr_valid = false;
   tables_complete = false;
+  loads_width_stale = true;
   load_width = 1;
   vector_flag = 1;
   size_vector = NBASE + static_cast<int>(conditions.size() + monitors.size());
@@ -268,14 +269,21 @@ void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
   comm->forward_comm_fix(this);
   net->sync_network();
   sync_state();
-  apply_conditions();
-  fill_loads();
-  update_conductances();
-  update_bound();
+  loads_width_stale = true;
+  prepare_update();
   publish(true);
   pre_reverse_forces();
   (void) eflag;
   (void) vflag;
+}
+
+// what every fluid update starts from: boundary values, bond loads, conductances, bound
+double FixPipedomain::prepare_update()
+{
+  apply_conditions();
+  fill_loads();
+  update_conductances();
+  return update_bound();
 }
 
 void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
@@ -284,6 +292,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   const bool reneighbored = neighbor->ago == 0;
   if (reneighbored) {
     load_ptr_valid = false;
+    loads_width_stale = true;    // bonds are created or removed only with re-neighbouring
     if (tables_complete) {
       comm_mode = COMM_TABLE;
       comm->forward_comm_fix(this);
@@ -299,10 +308,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     sync_state();
   }
   if (fluid) {
-    apply_conditions();
-    fill_loads();
-    update_conductances();
-    const double bound = update_bound();
+    const double bound = prepare_update();
     const double dtf = every * update->dt;
     substeps = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
     const int nd = net->num_domains();
@@ -310,9 +316,8 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
       dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
       volume_prev[d] = net->dom_area[d];
     }
-    // the last sub-step leaves every domain's pressure in the tables (restart, rebuilds)
     update_sums.assign(conditions.size() + 2, 0.0);
-    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps, n == substeps - 1);
+    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
     // one global sum per update: boundary volumes, stored volume, mechanical dV
     const int nb = static_cast<int>(conditions.size());
     std::vector<double> all(nb + 2);
@@ -325,6 +330,10 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     dvolume_total += all[nb + 1];
     fluid_time += dtf;
   }
+  // every pressure in the tables before a restart file or the end of a run (a later run or
+  // rebuild reads them); other steps send only what other ranks read
+  if (!tables_complete && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep))
+    publish(true);
   if (fluid || reneighbored) pre_reverse_forces();
   else if (forces_on) add_fluid_forces();
 }
@@ -495,34 +504,26 @@ void FixPipedomain::classify_sides()
                 MPI_SUM, world);
   for (int d = 0; d < nd; ++d)
     if (inject_by[d] >= 0) inject_share[d] = net->dom_area[d] / all_area[inject_by[d]];
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
-      if (!net->side_void[k]) continue;
-      const int u = net->side_atom[k];
-      const int v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
-      const double mx = 0.5 * (x[u][0] + x[v][0]), my = 0.5 * (x[u][1] + x[v][1]);
-      for (std::size_t b = 0; b < conditions.size(); ++b) {
-        const auto &c = conditions[b];
-        if (c.kind != BC_VOID) continue;
-        if (domain->regions[domain->find_region(c.region)]->match(mx, my, 0.0)) {
-          void_bc[k] = static_cast<int>(b);
-          break;
-        }
-      }
-    }
-  // void corners: the boundary condition of each of their two void pipes, by midpoint
-  const int nc = net->num_corners();
-  corner_bc.assign(2 * nc, -1);
-  auto void_condition = [&](double mx, double my) {
+  // the boundary condition of a void pipe between atoms i and j: the first region holding
+  // its midpoint, -1 (impermeable) if none
+  auto void_condition = [&](int i, int j) {
+    const double mx = 0.5 * (x[i][0] + x[j][0]), my = 0.5 * (x[i][1] + x[j][1]);
     for (std::size_t b = 0; b < conditions.size(); ++b)
       if (conditions[b].kind == BC_VOID && domain->regions[domain->find_region(conditions[b].region)]->match(mx, my, 0.0))
         return static_cast<int>(b);
     return -1;
   };
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+      if (net->side_void[k])
+        void_bc[k] = void_condition(net->side_atom[k], net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]]);
+  // void corners: the conditions of their two void pipes
+  const int nc = net->num_corners();
+  corner_bc.assign(2 * nc, -1);
   for (int cn = 0; cn < nc; ++cn) {
     const int a = net->corner_atom[3 * cn], m = net->corner_atom[3 * cn + 1], b = net->corner_atom[3 * cn + 2];
-    corner_bc[2 * cn] = void_condition(0.5 * (x[a][0] + x[m][0]), 0.5 * (x[a][1] + x[m][1]));
-    corner_bc[2 * cn + 1] = void_condition(0.5 * (x[m][0] + x[b][0]), 0.5 * (x[m][1] + x[b][1]));
+    corner_bc[2 * cn] = void_condition(a, m);
+    corner_bc[2 * cn + 1] = void_condition(m, b);
   }
   // a condition whose region holds no domain (or no void side) acts on nothing: say so
   std::vector<double> hits(conditions.size(), 0.0), all_hits(conditions.size(), 0.0);
@@ -547,10 +548,16 @@ void FixPipedomain::classify_sides()
 void FixPipedomain::fill_loads()
 {
   const int nlocal = atom->nlocal;
-  int most = 0, most_all = 0;
-  for (int i = 0; i < nlocal; ++i) most = std::max(most, atom->num_bond[i]);
-  MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
-  const int width = 1 + 3 * std::max(most_all, 1);
+  int width = load_width;
+  if (loads_width_stale) {
+    // every rank must pack the same width; the most bonds on one atom changes only with
+    // the bonds themselves (re-neighbouring steps, runs)
+    int most = 0, most_all = 0;
+    for (int i = 0; i < nlocal; ++i) most = std::max(most, atom->num_bond[i]);
+    MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
+    width = 1 + 3 * std::max(most_all, 1);
+    loads_width_stale = false;
+  }
   if (atom->nmax > nmax_loads || width != load_width) {
     nmax_loads = std::max(nmax_loads, atom->nmax);
     load_width = width;
@@ -699,13 +706,14 @@ double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
   return p;
 }
 
-void FixPipedomain::fluid_step(double dt, bool last)
+void FixPipedomain::fluid_step(double dt)
 {
   const DomainSet s = domain_set();
   const int nd = net->num_domains();
   const int nb = static_cast<int>(conditions.size());
   // per condition: rate into the sample; then the volume stored and the classic law's dV
-  std::vector<double> sums(nb + 2, 0.0);
+  std::vector<double> &sums = step_sums;
+  sums.assign(nb + 2, 0.0);
   // one pass: the pressure across every pipe, the net inflow, and the boundary rates
   for (int d = 0; d < nd; ++d) {
     const double pd = pressure[d];
@@ -731,14 +739,10 @@ void FixPipedomain::fluid_step(double dt, bool last)
   }
   sums[nb] = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data());
   // this rank's share of the update's volumes; summed over ranks once per update
-  if (update_sums.size() != sums.size()) update_sums.assign(sums.size(), 0.0);
   for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
   update_sums[nb] += sums[nb];
   update_sums[nb + 1] += sums[nb + 1];
-  // all pressures into the tables at the end of a run and before a restart file; otherwise
-  // only those other ranks read (re-neighbouring steps complete the tables by tag)
-  const bool complete = last && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep);
-  publish(complete);
+  publish(false);
 }
 
 // Eq. 1 on every vertex of every owned domain. Contributions to ghost vertices go to their

@@ -120,6 +120,8 @@ class FixPipedomain : public Fix {
   double dt_bound;
   int substeps;
   std::vector<double> update_sums;    // this rank's volumes over the sub-steps of an update
+  std::vector<double> step_sums;      // the same for one sub-step (kept: no allocation per sub-step)
+  bool loads_width_stale;             // the bonds may have changed: agree on the loads width again
 
   int comm_mode;
   int nslot;
@@ -138,7 +140,8 @@ class FixPipedomain : public Fix {
   void update_conductances();
   void publish(bool all);
   void publish_by_tag();
-  void fluid_step(double dt, bool last);
+  void fluid_step(double dt);
+  double prepare_update();
   void pre_reverse_forces();
   void add_fluid_forces();
   pipedomain::DomainSet domain_set() const;
