@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <unistd.h>
 
 namespace {
@@ -20,6 +21,13 @@ std::string tmp(const std::string &name)
     dir = mkdtemp(buf);
   }
   return dir + "/" + name;
+}
+
+std::string sci_string(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3e", v);
+  return buf;
 }
 
 constexpr double R = 0.0125, A0 = 1e-5, MU = 0.8, P0 = 1e6;    // MU prints exactly
@@ -135,7 +143,10 @@ TEST(FixPipedomain, SubcyclesTenTimesOverTheBoundAndBalancesMass)
   // the fluid that came in is stored: round-off only
   EXPECT_GT(s.eval("f_flow[3]"), 0.0);
   EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
-  EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-9 * s.eval("f_flow[3]"));
+  // static geometry: stored and inflow are the same sums in another order (measured 0);
+  // 1e-12 allows the round-off of ~6000 sub-steps
+  EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));
+  RecordProperty("rel_stored_vs_inflow", sci_string(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
 }
 
 TEST(FixPipedomain, JustBelowTheBoundIsStableWithoutSubcycling)
@@ -151,11 +162,14 @@ TEST(FixPipedomain, JustBelowTheBoundIsStableWithoutSubcycling)
   EXPECT_GT(s.eval("f_flow[7]"), 0.1 * P0);
 }
 
-TEST(FixPipedomain, RestartContinuesTheRun)
+class FixPipedomainRestart : public ::testing::TestWithParam<int> {};
+
+// every 1, and every 3 with runs that end between two fluid updates (step 100 and 200)
+TEST_P(FixPipedomainRestart, ContinuesTheRun)
 {
   const std::string data = random_column(), restart = tmp("flow.restart");
   const std::vector<std::string> regions = column_regions();
-  const std::string args = "pressure top 1e6 pressure bot 0";
+  const std::string args = "pressure top 1e6 pressure bot 0 every " + std::to_string(GetParam());
   std::vector<DomainPressure> cont;
   double balance = 0.0;
   {
@@ -189,6 +203,8 @@ TEST(FixPipedomain, RestartContinuesTheRun)
   EXPECT_NEAR(s.eval("f_flow[3]"), balance, 1e-12 * balance);
 }
 
+INSTANTIATE_TEST_SUITE_P(FluidEvery, FixPipedomainRestart, ::testing::Values(1, 3));
+
 TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
 {
   // a closed column (no pressure conditions) fed at a constant rate: every injected m^2 is
@@ -204,7 +220,8 @@ TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
   const double dt = s.lmp->update->dt;
   EXPECT_NEAR(s.eval("f_flow[12]"), 1e-9, 1e-21);                  // the condition's rate
   EXPECT_NEAR(s.eval("f_flow[3]"), 1e-9 * 400 * dt, 1e-12 * 1e-9 * 400 * dt);
-  EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-10 * s.eval("f_flow[3]"));
+  EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));    // measured 5.6e-15
+  RecordProperty("rel_stored_vs_injected", sci_string(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
   EXPECT_GT(s.eval("f_flow[6]"), 0.0);
   EXPECT_GE(s.eval("f_flow[5]"), 0.0);
 }
@@ -256,8 +273,12 @@ TEST(FixPipedomain, ClassicLawBuildsUndrainedPressureEqEightDoesNot)
     s.cmds(flow_model(random_column(), "law " + law + " storage 6e9 0.18 2e9 forces no", {}));
     s.cmds({"timestep 1e-3", "run 1", "change_box all x scale 0.999 y scale 0.999 remap", "run 1"});
     const double expect = law == "classic" ? 2e9 * (1.0 / (0.999 * 0.999) - 1.0) : 0.0;
-    EXPECT_NEAR(s.eval("f_flow[5]"), expect, 1e-6 * 2e9 * 2e-3) << law;
-    EXPECT_NEAR(s.eval("f_flow[6]"), expect, 1e-6 * 2e9 * 2e-3) << law;
+    // the remapped positions carry round-off eps x (box / domain size) ~ 1e-14 in V/V',
+    // i.e. ~5e-12 of the 2e-3 volume change (measured 2.8e-12); 1e-10 of the pressure
+    const double tol = 1e-10 * 2e9 * 2e-3;
+    EXPECT_NEAR(s.eval("f_flow[5]"), expect, tol) << law;
+    EXPECT_NEAR(s.eval("f_flow[6]"), expect, tol) << law;
+    if (expect > 0) RecordProperty("rel_classic", sci_string(std::fabs(s.eval("f_flow[6]") / expect - 1)));
     EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12) << law;
   }
 }
@@ -295,7 +316,9 @@ TEST(FixPipedomain, CavityPressurePushesItsRimOutwards)
     if (mag > 1e-9 * P0 * R) {
       ++pushed;
       const double rx = x[i][0] - xc, ry = x[i][1] - yc;
-      EXPECT_GT(f[1] * rx + f[2] * ry, 0.9 * mag * std::hypot(rx, ry) * 0.5);    // outwards
+      // outwards: normal to the local rim segment, which on a hexagonal lattice leans at
+      // most 60 deg from the radius (cos > 0.5); 0.45 leaves room for the lattice's jags
+      EXPECT_GT(f[1] * rx + f[2] * ry, 0.45 * mag * std::hypot(rx, ry));
       EXPECT_LT(std::hypot(rx, ry), 0.16);                                      // on the rim
     }
   }

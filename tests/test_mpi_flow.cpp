@@ -86,8 +86,9 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
   }
   EXPECT_GT(pmax, 1e5);       // the fluid got in
   EXPECT_GT(moved, 1e-12);    // and pushed the particles
-  EXPECT_LT(dp, 1e-10 * pmax);
-  EXPECT_LT(dx, 1e-10 * moved);
+  // only the order of sums can differ between decompositions (measured: 0)
+  EXPECT_LT(dp, 1e-12 * pmax);
+  EXPECT_LT(dx, 1e-12 * moved);
   RecordProperty("rel_diff_pressure", sci(dp / pmax));
   RecordProperty("rel_diff_positions", sci(moved > 0 ? dx / moved : 0.0));
 }
@@ -123,6 +124,6 @@ TEST(MpiFlow, RestartOnManyRanksContinuesTheRun)
     dp = std::max(dp, std::fabs(after[k].p - cont[k].p));
   }
   // velocity-dependent forces are absent (no damping): only the order of sums can differ
-  EXPECT_LT(dp, 1e-10 * pmax);
+  EXPECT_LT(dp, 1e-12 * pmax);
   RecordProperty("rel_diff_pressure", sci(dp / pmax));
 }
