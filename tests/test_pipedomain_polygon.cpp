@@ -202,6 +202,12 @@ TEST(PipedomainPolygon, RebuildsOnlyWhenPipesChange)
   EXPECT_EQ(s.eval("c_net[9]"), 2);
   EXPECT_EQ(all_domains(net, MPI_COMM_WORLD).size(), after.size());
 
+  // built after breakage, the broken bonds' pipes keep their material (bond type 1)
+  s.cmds({"compute net2 all pipedomain/polygon", "thermo_style custom step c_net2[1]", "run 0"});
+  auto *fresh = network(s, "net2");
+  EXPECT_EQ(fresh->num_domains(), net->num_domains());
+  for (int t : fresh->side_type) EXPECT_EQ(t, 1);
+
 }
 
 TEST(PipedomainPolygon, RestartKeepsIds)

@@ -1,5 +1,7 @@
 #include "compute_pipedomain_polygon.h"
 
+#include "bond_parallel.h"
+#include "fix_bond_parallel_state.h"
 #include "fix_pipedomain_polygon_state.h"
 
 #include "contact_search.h"
@@ -33,7 +35,6 @@ using State = FixPipedomainPolygonState;
 
 namespace {
 
-constexpr int CONTACT_TYPE = INT_MIN;    // side_type of a never-bonded contact pipe
 constexpr int RECORD_DOUBLES = 7;        // an OpenHalfEdge as doubles
 
 std::uint64_t pair_key(std::int64_t a, std::int64_t b)
@@ -169,6 +170,21 @@ void ComputePipedomainPolygon::grow_lists()
   memory->create(full, nmax_lists, 1 + 2 * maxslot, "pipedomain/polygon:full");
 }
 
+// The pipe's material: the bond's type, also once it broke (type 0; bond_style parallel
+// keeps the original in its record) or was turned off (negative type).
+int ComputePipedomainPolygon::material_type(int i, int m) const
+{
+  const int type = atom->bond_type[i][m];
+  if (type < 0) return -type;
+  if (type > 0) return type;
+  auto *bp = dynamic_cast<BondParallel *>(force->bond);
+  FixBondParallelState *st = bp ? bp->state_fix() : nullptr;
+  if (!st) return 0;
+  const double *rec = st->raw(i, m);
+  const bool same = static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m];
+  return same ? static_cast<int>(rec[FixBondParallelState::BOND_TYPE]) : 0;
+}
+
 // Bonds as stored by the owner of each atom (newton_bond: one end only), sent to ghosts.
 // Only the owner decides which bonds are pipes, so every rank sees the same pipe set.
 void ComputePipedomainPolygon::fill_stored_lists()
@@ -186,7 +202,7 @@ void ComputePipedomainPolygon::fill_stored_lists()
           error->one(FLERR, "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
                      atom->tag[i], maxslot);
         list[1 + 2 * n] = ubuf(p).d;
-        list[2 + 2 * n] = atom->bond_type[i][m];
+        list[2 + 2 * n] = material_type(i, m);
         ++n;
       }
     }
@@ -418,7 +434,7 @@ void ComputePipedomainPolygon::rebuild()
   if (contacts)
     for (const auto &p : local_contacts(vertices)) {
       edges.push_back({p.first, p.second});
-      edge_type.push_back(CONTACT_TYPE);
+      edge_type.push_back(CONTACT_PIPE);
     }
   double lmax_here = 0.0;
   std::vector<EdgeRank> ranks(edges.size());
@@ -427,7 +443,7 @@ void ComputePipedomainPolygon::rebuild()
     const double d = std::hypot(x[j][0] - x[i][0], x[j][1] - x[i][1]);
     lmax_here = std::max(lmax_here, d);
     // bonds before contacts, then the closer pair
-    ranks[e].priority = d / (radius[i] + radius[j]) + (edge_type[e] == CONTACT_TYPE ? 10.0 : 0.0);
+    ranks[e].priority = d / (radius[i] + radius[j]) + (edge_type[e] == CONTACT_PIPE ? 10.0 : 0.0);
     ranks[e].key = pair_signature(tag[i], tag[j]);
   }
   MPI_Allreduce(&lmax_here, &edge_max, 1, MPI_DOUBLE, MPI_MAX, world);

@@ -35,6 +35,7 @@ namespace LAMMPS_NS {
 
 class ComputePipedomainPolygon : public Compute {
  public:
+  static constexpr int CONTACT_PIPE = -1;    // side_type of a never-bonded contact pipe
   enum Output { DOMAINS, VOIDS, PIPES, BOUNDARY_PIPES, DROPPED, DOMAIN_AREA, CAVITY_AREA,
                 OUTER_AREA, REBUILDS, LARGEST_DOMAIN, SMALLEST_VOID, INNER_EDGES, NOUTPUT };
 
@@ -71,7 +72,8 @@ class ComputePipedomainPolygon : public Compute {
   std::vector<int> side_atom;              // its local index (the image closest along the cycle)
   std::vector<std::int64_t> side_other;    // id of the face across the pipe
   std::vector<char> side_void;             // 1 if that face is a void
-  std::vector<int> side_type;              // bond type at the last rebuild (0 broken, -1 contact)
+  std::vector<int> side_type;              // pipe material: bond type (original type of a broken
+                                           // or turned-off bond), CONTACT_PIPE for a contact
   std::vector<Void> voids;                 // all voids, the same on every rank
   // void corners of this rank (the void half-edge prev -> corner leaves an owned atom):
   // a corner particle between two void pipes, where a void pressure pushes it (Eq. 1)
@@ -113,6 +115,7 @@ class ComputePipedomainPolygon : public Compute {
   void fill_stored_lists();
   void fill_full_lists();
   bool include_bond(int i, int j) const;
+  int material_type(int i, int m) const;
   bool within_reach(int i, int j) const;
   std::vector<std::pair<int, int>> local_contacts(const std::vector<int> &vertices) const;
 };

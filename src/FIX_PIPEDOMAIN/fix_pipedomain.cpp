@@ -218,7 +218,7 @@ void FixPipedomain::post_constructor()
   if (modify->find_fix(table_id) < 0)
     modify->add_fix(fmt::format("{} all PIPEDOMAIN/PRESSURE {}", table_id, nslot));
   table = dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(table_id)]);
-  comm_forward = std::max(1 + 3 * std::max(atom->bond_per_atom, 1), table->width());
+  comm_forward = std::max(1 + 2 * std::max(atom->bond_per_atom, 1), table->width());
   comm_reverse = std::max(NOUT, table->width());
 }
 
@@ -555,7 +555,7 @@ void FixPipedomain::fill_loads()
     int most = 0, most_all = 0;
     for (int i = 0; i < nlocal; ++i) most = std::max(most, atom->num_bond[i]);
     MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
-    width = 1 + 3 * std::max(most_all, 1);
+    width = 1 + 2 * std::max(most_all, 1);
     loads_width_stale = false;
   }
   if (atom->nmax > nmax_loads || width != load_width) {
@@ -571,18 +571,14 @@ void FixPipedomain::fill_loads()
     int n = 0;
     double *row = loads[i];
     for (int m = 0; m < atom->num_bond[i]; ++m) {
-      const int type = atom->bond_type[i][m];
-      double force = 0.0, orig = std::abs(type);
-      if (st) {
+      double force = 0.0;
+      if (st && atom->bond_type[i][m] > 0) {
         const double *rec = st->raw(i, m);
-        if (static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m]) {
-          if (type > 0) force = std::max(0.0, -rec[FixBondParallelState::FN]);
-          if (rec[FixBondParallelState::BOND_TYPE] > 0) orig = rec[FixBondParallelState::BOND_TYPE];
-        }
+        if (static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m])
+          force = std::max(0.0, -rec[FixBondParallelState::FN]);
       }
-      row[1 + 3 * n] = ubuf(atom->bond_atom[i][m]).d;
-      row[2 + 3 * n] = force;
-      row[3 + 3 * n] = orig;
+      row[1 + 2 * n] = ubuf(atom->bond_atom[i][m]).d;
+      row[2 + 2 * n] = force;
       ++n;
     }
     row[0] = n;
@@ -599,12 +595,12 @@ void FixPipedomain::update_conductances()
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   const int nd = net->num_domains();
-  // the bond's (force, type) in the loads table: on u (partner v) or on v (partner u)
+  // the bond's compressive force in the loads table: on u (partner v) or on v (partner u)
   auto find_bond = [&](int i, tagint partner) -> const double * {
     const double *row = loads[i];
     const int n = static_cast<int>(row[0]);
     for (int q = 0; q < n; ++q)
-      if (static_cast<tagint>(ubuf(row[1 + 3 * q]).i) == partner) return row + 2 + 3 * q;
+      if (static_cast<tagint>(ubuf(row[1 + 2 * q]).i) == partner) return row + 2 + 2 * q;
     return nullptr;
   };
   if (!load_ptr_valid) {
@@ -630,9 +626,8 @@ void FixPipedomain::update_conductances()
         aperture[k] = aperture[tw];
         continue;
       }
-      const double *load = load_ptr[k];
-      const double fb = load ? load[0] : 0.0, type = load ? load[1] : 0.0;
-      const int t = static_cast<int>(type);
+      const double fb = load_ptr[k] ? *load_ptr[k] : 0.0;
+      const int t = net->side_type[k];
       const ApertureLaw &law_k = typed && t > 0 && t < static_cast<int>(law_type.size()) ? law_type[t] : aperture_law;
       double a;
       if (fb > 0.0 && contact_kn == 0.0) {

@@ -106,10 +106,10 @@ class FixPipedomain : public Fix {
   std::vector<int> own_slot, other_slot;    // table slots last used per side (hints)
   std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
   std::vector<int> twin_side;               // per side: the same pipe in that domain, else -1
-  std::vector<const double *> load_ptr;     // per side: the bond's (force, type) in loads, or null
+  std::vector<const double *> load_ptr;     // per side: the bond's force in loads, or null
   bool load_ptr_valid;                      // until re-neighbouring or a new loads array
   bool tables_complete;                     // every domain's pressure is in the tables
-  int load_width;                           // 1 + 3 x most bonds stored on one atom
+  int load_width;                           // 1 + 2 x most bonds stored on one atom
   std::vector<int> shared_domains;          // domains with a neighbour on another rank
   double last_rebuilds;
   bool have_state;
@@ -126,7 +126,7 @@ class FixPipedomain : public Fix {
   int comm_mode;
   int nslot;
   int nmax_loads;
-  double **loads;    // [nmax][1 + 2 maxbond]: n, then (partner tag, compressive bond force)
+  double **loads;    // [nmax][load_width]: n, then (partner tag, compressive bond force)
   int nmax_out;
   double **out;      // [nmax][4]: pressure sum, domain count, fx, fy (per-atom output)
   double **out_atom; // [nmax][3]: pore pressure, fx, fy
