@@ -11,9 +11,18 @@
 
 #include <mpi.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+// a measured value for RecordProperty, in scientific notation
+inline std::string sci(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3e", v);
+  return buf;
+}
 
 class LammpsSession {
  public:

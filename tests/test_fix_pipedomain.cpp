@@ -23,13 +23,6 @@ std::string tmp(const std::string &name)
   return dir + "/" + name;
 }
 
-std::string sci_string(double v)
-{
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3e", v);
-  return buf;
-}
-
 constexpr double R = 0.0125, A0 = 1e-5, MU = 0.8, P0 = 1e6;    // MU prints exactly
 
 std::vector<std::string> flow_model(const std::string &data, const std::string &fix_args,
@@ -146,7 +139,7 @@ TEST(FixPipedomain, SubcyclesTenTimesOverTheBoundAndBalancesMass)
   // static geometry: stored and inflow are the same sums in another order (measured 0);
   // 1e-12 allows the round-off of ~6000 sub-steps
   EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));
-  RecordProperty("rel_stored_vs_inflow", sci_string(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
+  RecordProperty("rel_stored_vs_inflow", sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
 }
 
 TEST(FixPipedomain, JustBelowTheBoundIsStableWithoutSubcycling)
@@ -221,7 +214,7 @@ TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
   EXPECT_NEAR(s.eval("f_flow[12]"), 1e-9, 1e-21);                  // the condition's rate
   EXPECT_NEAR(s.eval("f_flow[3]"), 1e-9 * 400 * dt, 1e-12 * 1e-9 * 400 * dt);
   EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));    // measured 5.6e-15
-  RecordProperty("rel_stored_vs_injected", sci_string(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
+  RecordProperty("rel_stored_vs_injected", sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
   EXPECT_GT(s.eval("f_flow[6]"), 0.0);
   EXPECT_GE(s.eval("f_flow[5]"), 0.0);
 }
@@ -278,7 +271,7 @@ TEST(FixPipedomain, ClassicLawBuildsUndrainedPressureEqEightDoesNot)
     const double tol = 1e-10 * 2e9 * 2e-3;
     EXPECT_NEAR(s.eval("f_flow[5]"), expect, tol) << law;
     EXPECT_NEAR(s.eval("f_flow[6]"), expect, tol) << law;
-    if (expect > 0) RecordProperty("rel_classic", sci_string(std::fabs(s.eval("f_flow[6]") / expect - 1)));
+    if (expect > 0) RecordProperty("rel_classic", sci(std::fabs(s.eval("f_flow[6]") / expect - 1)));
     EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12) << law;
   }
 }

@@ -81,13 +81,6 @@ double max_diff(const std::vector<double> &a, const std::vector<double> &b)
   return d;
 }
 
-std::string sci(double v)
-{
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.3e", v);
-  return buf;
-}
-
 double max_abs(const std::vector<double> &a)
 {
   double d = 0;

@@ -27,13 +27,6 @@ void build(LammpsSession &s, const std::string &data)
           "thermo_style custom step f_flow[*]", "thermo 50", "run 200"});
 }
 
-std::string sci(double v)
-{
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3e", v);
-  return buf;
-}
-
 std::vector<double> positions(LammpsSession &s)
 {
   std::vector<double> x(3 * s.lmp->atom->natoms);
