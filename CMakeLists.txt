@@ -18,6 +18,10 @@ set(PIPEDOMAIN_LAMMPS_HEADERS "/var/cache/pipedomain/lammps-headers" CACHE PATH
 
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(LAMMPS REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+# hypre (Debian libhypre-dev): distributed PCG + BoomerAMG for implicit and steady solves
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY NAMES HYPRE REQUIRED)
 
 if(NOT EXISTS "${PIPEDOMAIN_LAMMPS_HEADERS}/fmt/format.h")
   message(FATAL_ERROR "LAMMPS source headers not found in ${PIPEDOMAIN_LAMMPS_HEADERS}; "
@@ -34,6 +38,8 @@ endif()
 file(GLOB PIPEDOMAIN_CORE_SOURCES CONFIGURE_DEPENDS src/FIX_PIPEDOMAIN/core/*.cpp)
 add_library(pipedomain_core STATIC ${PIPEDOMAIN_CORE_SOURCES})
 target_include_directories(pipedomain_core PUBLIC src/FIX_PIPEDOMAIN/core)
+target_include_directories(pipedomain_core SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
+target_link_libraries(pipedomain_core PUBLIC MPI::MPI_CXX Eigen3::Eigen PRIVATE ${HYPRE_LIBRARY})
 set_target_properties(pipedomain_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The LAMMPS styles of the package and the function that registers them

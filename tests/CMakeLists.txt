@@ -9,6 +9,15 @@ add_executable(test_core test_parallel_bond_law.cpp test_disk_packing.cpp test_c
 target_link_libraries(test_core PRIVATE pipedomain_core GTest::gtest GTest::gtest_main Eigen3::Eigen)
 add_test(NAME core COMMAND test_core)
 
+# Implicit and steady solves (core, no LAMMPS): Eigen on one rank, hypre on 1, 2 and 4
+add_executable(test_solvers test_main.cpp test_solvers.cpp)
+target_link_libraries(test_solvers PRIVATE pipedomain_core GTest::gtest)
+foreach(np 1 2 4)
+  add_test(NAME solvers_np${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
+           -np ${np} $<TARGET_FILE:test_solvers>)
+  set_tests_properties(solvers_np${np} PROPERTIES PROCESSORS ${np})
+endforeach()
+
 # In-process LAMMPS instances (serial): physics of the styles and error messages
 add_executable(test_styles test_main.cpp test_bond_parallel.cpp test_supporting_styles.cpp
                            test_pipedomain_polygon.cpp test_fix_pipedomain.cpp test_errors.cpp)

@@ -3,6 +3,7 @@
 #define PIPEDOMAIN_TEST_LAMMPS_SESSION_H
 
 #include "pipedomain_register.h"
+#include "sci_format.h"
 
 #include "atom.h"
 #include "input.h"
@@ -15,14 +16,6 @@
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-// a measured value for RecordProperty, in scientific notation
-inline std::string sci(double v)
-{
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3e", v);
-  return buf;
-}
 
 class LammpsSession {
  public:
