@@ -20,7 +20,8 @@ endforeach()
 
 # In-process LAMMPS instances (serial): physics of the styles and error messages
 add_executable(test_styles test_main.cpp test_bond_parallel.cpp test_supporting_styles.cpp
-                           test_pipedomain_polygon.cpp test_fix_pipedomain.cpp test_errors.cpp)
+                           test_pipedomain_polygon.cpp test_fix_pipedomain.cpp
+                           test_fix_pipedomain_solvers.cpp test_errors.cpp)
 target_link_libraries(test_styles PRIVATE pipedomain_styles GTest::gtest)
 add_test(NAME styles COMMAND test_styles)
 target_compile_definitions(test_styles PRIVATE PIPEDOMAIN_POTENTIALS_DIR="${PROJECT_SOURCE_DIR}/potentials")

@@ -8,7 +8,9 @@
 #include "disk_packing.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
+#include <unistd.h>
 
 // Equal disks of radius R in ncol columns along y (x = sqrt(3) R i, y = 2 R j + (i % 2) R):
 // the side walls are straight bond chains, as an exact linear field needs (method-notes 6).
@@ -49,5 +51,53 @@ inline std::vector<DomainPressure> all_pressures(LammpsSession &s, MPI_Comm comm
   std::sort(rows.begin(), rows.end());
   return rows;
 }
+
+// ---- the serial flow scenes of the fix tests ----
+namespace flow_scene {
+
+inline std::string tmp(const std::string &name)
+{
+  static std::string dir;
+  if (dir.empty()) {
+    char buf[] = "/tmp/pipedomain_flow_XXXXXX";
+    dir = mkdtemp(buf);
+  }
+  return dir + "/" + name;
+}
+
+constexpr double R = 0.0125, A0 = 1e-5, MU = 0.8, P0 = 1e6;    // MU prints exactly
+
+inline std::vector<std::string> flow_model(const std::string &data, const std::string &fix_args,
+                                    const std::vector<std::string> &regions)
+{
+  auto s = data_scene(data, "f f p", 0.15);
+  s.insert(s.end(), regions.begin(), regions.end());
+  auto m = bonded_model();
+  s.insert(s.end(), m.begin(), m.end());
+  s.push_back("compute net all pipedomain/polygon");
+  s.push_back("fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + fix_args);
+  s.push_back("thermo_style custom step f_flow[*]");
+  s.push_back("thermo 100");
+  return s;
+}
+
+inline std::vector<std::string> column_regions()
+{
+  return {"region top block INF INF 0.57 INF INF INF units box",
+          "region bot block INF INF INF 0.03 INF INF units box"};
+}
+
+inline std::string random_column()
+{
+  const std::string path = tmp("column.data");
+  pipedomain::PackingSpec s;
+  s.xhi = 0.2;
+  s.yhi = 0.6;
+  s.seed = 2;
+  pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "flow test");
+  return path;
+}
+
+}    // namespace flow_scene
 
 #endif

@@ -11,52 +11,7 @@
 #include <cstdio>
 #include <unistd.h>
 
-namespace {
-
-std::string tmp(const std::string &name)
-{
-  static std::string dir;
-  if (dir.empty()) {
-    char buf[] = "/tmp/pipedomain_flow_XXXXXX";
-    dir = mkdtemp(buf);
-  }
-  return dir + "/" + name;
-}
-
-constexpr double R = 0.0125, A0 = 1e-5, MU = 0.8, P0 = 1e6;    // MU prints exactly
-
-std::vector<std::string> flow_model(const std::string &data, const std::string &fix_args,
-                                    const std::vector<std::string> &regions)
-{
-  auto s = data_scene(data, "f f p", 0.15);
-  s.insert(s.end(), regions.begin(), regions.end());
-  auto m = bonded_model();
-  s.insert(s.end(), m.begin(), m.end());
-  s.push_back("compute net all pipedomain/polygon");
-  s.push_back("fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + fix_args);
-  s.push_back("thermo_style custom step f_flow[*]");
-  s.push_back("thermo 100");
-  return s;
-}
-
-std::vector<std::string> column_regions()
-{
-  return {"region top block INF INF 0.57 INF INF INF units box",
-          "region bot block INF INF INF 0.03 INF INF units box"};
-}
-
-std::string random_column()
-{
-  const std::string path = tmp("column.data");
-  pipedomain::PackingSpec s;
-  s.xhi = 0.2;
-  s.yhi = 0.6;
-  s.seed = 2;
-  pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "flow test");
-  return path;
-}
-
-}    // namespace
+using namespace flow_scene;
 
 TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
 {
@@ -79,8 +34,8 @@ TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
   const double sigma = A0 * A0 * A0 / (24.0 * std::sqrt(3.0) * MU * R);
   const double width = std::sqrt(3.0) * R * (ncol - 1);
   const double exact = sigma * P0 / (lo - hi) * width;
-  EXPECT_NEAR(s.eval("f_flow[12]"), exact, 1e-9 * exact);     // in at the top
-  EXPECT_NEAR(s.eval("f_flow[13]"), -exact, 1e-9 * exact);    // out at the bottom
+  EXPECT_NEAR(s.eval("f_flow[17]"), exact, 1e-9 * exact);     // in at the top
+  EXPECT_NEAR(s.eval("f_flow[18]"), -exact, 1e-9 * exact);    // out at the bottom
   EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
 
   // a0 by bond type: twice the aperture, 8 times the flux (cubic law)
@@ -89,7 +44,7 @@ TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
                     {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
                      "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
   t.cmds({"timestep 1000", "run 300"});
-  EXPECT_NEAR(t.eval("f_flow[12]"), 8 * exact, 1e-9 * 8 * exact);
+  EXPECT_NEAR(t.eval("f_flow[17]"), 8 * exact, 1e-9 * 8 * exact);
 }
 
 TEST(FixPipedomain, UniformPressureGivesNoNetForceInside)
@@ -211,7 +166,7 @@ TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
   EXPECT_EQ(s.eval("f_flow[3]"), 0.0);
   s.cmd("run 400");
   const double dt = s.lmp->update->dt;
-  EXPECT_NEAR(s.eval("f_flow[12]"), 1e-9, 1e-21);                  // the condition's rate
+  EXPECT_NEAR(s.eval("f_flow[17]"), 1e-9, 1e-21);                  // the condition's rate
   EXPECT_NEAR(s.eval("f_flow[3]"), 1e-9 * 400 * dt, 1e-12 * 1e-9 * 400 * dt);
   EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));    // measured 5.6e-15
   RecordProperty("rel_stored_vs_injected", sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
@@ -228,7 +183,7 @@ TEST(FixPipedomain, BoundaryPipesCarryTheReservoirPressure)
   s.cmd("run 0");
   s.cmd("timestep " + std::to_string(20 * s.eval("f_flow[8]")));
   s.cmd("run 3000");
-  const double in = s.eval("f_flow[12]"), out = s.eval("f_flow[13]");
+  const double in = s.eval("f_flow[17]"), out = s.eval("f_flow[18]");
   EXPECT_GT(in, 0.0);
   EXPECT_NEAR(in, -out, 1e-6 * in);    // steady: what enters at the top leaves at the bottom
   EXPECT_GT(s.eval("f_flow[5]"), 0.0);

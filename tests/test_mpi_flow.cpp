@@ -16,13 +16,14 @@ std::string packing() { return shared_packing("flow.data", 0.5, 0.4, 12); }
 
 // A fast fluid (mu 1e-9 Pa s) so that pressures and their forces change within a short
 // mechanical run: ~30 fluid sub-steps per step of 2e-7 s.
-void build(LammpsSession &s, const std::string &data)
+void build(LammpsSession &s, const std::string &data, const std::string &solver = "")
 {
   s.cmds(data_scene(data, "f f p", 0.15));
   s.cmds({"region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box"});
   s.cmds(bonded_model());
   s.cmds({"compute net all pipedomain/polygon",
-          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0 boundary top 5e6",
+          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0 boundary top 5e6 " +
+              solver,
           "fix nve all nve/sphere disc", "fix plane all enforce2d", "timestep 2e-7",
           "thermo_style custom step f_flow[*]", "thermo 50", "run 200"});
 }
@@ -118,5 +119,79 @@ TEST(MpiFlow, RestartOnManyRanksContinuesTheRun)
   }
   // velocity-dependent forces are absent (no damping): only the order of sums can differ
   EXPECT_LT(dp, 1e-12 * pmax);
+  RecordProperty("rel_diff_pressure", sci(dp / pmax));
+}
+
+// The implicit solve on all ranks (hypre) against one rank (Eigen's direct solve): the same
+// pressures and trajectories to the solver's tolerance, and a restart that continues the run.
+TEST(MpiFlow, ImplicitSolveAgreesWithOneRankToTheTolerance)
+{
+  const std::string data = packing();
+  std::vector<DomainPressure> ref;
+  int n = 0;
+  if (world_rank() == 0) {
+    LammpsSession one(MPI_COMM_SELF);
+    build(one, data, "solver implicit linear eigen");
+    ref = all_pressures(one, MPI_COMM_SELF);
+    n = static_cast<int>(ref.size());
+  }
+  MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  ref.resize(n);
+  MPI_Bcast(ref.data(), n * static_cast<int>(sizeof(DomainPressure)), MPI_BYTE, 0, MPI_COMM_WORLD);
+  LammpsSession all;
+  build(all, data, "solver implicit tolerance 1e-13");
+  EXPECT_EQ(all.eval("f_flow[12]"), 1);
+  const auto par = all_pressures(all, MPI_COMM_WORLD);
+  ASSERT_EQ(par.size(), ref.size());
+  double pmax = 0.0, dp = 0.0;
+  for (std::size_t k = 0; k < par.size(); ++k) {
+    ASSERT_EQ(par[k].id, ref[k].id);
+    pmax = std::max(pmax, std::fabs(ref[k].p));
+    dp = std::max(dp, std::fabs(par[k].p - ref[k].p));
+  }
+  EXPECT_GT(pmax, 1e5);
+  // each update solves to a relative residual of 1e-13 of the diagonally scaled system, the
+  // reference exactly (direct); 200 coupled steps
+  EXPECT_LT(dp, 1e-10 * pmax);
+  // the volume the residual may create: of the order of the tolerance times the stored volume
+  EXPECT_NEAR(all.eval("f_flow[4]"), 0.0, 1e-10 * all.eval("f_flow[1]"));
+  RecordProperty("rel_balance_implicit", sci(std::fabs(all.eval("f_flow[4]") / all.eval("f_flow[1]"))));
+  RecordProperty("rel_diff_pressure_implicit", sci(dp / pmax));
+}
+
+TEST(MpiFlow, ImplicitRestartOnManyRanksContinuesTheRun)
+{
+  const std::string data = packing(), restart = mpi_workdir() + "/implicit.restart";
+  const std::string fix = "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 "
+                          "pressure bot 0 boundary top 5e6 solver implicit";
+  std::vector<DomainPressure> cont;
+  {
+    LammpsSession s;
+    build(s, data, "solver implicit");
+    s.cmd("run 100");
+    cont = all_pressures(s, MPI_COMM_WORLD);
+  }
+  {
+    LammpsSession s;
+    build(s, data, "solver implicit");
+    s.cmd("write_restart " + restart);
+  }
+  LammpsSession s;
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *",
+          "region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box",
+          "compute net all pipedomain/polygon", fix, "fix nve all nve/sphere disc", "fix plane all enforce2d",
+          "thermo_style custom step f_flow[*]", "run 100"});
+  const auto after = all_pressures(s, MPI_COMM_WORLD);
+  ASSERT_EQ(after.size(), cont.size());
+  double pmax = 0.0, dp = 0.0;
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    ASSERT_EQ(after[k].id, cont[k].id);
+    pmax = std::max(pmax, std::fabs(cont[k].p));
+    dp = std::max(dp, std::fabs(after[k].p - cont[k].p));
+  }
+  // After the restart the network is rebuilt and its domains are spread over the ranks by
+  // the atoms' owners now, not at step 0 as in the continued run: hypre's iterates differ by
+  // the partition, so the runs agree to the solver's tolerance (1e-10), not to round-off
+  EXPECT_LT(dp, 1e-8 * pmax);
   RecordProperty("rel_diff_pressure", sci(dp / pmax));
 }

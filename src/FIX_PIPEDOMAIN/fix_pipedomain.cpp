@@ -162,6 +162,41 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
       local_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
       if (local_every < 1) error->all(FLERR, "Fix pipedomain: local output interval must be >= 1");
       iarg += 3;
+    } else if (kw == "solver") {
+      need(iarg, 1, "solver");
+      const std::string v = arg[iarg + 1];
+      if (v == "explicit") solver = EXPLICIT;
+      else if (v == "implicit") solver = IMPLICIT;
+      else if (v == "steady") solver = STEADY;
+      else if (v == "auto") solver = AUTO;
+      else error->all(FLERR, "Fix pipedomain solver must be explicit, implicit, steady or auto");
+      iarg += 2;
+    } else if (kw == "linear") {
+      need(iarg, 1, "linear");
+      linear_name = arg[iarg + 1];
+      if (linear_name != "auto" && !find_linear_solver(linear_name)) {
+        std::string names = "auto";
+        for (const auto &e : linear_solvers()) names += std::string(", ") + e.name;
+        error->all(FLERR, "Fix pipedomain linear {} is unknown; choose one of: {}", linear_name, names);
+      }
+      iarg += 2;
+    } else if (kw == "tolerance") {
+      need(iarg, 1, "tolerance");
+      solve_settings.tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(solve_settings.tolerance > 0.0 && solve_settings.tolerance < 1.0))
+        error->all(FLERR, "Fix pipedomain: tolerance must be in (0, 1)");
+      iarg += 2;
+    } else if (kw == "maxiter") {
+      need(iarg, 1, "maxiter");
+      solve_settings.max_iterations = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (solve_settings.max_iterations < 1) error->all(FLERR, "Fix pipedomain: maxiter must be >= 1");
+      iarg += 2;
+    } else if (kw == "nonconverged") {
+      need(iarg, 1, "nonconverged");
+      const std::string v = arg[iarg + 1];
+      if (v != "warn" && v != "error") error->all(FLERR, "Fix pipedomain nonconverged must be warn or error");
+      nonconverged_error = v == "error";
+      iarg += 2;
     } else {
       error->all(FLERR, "Unknown fix pipedomain keyword: {}", kw);
     }
@@ -235,6 +270,15 @@ void FixPipedomain::init()
       if (!input->variable->equalstyle(ivar))
         error->all(FLERR, "Fix pipedomain: variable {} is not equal-style", c.value.substr(2));
     }
+  }
+  if (solver != EXPLICIT && !linear) {
+    std::string name = linear_name;
+    if (name == "auto") name = comm->nprocs == 1 ? "eigen" : "hypre";
+    const SolverEntry *e = find_linear_solver(name);
+    if (!e->distributed && comm->nprocs > 1)
+      error->all(FLERR, "Fix pipedomain linear {} runs on one rank; use linear hypre (or auto) on {} ranks",
+                 name, comm->nprocs);
+    linear = e->create(world, solve_settings);
   }
   law_type.assign(a0_type.size(), aperture_law);
   for (std::size_t t = 0; t < a0_type.size(); ++t)
@@ -310,24 +354,32 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   if (fluid) {
     const double bound = prepare_update();
     const double dtf = every * update->dt;
-    substeps = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
+    const int nexp = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
+    used = choose_solver(nexp);
+    substeps = used == EXPLICIT ? nexp : 1;
     const int nd = net->num_domains();
     for (int d = 0; d < nd; ++d) {
       dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
       volume_prev[d] = net->dom_area[d];
     }
-    update_sums.assign(conditions.size() + 2, 0.0);
-    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
-    // one global sum per update: boundary volumes, stored volume, mechanical dV
+    // per condition its volume in; then the volume stored, the classic law's dV and the
+    // storage set by steady solves
     const int nb = static_cast<int>(conditions.size());
-    std::vector<double> all(nb + 2);
-    MPI_Allreduce(update_sums.data(), all.data(), nb + 2, MPI_DOUBLE, MPI_SUM, world);
+    update_sums.assign(nb + 3, 0.0);
+    if (used == EXPLICIT)
+      for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
+    else
+      implicit_update(dtf, used == STEADY);
+    // one global sum per update
+    std::vector<double> all(nb + 3);
+    MPI_Allreduce(update_sums.data(), all.data(), nb + 3, MPI_DOUBLE, MPI_SUM, world);
     for (int b = 0; b < nb; ++b) {
       conditions[b].rate = all[b] / dtf;    // mean rate over the update
       inflow_total += all[b];
     }
     stored_added += all[nb];
     dvolume_total += all[nb + 1];
+    steady_jumps += all[nb + 2];
     fluid_time += dtf;
   }
   // every pressure in the tables before a restart file or the end of a run (a later run or
@@ -449,6 +501,7 @@ void FixPipedomain::sync_state()
     if (nfound) pressure[d] = sum / nfound;
   }
   classify_sides();
+  rows_valid = false;
   double *radius = atom->radius;
   cond_factor.assign(nside, 0.0);
   frac_prev.assign(nside, 0.0);
@@ -652,11 +705,17 @@ void FixPipedomain::update_conductances()
 // only when the set of domains changed, since every entry is rewritten in place otherwise.
 void FixPipedomain::publish(bool all)
 {
+  publish_values(pressure, all);
+}
+
+// publish() for any per-domain value (the solvers exchange rows, diagonals and anchoring so)
+void FixPipedomain::publish_values(const std::vector<double> &value, bool all)
+{
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = tables_fresh ? nlocal : 0; i < nall; ++i) table->clear(i);
   auto put_domain = [&](int d) {
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
-      if (!table->put(net->side_atom[k], net->dom_id[d], pressure[d], own_slot[k]))
+      if (!table->put(net->side_atom[k], net->dom_id[d], value[d], own_slot[k]))
         error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
                    "of compute {}", atom->tag[net->side_atom[k]], table->slots(), compute_id);
   };
@@ -701,15 +760,11 @@ double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
   return p;
 }
 
-void FixPipedomain::fluid_step(double dt)
+// One pass over the sides at the current pressures: the pressure across every pipe, the
+// net inflow of every domain, and per condition the rate into the sample (sums[b]).
+void FixPipedomain::measure_flows(std::vector<double> &sums)
 {
-  const DomainSet s = domain_set();
   const int nd = net->num_domains();
-  const int nb = static_cast<int>(conditions.size());
-  // per condition: rate into the sample; then the volume stored and the classic law's dV
-  std::vector<double> &sums = step_sums;
-  sums.assign(nb + 2, 0.0);
-  // one pass: the pressure across every pipe, the net inflow, and the boundary rates
   for (int d = 0; d < nd; ++d) {
     const double pd = pressure[d];
     double q = 0.0;
@@ -729,9 +784,22 @@ void FixPipedomain::fluid_step(double dt)
       sums[inject_by[d]] += qi;
     }
     if (fixed[d]) sums[fixed_by[d]] -= q;    // what leaves a fixed domain enters the sample
-    else if (law == UpdateLaw::CLASSIC) sums[nb + 1] += dvolume[d];
     inflow[d] = q;
   }
+}
+
+void FixPipedomain::fluid_step(double dt)
+{
+  const DomainSet s = domain_set();
+  const int nd = net->num_domains();
+  const int nb = static_cast<int>(conditions.size());
+  // per condition: rate into the sample; then the volume stored and the classic law's dV
+  std::vector<double> &sums = step_sums;
+  sums.assign(nb + 2, 0.0);
+  measure_flows(sums);
+  if (law == UpdateLaw::CLASSIC)
+    for (int d = 0; d < nd; ++d)
+      if (!fixed[d]) sums[nb + 1] += dvolume[d];
   sums[nb] = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data());
   // this rank's share of the update's volumes; summed over ranks once per update
   for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
@@ -855,7 +923,7 @@ double FixPipedomain::compute_vector(int n)
       case PMAX: return ma[1];
       case PMEAN: return sa[2] > 0.0 ? sa[1] / sa[2] : 0.0;
       case NDOMAINS: return net->global[ComputePipedomainPolygon::DOMAINS];
-      default: return stored_added - (inflow_total - dvolume_total);
+      default: return stored_added - steady_jumps - (inflow_total - dvolume_total);
     }
   }
   switch (n) {
@@ -868,6 +936,11 @@ double FixPipedomain::compute_vector(int n)
     case DT_BOUND: return dt_bound;
     case SUBSTEPS: return substeps;
     case FLUID_TIME: return fluid_time;
+    case SOLVER_USED: return used;
+    case ITERATIONS: return last_solve.iterations;
+    case RESIDUAL: return last_solve.residual;
+    case SETUP_TIME: return last_solve.setup_s;
+    case SOLVE_TIME: return last_solve.solve_s;
     default: break;
   }
   const int b = n - NBASE;
@@ -967,10 +1040,10 @@ void FixPipedomain::unpack_reverse_comm(int n, int *list, double *buf)
 void FixPipedomain::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[4] = {fluid_time, inflow_total, stored_added, dvolume_total};
+  const double list[5] = {fluid_time, inflow_total, stored_added, dvolume_total, steady_jumps};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 4, fp);
+  fwrite(list, sizeof(double), 5, fp);
 }
 
 void FixPipedomain::restart(char *buf)
@@ -980,6 +1053,7 @@ void FixPipedomain::restart(char *buf)
   inflow_total = list[1];
   stored_added = list[2];
   dvolume_total = list[3];
+  steady_jumps = list[4];
 }
 
 double FixPipedomain::memory_usage()

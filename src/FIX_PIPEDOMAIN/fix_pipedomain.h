@@ -25,10 +25,12 @@ FixStyle(pipedomain,FixPipedomain);
 
 #include "fix.h"
 
+#include "linear_solver.h"
 #include "pressure_update.h"
 #include "seepage_law.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,7 +39,11 @@ namespace LAMMPS_NS {
 class FixPipedomain : public Fix {
  public:
   enum Output { STORED, INFLOW_RATE, INFLOW_TOTAL, BALANCE_ERROR, PMIN, PMAX, PMEAN, DT_BOUND,
-                SUBSTEPS, FLUID_TIME, NDOMAINS, NBASE };
+                SUBSTEPS, FLUID_TIME, NDOMAINS, SOLVER_USED, ITERATIONS, RESIDUAL, SETUP_TIME,
+                SOLVE_TIME, NBASE };
+  // how the pressures advance over one fluid update (solver keyword); AUTO picks EXPLICIT or
+  // IMPLICIT at each update by estimated cost
+  enum Solver { EXPLICIT, IMPLICIT, STEADY, AUTO };
 
   FixPipedomain(class LAMMPS *, int, char **);
   ~FixPipedomain() override;
@@ -91,6 +97,25 @@ class FixPipedomain : public Fix {
   std::vector<Condition> conditions;
   std::vector<Monitor> monitors;
 
+  // implicit and steady updates (fix_pipedomain_implicit.cpp)
+  Solver solver = EXPLICIT;
+  std::string linear_name = "auto";                     // "auto": eigen on one rank, hypre on more
+  pipedomain::SolveSettings solve_settings;
+  int nonconverged_error = 0;                    // 1: a solve that misses the tolerance is an error
+  std::unique_ptr<pipedomain::LinearSolver> linear;
+  pipedomain::SolveReport last_solve;
+  int used = EXPLICIT;                                // the Solver of the last update
+  int nonconverged_count = 0;
+  bool rows_valid = false;                             // rows and anchoring hold for this network
+  std::vector<std::int64_t> dom_row;             // per domain: global row, or KNOWN_PRESSURE
+  std::vector<std::int64_t> side_row;            // per side: global row across, or KNOWN_PRESSURE
+  std::vector<char> anchored;                    // per domain: reaches a known pressure
+  std::vector<char> steady_row;                  // per domain: no storage term this update
+  std::vector<double> side_value;                // per side: a value of the domain across (exchange)
+  std::vector<double> side_known, side_diag;     // per side: known pressure / diagonal across
+  std::vector<double> diag, source, dom_value, p_before;    // per domain scratch of a solve
+  double steady_jumps = 0.0;                           // stored volume set by steady solves, not by flow
+
   // per owned domain (aligned with the compute's arrays)
   std::vector<double> pressure, volume_prev, storage, inflow, dvolume;
   std::vector<char> fixed;
@@ -141,6 +166,14 @@ class FixPipedomain : public Fix {
   void publish(bool all);
   void publish_by_tag();
   void fluid_step(double dt);
+  void measure_flows(std::vector<double> &sums);
+  Solver choose_solver(int explicit_substeps) const;
+  void implicit_update(double dtf, bool steady);
+  void number_rows();
+  void find_anchored();
+  void exchange_shared(const std::vector<double> &value);
+  void report_solve(double dtf);
+  void publish_values(const std::vector<double> &value, bool all);
   double prepare_update();
   void pre_reverse_forces();
   void add_fluid_forces();

@@ -26,10 +26,13 @@ PressureSystem assemble_pressure_system(const PressureSystemInput &in, double dt
 {
   PressureSystem sys;
   bool first_row = true;
+  // rows in their global order, whatever the order of the domains here
+  std::vector<std::pair<std::int64_t, int>> order;
+  for (int d = 0; d < in.n; ++d)
+    if (in.row[d] != KNOWN_PRESSURE) order.push_back({in.row[d], d});
+  std::sort(order.begin(), order.end());
   std::vector<std::pair<std::int64_t, double>> entries;
-  for (int d = 0; d < in.n; ++d) {
-    const std::int64_t r = in.row[d];
-    if (r == KNOWN_PRESSURE) continue;
+  for (const auto &[r, d] : order) {
     if (first_row) sys.row0 = r;
     first_row = false;
     if (r != sys.row0 + sys.n) throw std::invalid_argument("pressure system: rows not contiguous");

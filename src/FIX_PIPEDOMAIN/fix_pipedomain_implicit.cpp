@@ -1,0 +1,176 @@
+// fix pipedomain: implicit (backward Euler) and steady fluid updates through a linear solver
+// of the core (linear_solver.h). Each update assembles the system of this rank's free
+// domains, exchanges one value per shared domain with the neighbouring ranks (the diagonal of
+// a free domain or the pressure of a prescribed one) through the pressure tables, solves, and
+// publishes the new pressures once: two table exchanges per update, however stiff the
+// network, instead of one per explicit sub-step. See doc/solvers.md.
+#include "fix_pipedomain.h"
+
+#include "compute_pipedomain_polygon.h"
+
+#include "domain_anchoring.h"
+#include "pressure_system.h"
+
+#include "comm.h"
+#include "error.h"
+#include "update.h"
+
+#include <algorithm>
+
+using namespace LAMMPS_NS;
+using namespace pipedomain;
+
+FixPipedomain::Solver FixPipedomain::choose_solver(int explicit_substeps) const
+{
+  if (solver != AUTO) return solver;
+  // cost in units of one explicit sub-step (a pass over the sides and a table exchange):
+  // an AMG set-up costs about 10, a PCG iteration about 3 (doc/solvers.md); deterministic,
+  // so every rank and every rerun makes the same choice
+  const int its = last_solve.iterations > 0 ? last_solve.iterations : 10;
+  return explicit_substeps <= 10 + 3 * its ? EXPLICIT : IMPLICIT;
+}
+
+// side_value[k]: value[] of the domain across side k where that domain is on another rank
+void FixPipedomain::exchange_shared(const std::vector<double> &value)
+{
+  publish_values(value, false);
+  const int nd = net->num_domains();
+  side_value.assign(net->dom_first[nd], 0.0);
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+      if (!net->side_void[k] && other_local[k] < 0)
+        side_value[k] = table_lookup(net->side_atom[k], net->side_other[k], other_slot[k]);
+}
+
+// Free domains numbered contiguously per rank (rank order), by domain id within a rank so that
+// the system does not depend on the order of atoms (a restart gives the same matrix), and the
+// row across every side.
+void FixPipedomain::number_rows()
+{
+  const int nd = net->num_domains();
+  std::vector<std::pair<std::int64_t, int>> free_ids;
+  for (int d = 0; d < nd; ++d)
+    if (!fixed[d]) free_ids.push_back({net->dom_id[d], d});
+  std::sort(free_ids.begin(), free_ids.end());
+  std::int64_t nfree = static_cast<std::int64_t>(free_ids.size()), offset = 0;
+  MPI_Exscan(&nfree, &offset, 1, MPI_INT64_T, MPI_SUM, world);
+  if (comm->me == 0) offset = 0;
+  dom_row.assign(nd, KNOWN_PRESSURE);
+  dom_value.assign(nd, -1.0);
+  for (const auto &f : free_ids) dom_value[f.second] = static_cast<double>(dom_row[f.second] = offset++);
+  exchange_shared(dom_value);
+  side_row.assign(net->dom_first[nd], KNOWN_PRESSURE);
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      if (net->side_void[k]) continue;
+      const std::int64_t across = other_local[k] >= 0 ? dom_row[other_local[k]]
+                                                       : static_cast<std::int64_t>(side_value[k]);
+      side_row[k] = across >= 0 ? across : KNOWN_PRESSURE;
+    }
+}
+
+// Domains joined through pipes to a prescribed pressure (domain_anchoring.h): within each
+// rank by a graph search, across ranks by exchanging the flag until no rank adds one.
+void FixPipedomain::find_anchored()
+{
+  const int nd = net->num_domains();
+  anchored.assign(nd, 0);
+  for (int d = 0; d < nd; ++d) {
+    anchored[d] = fixed[d];
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+      if (net->side_void[k] ? void_bc[k] >= 0 : side_row[k] == KNOWN_PRESSURE) anchored[d] = 1;
+  }
+  for (int round = 0;; ++round) {
+    spread_anchoring(nd, net->dom_first.data(), other_local.data(), anchored);
+    for (int d = 0; d < nd; ++d) dom_value[d] = anchored[d];
+    exchange_shared(dom_value);
+    int added = 0, added_all = 0;
+    for (int d = 0; d < nd; ++d)
+      for (int k = net->dom_first[d]; k < net->dom_first[d + 1] && !anchored[d]; ++k)
+        if (!net->side_void[k] && other_local[k] < 0 && side_value[k] > 0.5) anchored[d] = 1, ++added;
+    MPI_Allreduce(&added, &added_all, 1, MPI_INT, MPI_SUM, world);
+    if (added_all == 0) break;
+  }
+}
+
+void FixPipedomain::implicit_update(double dtf, bool steady)
+{
+  if (!rows_valid) {
+    number_rows();
+    find_anchored();
+    rows_valid = true;
+  }
+  const int nd = net->num_domains(), nside = net->dom_first[nd];
+  const int nb = static_cast<int>(conditions.size());
+  // a steady row drops the storage term; a cluster cut off from every prescribed pressure
+  // has no steady state and takes a backward-Euler step instead
+  steady_row.assign(nd, 0);
+  source.assign(nd, 0.0);
+  for (int d = 0; d < nd; ++d) {
+    steady_row[d] = steady && anchored[d];
+    if (inject_by[d] >= 0) source[d] = conditions[inject_by[d]].current * inject_share[d];
+    if (law == UpdateLaw::CLASSIC && !steady_row[d]) source[d] -= dvolume[d] / dtf;
+  }
+  PressureSystemInput in;
+  in.n = nd;
+  in.first = net->dom_first.data();
+  in.cond = cond.data();
+  in.side_row = side_row.data();
+  in.row = dom_row.data();
+  in.volume = net->dom_area.data();
+  in.storage = storage.data();
+  in.source = source.data();
+  in.p_old = pressure.data();
+  in.steady = steady_row.data();
+  system_diagonal(in, dtf, diag);
+  // across every side: the diagonal of a free domain, or the pressure of a known face
+  for (int d = 0; d < nd; ++d) dom_value[d] = fixed[d] ? pressure[d] : diag[d];
+  exchange_shared(dom_value);
+  side_known.assign(nside, 0.0);
+  side_diag.assign(nside, 0.0);
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      const int o = other_local[k];
+      if (net->side_void[k]) side_known[k] = void_bc[k] >= 0 ? conditions[void_bc[k]].current : 0.0;
+      else if (o >= 0) (fixed[o] ? side_known[k] : side_diag[k]) = fixed[o] ? pressure[o] : diag[o];
+      else (side_row[k] == KNOWN_PRESSURE ? side_known[k] : side_diag[k]) = side_value[k];
+    }
+  in.side_known = side_known.data();
+  const PressureSystem sys = assemble_pressure_system(in, dtf, diag, side_diag.data());
+  std::vector<double> y = sys.guess;
+  last_solve = linear->solve(sys, y);
+  p_before = pressure;
+  unscale_solution(sys, y, pressure.data());
+  publish(false);
+  // the flows at the new pressures: backward Euler stores exactly what they bring in
+  std::vector<double> &sums = step_sums;
+  sums.assign(nb + 2, 0.0);
+  measure_flows(sums);
+  for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dtf;
+  for (int d = 0; d < nd; ++d) {
+    if (fixed[d]) continue;
+    const double added = net->dom_area[d] * storage[d] * (pressure[d] - p_before[d]);
+    update_sums[nb] += added;
+    if (steady_row[d]) update_sums[nb + 2] += added;
+    else if (law == UpdateLaw::CLASSIC) update_sums[nb + 1] += dvolume[d];
+  }
+  report_solve(dtf);
+}
+
+// Times of the slowest rank; a solve that missed its tolerance warns (the first 10 times) or
+// ends the run, as the nonconverged keyword says.
+void FixPipedomain::report_solve(double dtf)
+{
+  double t[2] = {last_solve.setup_s, last_solve.solve_s}, tmax[2];
+  MPI_Allreduce(t, tmax, 2, MPI_DOUBLE, MPI_MAX, world);
+  last_solve.setup_s = tmax[0];
+  last_solve.solve_s = tmax[1];
+  if (last_solve.converged) return;
+  const std::string msg = fmt::format(
+      "Fix pipedomain: the pressure solve of step {} (fluid step {:.6g}) stopped after {} iterations "
+      "at relative residual {:.3g} > tolerance {:.3g}; raise maxiter, reduce every or the timestep",
+      update->ntimestep, dtf, last_solve.iterations, last_solve.residual, solve_settings.tolerance);
+  if (nonconverged_error) error->all(FLERR, msg);
+  if (comm->me == 0 && ++nonconverged_count <= 10)
+    error->warning(FLERR, msg + (nonconverged_count == 10 ? " (further such warnings suppressed)" : ""));
+}
