@@ -66,3 +66,5 @@ endif()
 # Benchmarks: separate commands (tools/bench-*.sh), not tests
 add_executable(bench_polygon bench/bench_polygon.cpp)
 target_link_libraries(bench_polygon PRIVATE pipedomain_styles)
+add_executable(bench_solvers bench/bench_solvers.cpp)
+target_link_libraries(bench_solvers PRIVATE pipedomain_styles)

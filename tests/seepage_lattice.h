@@ -56,7 +56,8 @@ inline Lattice hex_columns(int ncol, int nrow, double R)
     }
   std::vector<GraphEdge> e;
   std::vector<EdgeRank> rank;
-  for (auto p : find_close_pairs(static_cast<int>(l.x.size()), l.x.data(), l.y.data(), l.r.data(), 1e-9)) {
+  for (auto p :
+       find_close_pairs(static_cast<int>(l.x.size()), l.x.data(), l.y.data(), l.r.data(), 1e-9)) {
     e.push_back({p.first, p.second});
     rank.push_back({1.0, pair_signature(p.first, p.second)});
   }
@@ -84,13 +85,13 @@ inline Network pipes_of(const Lattice &l, double a, double mu, double R, double 
       const int h = net.faces.cycle(f)[k];
       const int o = n.face_to_domain[net.faces.face_of[HalfEdgeGraph::twin(h)]];
       n.other.push_back(o);
-      n.cond.push_back(o >= 0 ? conductance(a, mu, 2 * R) : 0.0);    // impermeable rim
+      n.cond.push_back(o >= 0 ? conductance(a, mu, 2 * R) : 0.0); // impermeable rim
     }
     n.first.push_back(static_cast<int>(n.other.size()));
   }
   return n;
 }
 
-}    // namespace seepage_lattice
+} // namespace seepage_lattice
 
 #endif

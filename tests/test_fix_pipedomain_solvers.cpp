@@ -16,11 +16,15 @@ using namespace flow_scene;
 namespace {
 
 // outputs of fix pipedomain (1-based, as in the doc)
-const std::string STORED = "f_flow[1]", INFLOW = "f_flow[3]", BALANCE = "f_flow[4]", PMIN = "f_flow[5]",
-                  PMAX = "f_flow[6]", BOUND = "f_flow[8]", USED = "f_flow[12]", ITERS = "f_flow[13]",
-                  RESID = "f_flow[14]", RATE1 = "f_flow[17]", RATE2 = "f_flow[18]";
+const std::string STORED = "f_flow[1]", INFLOW = "f_flow[3]", BALANCE = "f_flow[4]",
+                  PMIN = "f_flow[5]", PMAX = "f_flow[6]", BOUND = "f_flow[8]", USED = "f_flow[12]",
+                  ITERS = "f_flow[13]", RESID = "f_flow[14]", RATE1 = "f_flow[17]",
+                  RATE2 = "f_flow[18]";
 
-std::vector<DomainPressure> pressures_of(LammpsSession &s) { return all_pressures(s, MPI_COMM_WORLD); }
+std::vector<DomainPressure> pressures_of(LammpsSession &s)
+{
+  return all_pressures(s, MPI_COMM_WORLD);
+}
 
 double max_difference(const std::vector<DomainPressure> &a, const std::vector<DomainPressure> &b)
 {
@@ -33,7 +37,7 @@ double max_difference(const std::vector<DomainPressure> &a, const std::vector<Do
   return worst;
 }
 
-}    // namespace
+} // namespace
 
 TEST(FixPipedomainSolvers, SteadyHexColumnFluxIsExact)
 {
@@ -43,10 +47,11 @@ TEST(FixPipedomainSolvers, SteadyHexColumnFluxIsExact)
   const double ytop = 2 * R * (nrow - 1) - 2.5 * R, ybot = 2.5 * R;
   for (const std::string linear : {"eigen", "hypre"}) {
     LammpsSession s;
-    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no solver steady linear " + linear,
-                      {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
-                       "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
-    s.cmds({"timestep 1000", "run 1"});    // one steady solve
+    s.cmds(flow_model(
+        data, "pressure top 1e6 pressure bot 0 forces no solver steady linear " + linear,
+        {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
+         "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
+    s.cmds({"timestep 1000", "run 1"}); // one steady solve
     double lo = 1e300, hi = -1e300;
     for (const auto &d : all_domains(network(s), MPI_COMM_WORLD)) {
       if (d.cy > ytop) lo = std::min(lo, d.cy);
@@ -69,7 +74,8 @@ TEST(FixPipedomainSolvers, SteadyEqualsALongExplicitRunAndImplicitReachesIt)
   std::vector<DomainPressure> steady, implicit_big, explicit_long;
   {
     LammpsSession s;
-    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no solver steady", column_regions()));
+    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no solver steady",
+                      column_regions()));
     s.cmds({"timestep 1", "run 1"});
     steady = pressures_of(s);
   }
@@ -86,7 +92,8 @@ TEST(FixPipedomainSolvers, SteadyEqualsALongExplicitRunAndImplicitReachesIt)
   {
     // backward Euler at 1e6 x the bound: three steps land on the steady state
     LammpsSession s;
-    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no solver implicit", column_regions()));
+    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no solver implicit",
+                      column_regions()));
     s.cmd("run 0");
     s.cmd("timestep " + std::to_string(1e6 * s.eval(BOUND)));
     s.cmd("run 3");
@@ -106,14 +113,15 @@ TEST(FixPipedomainSolvers, HugeStepsStayInRangeAndConserve)
   const std::string data = random_column();
   for (double over : {1e3, 1e6}) {
     LammpsSession s;
-    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no solver implicit", column_regions()));
+    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no solver implicit",
+                      column_regions()));
     s.cmd("run 0");
     s.cmd("timestep " + std::to_string(over * s.eval(BOUND)));
     for (int k = 0; k < 5; ++k) {
       s.cmd("run 2");
       ASSERT_TRUE(std::isfinite(s.eval(PMAX)));
-      EXPECT_GE(s.eval(PMIN), -1e-9 * P0) << over;          // monotone: no undershoot
-      EXPECT_LE(s.eval(PMAX), P0 * (1 + 1e-9)) << over;    // nor overshoot
+      EXPECT_GE(s.eval(PMIN), -1e-9 * P0) << over;      // monotone: no undershoot
+      EXPECT_LE(s.eval(PMAX), P0 * (1 + 1e-9)) << over; // nor overshoot
       EXPECT_EQ(s.eval("f_flow[9]"), 1);
     }
     EXPECT_GT(s.eval(STORED), 0.0);
@@ -145,7 +153,8 @@ TEST(FixPipedomainSolvers, ClassicLawUndrainedSqueezeIsExactImplicitly)
 {
   // closed sample squeezed affinely: dP = Kf (V/V' - 1) everywhere at once, as explicitly
   LammpsSession s;
-  s.cmds(flow_model(random_column(), "law classic storage 6e9 0.18 2e9 forces no solver implicit", {}));
+  s.cmds(flow_model(random_column(), "law classic storage 6e9 0.18 2e9 forces no solver implicit",
+                    {}));
   s.cmds({"timestep 1e-3", "run 1", "change_box all x scale 0.999 y scale 0.999 remap", "run 1"});
   const double expect = 2e9 * (1.0 / (0.999 * 0.999) - 1.0);
   // round-off of the remap as in the explicit test, plus the solver tolerance
@@ -158,12 +167,13 @@ TEST(FixPipedomainSolvers, ClassicLawUndrainedSqueezeIsExactImplicitly)
 TEST(FixPipedomainSolvers, CrackThatMergesDomainsMidRun)
 {
   LammpsSession s;
-  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no solver implicit", column_regions()));
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no solver implicit",
+                    column_regions()));
   s.cmd("run 0");
   s.cmd("timestep " + std::to_string(1e3 * s.eval(BOUND)));
   s.cmd("run 5");
   const double n_before = s.eval("f_flow[11]");
-  s.cmds(cut_bonds(0.05, 0.15, 0.25, 0.35));    // faces merge: a rebuild between runs
+  s.cmds(cut_bonds(0.05, 0.15, 0.25, 0.35)); // faces merge: a rebuild between runs
   s.cmd("run 5");
   EXPECT_LT(s.eval("f_flow[11]"), n_before);
   EXPECT_GE(s.eval(PMIN), -1e-9 * P0);
@@ -181,7 +191,8 @@ TEST(FixPipedomainSolvers, EigenAndHypreAgreeOnOneRank)
   std::vector<std::vector<DomainPressure>> runs;
   for (const std::string linear : {"eigen", "eigen/cg", "hypre"}) {
     LammpsSession s;
-    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no solver implicit linear " + linear,
+    s.cmds(flow_model(data,
+                      "pressure top 1e6 pressure bot 0 forces no solver implicit linear " + linear,
                       column_regions()));
     s.cmds({"timestep 1e5", "run 5"});
     runs.push_back(pressures_of(s));
@@ -195,12 +206,13 @@ TEST(FixPipedomainSolvers, EigenAndHypreAgreeOnOneRank)
 TEST(FixPipedomainSolvers, AutoTakesExplicitWhenCheapAndImplicitWhenStiff)
 {
   LammpsSession s;
-  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no solver auto", column_regions()));
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no solver auto",
+                    column_regions()));
   s.cmd("run 0");
   const double bound = s.eval(BOUND);
   s.cmd("timestep " + std::to_string(3 * bound));
   s.cmd("run 2");
-  EXPECT_EQ(s.eval(USED), 0);    // 4 sub-steps: cheaper than a solve
+  EXPECT_EQ(s.eval(USED), 0); // 4 sub-steps: cheaper than a solve
   s.cmd("timestep " + std::to_string(1e4 * bound));
   s.cmd("run 2");
   EXPECT_EQ(s.eval(USED), 1);
@@ -226,7 +238,8 @@ TEST(FixPipedomainSolvers, RestartContinuesAnImplicitRun)
     s.cmds({"timestep 2000", "run 100", "write_restart " + restart});
   }
   LammpsSession s;
-  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *"});
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
+          "pair_coeff * *"});
   s.cmds(column_regions());
   s.cmds({"compute net all pipedomain/polygon",
           "fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + args,
@@ -243,12 +256,15 @@ void run_unconverged(const std::string &policy, const std::string &log)
 {
   LammpsSession s(MPI_COMM_WORLD, policy == "error" ? "/dev/stderr" : "none");
   if (!log.empty()) s.cmd("log " + log);
-  s.cmds(flow_model(random_column(),
-                    "pressure top 1e6 pressure bot 0 forces no solver implicit linear hypre maxiter 1 "
-                    "tolerance 1e-14 nonconverged " + policy, column_regions()));
+  s.cmds(
+      flow_model(random_column(),
+                 "pressure top 1e6 pressure bot 0 forces no solver implicit linear hypre maxiter 1 "
+                 "tolerance 1e-14 nonconverged " +
+                     policy,
+                 column_regions()));
   s.cmds({"timestep 1e5", "run 3"});
 }
-}    // namespace
+} // namespace
 
 TEST(FixPipedomainSolvers, UnconvergedSolveWarnsWithTheNumbersOrEnds)
 {
@@ -262,5 +278,33 @@ TEST(FixPipedomainSolvers, UnconvergedSolveWarnsWithTheNumbersOrEnds)
   std::fclose(f);
   EXPECT_NE(text.find("stopped after 1 iterations"), std::string::npos);
   EXPECT_NE(text.find("> tolerance 1e-14; raise maxiter"), std::string::npos);
-  EXPECT_DEATH(run_unconverged("error", ""), "pressure solve of step 1 .* stopped after 1 iterations");
+  EXPECT_DEATH(run_unconverged("error", ""),
+               "pressure solve of step 1 .* stopped after 1 iterations");
+}
+
+TEST(FixPipedomainSolvers, Bdf2IsMoreAccurateThanBackwardEulerAndBalances)
+{
+  // 30 steps of 100 x the explicit bound after 1 MPa is applied, against an explicit run at
+  // a tenth of the bound (its own error is ~1e-5 P0, far below either scheme's)
+  const std::string data = random_column();
+  auto run = [&](const std::string &args, double over, int steps, double *balance) {
+    LammpsSession s;
+    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no " + args, column_regions()));
+    s.cmd("run 0");
+    const double bound = s.eval(BOUND);
+    s.cmd("timestep " + std::to_string(over * bound));
+    s.cmd("run " + std::to_string(steps));
+    if (balance) *balance = s.eval(BALANCE) / s.eval(INFLOW);
+    return pressures_of(s);
+  };
+  double b1 = 0.0, b2 = 0.0;
+  const auto ref = run("safety 0.1", 3000, 1, nullptr);
+  const auto be = run("solver implicit", 100, 30, &b1);
+  const auto bdf = run("solver implicit order 2", 100, 30, &b2);
+  const double e1 = max_difference(be, ref), e2 = max_difference(bdf, ref);
+  EXPECT_LT(e2, 0.25 * e1);
+  EXPECT_NEAR(b1, 0.0, 1e-9);
+  EXPECT_NEAR(b2, 0.0, 1e-9); // with the scheme's own storage measure
+  RecordProperty("err_be_over_P0", sci(e1 / P0));
+  RecordProperty("err_bdf2_over_P0", sci(e2 / P0));
 }

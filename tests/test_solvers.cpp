@@ -8,6 +8,7 @@
 #include "pressure_system.h"
 #include "sci_format.h"
 #include "seepage_lattice.h"
+#include "time_weights.h"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -41,7 +42,7 @@ int size_of(MPI_Comm c)
 struct Problem {
   Network net;
   std::vector<double> pfix, source;
-  std::vector<char> steady;    // per domain
+  std::vector<char> steady; // per domain
   int size() const { return static_cast<int>(net.volume.size()); }
 };
 
@@ -115,7 +116,8 @@ Owned owned_part(const Problem &pb, const std::vector<double> &p, int me, int nr
 // balance_bound, if given: the most fluid volume the solve's residual can create or lose,
 // dt sum_r |r_r| D_r^1/2 <= dt ||r|| ||D^1/2|| (Cauchy-Schwarz; r of the scaled system)
 SolveReport advance(const Problem &pb, std::vector<double> &p, double dt, const std::string &solver,
-                    MPI_Comm comm, SolveSettings settings = SolveSettings(), double *balance_bound = nullptr)
+                    MPI_Comm comm, SolveSettings settings = SolveSettings(),
+                    double *balance_bound = nullptr)
 {
   for (int d = 0; d < pb.size(); ++d)
     if (pb.net.fixed[d]) p[d] = pb.pfix[d];
@@ -159,7 +161,8 @@ Problem hex_column(int ncol, int nrow, double storage, double &lo, double &hi)
   lo = 1e300;
   hi = -1e300;
   for (int d = 0; d < nd; ++d) {
-    if (pb.net.cy[d] > ytop - 2.5 * R) pb.net.fixed[d] = 1, pb.pfix[d] = P0, lo = std::min(lo, pb.net.cy[d]);
+    if (pb.net.cy[d] > ytop - 2.5 * R)
+      pb.net.fixed[d] = 1, pb.pfix[d] = P0, lo = std::min(lo, pb.net.cy[d]);
     if (pb.net.cy[d] < ybot + 2.5 * R) pb.net.fixed[d] = 1, hi = std::max(hi, pb.net.cy[d]);
   }
   return pb;
@@ -211,7 +214,7 @@ Problem reservoir(double V, double C)
   return pb;
 }
 
-}    // namespace
+} // namespace
 
 TEST(ImplicitSolve, SingleDomainAgainstReservoirIsExactBackwardEuler)
 {
@@ -251,7 +254,8 @@ TEST(ImplicitSolve, TwoClosedDomainsConserveAndDecayExactly)
     for (int n = 1; n <= 20; ++n) {
       advance(pb, p, dt, e.name, MPI_COMM_WORLD, tight());
       ASSERT_NEAR(p[0] + p[1], sum0, 1e-9 * std::fabs(diff0)) << e.name;
-      ASSERT_NEAR(p[0] - p[1], diff0 * std::pow(1.0 + 2.0 * dt * C / (V * S), -n), 1e-12 * diff0) << e.name;
+      ASSERT_NEAR(p[0] - p[1], diff0 * std::pow(1.0 + 2.0 * dt * C / (V * S), -n), 1e-12 * diff0)
+          << e.name;
     }
   }
 }
@@ -266,7 +270,7 @@ TEST(SteadySolve, HexColumnFluxIsExactWithEverySolver)
   for (const auto &e : linear_solvers()) {
     if (!e.distributed && size_of(MPI_COMM_WORLD) > 1) continue;
     std::vector<double> p(pb.size(), 0.0);
-    const SolveReport rep = advance(pb, p, 1.0, e.name, MPI_COMM_WORLD);    // default tolerance
+    const SolveReport rep = advance(pb, p, 1.0, e.name, MPI_COMM_WORLD); // default tolerance
     ASSERT_TRUE(rep.converged) << e.name;
     // inflow through the top band equals the lattice formula; linear in between
     double in = 0.0, worst = 0.0;
@@ -327,7 +331,7 @@ TEST(SteadySolve, RadialInflowMatchesThiem)
   const double rw = rim[0] / count[0], rb = rim[1] / count[1];
   std::vector<double> p(nd, 0.0);
   ASSERT_TRUE(advance(pb, p, 1.0, "hypre", MPI_COMM_WORLD).converged);
-  double q = 0.0;    // into the inner prescribed domains
+  double q = 0.0; // into the inner prescribed domains
   for (int d = 0; d < nd; ++d) {
     if (!pb.net.fixed[d] || pb.pfix[d] != Pw) continue;
     for (int k = pb.net.first[d]; k < pb.net.first[d + 1]; ++k) {
@@ -366,7 +370,7 @@ Problem faulted_column(double contrast)
     }
   return pb;
 }
-}    // namespace
+} // namespace
 
 TEST(ImplicitSolve, ContrastsToOneMillionStayInRangeAndConserve)
 {
@@ -381,7 +385,8 @@ TEST(ImplicitSolve, ContrastsToOneMillionStayInRangeAndConserve)
       double in = 0.0, v0 = stored(pb, p), allowed = 0.0;
       for (int n = 0; n < 5; ++n) {
         double most = 0.0;
-        const SolveReport rep = advance(pb, p, over * bound, "hypre", MPI_COMM_WORLD, SolveSettings(), &most);
+        const SolveReport rep =
+            advance(pb, p, over * bound, "hypre", MPI_COMM_WORLD, SolveSettings(), &most);
         ASSERT_TRUE(rep.converged) << contrast << " " << over;
         allowed += most;
         in += over * bound * boundary_inflow(pb, p);
@@ -408,8 +413,8 @@ TEST(ImplicitSolve, ContrastsToOneMillionStayInRangeAndConserve)
   if (rank_of(MPI_COMM_WORLD) == 0) RecordProperty("worst_rel_balance_error", sci(worst_balance));
   if (rank_of(MPI_COMM_WORLD) == 0)
     RecordProperty("iterations_contrast_1_1e3_1e6", std::to_string(iterations[0]) + " " +
-                                                         std::to_string(iterations[1]) + " " +
-                                                         std::to_string(iterations[2]));
+                                                        std::to_string(iterations[1]) + " " +
+                                                        std::to_string(iterations[2]));
 }
 
 TEST(ImplicitSolve, HypreOnAllRanksAgreesWithSerialEigen)
@@ -461,3 +466,47 @@ TEST(SteadySolve, FloatingClusterTakesATransientStepAndKeepsItsFluid)
   EXPECT_NEAR(p[0], p[1], 1e-5 * 2e6);
 }
 
+namespace {
+// One domain against a reservoir by the scheme (a, b, c) through the pressure system: the
+// fix's way, the step dt / a and the "old" pressure (b P^n - c P^(n-1)) / a
+double reservoir_at(double t_end, int nsteps, int order)
+{
+  const double V = 5e-4, C = 3e-15;
+  const Problem pb = reservoir(V, C);
+  const double dt = t_end / nsteps;
+  std::vector<double> p = {0.0, P0};
+  double prev = 0.0;
+  for (int n = 0; n < nsteps; ++n) {
+    const TimeWeights w = order == 2 && n > 0 ? bdf2(1.0) : backward_euler();
+    std::vector<double> start = {(w.b * p[0] - w.c * prev) / w.a, P0};
+    prev = p[0];
+    advance(pb, start, dt / w.a, "eigen", MPI_COMM_SELF, tight());
+    p[0] = start[0];
+  }
+  return p[0];
+}
+} // namespace
+
+TEST(TimeWeights, Bdf2IsSecondOrderAndBackwardEulerFirst)
+{
+  const double tau = 5e-4 * S / 3e-15, t = 2 * tau, exact = P0 * (1 - std::exp(-t / tau));
+  for (int order : {1, 2}) {
+    const double e1 = std::fabs(reservoir_at(t, 40, order) - exact);
+    const double e2 = std::fabs(reservoir_at(t, 80, order) - exact);
+    const double e3 = std::fabs(reservoir_at(t, 160, order) - exact);
+    // halving the step divides the error by 2^order (the BE start of BDF2 is O(dt^2) too)
+    EXPECT_NEAR(std::log2(e1 / e2), order, 0.1) << order;
+    EXPECT_NEAR(std::log2(e2 / e3), order, 0.05) << order;
+  }
+  // variable steps: the weights keep a uniform pressure and integrate a linear ramp exactly
+  for (double w : {0.3, 1.0, 2.0}) {
+    const TimeWeights tw = bdf2(w);
+    EXPECT_NEAR(tw.a - tw.b + tw.c, 0.0, 1e-15);
+    // p(t) = t at t_{n-1} = -1/w, t_n = 0, t_{n+1} = 1 (dt_n = 1): a - c (-1/w) ... = dt p'
+    EXPECT_NEAR(tw.a * 1.0 - tw.b * 0.0 + tw.c * (-1.0 / w), 1.0, 1e-15);
+    // and a parabola too (second order): p = t^2, p'(t_{n+1}) = 2
+    EXPECT_NEAR(tw.a * 1.0 - tw.b * 0.0 + tw.c * (1.0 / (w * w)), 2.0, 1e-14);
+  }
+  EXPECT_TRUE(bdf2_ratio_ok(2.4));
+  EXPECT_FALSE(bdf2_ratio_ok(2.5));
+}

@@ -171,6 +171,11 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
       else if (v == "auto") solver = AUTO;
       else error->all(FLERR, "Fix pipedomain solver must be explicit, implicit, steady or auto");
       iarg += 2;
+    } else if (kw == "order") {
+      need(iarg, 1, "order");
+      order = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (order != 1 && order != 2) error->all(FLERR, "Fix pipedomain order must be 1 (backward Euler) or 2 (BDF2)");
+      iarg += 2;
     } else if (kw == "linear") {
       need(iarg, 1, "linear");
       linear_name = arg[iarg + 1];
@@ -366,10 +371,12 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     // storage set by steady solves
     const int nb = static_cast<int>(conditions.size());
     update_sums.assign(nb + 3, 0.0);
-    if (used == EXPLICIT)
+    if (used == EXPLICIT) {
       for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
-    else
+      history_valid = false;    // a BDF2 step needs an implicit step before it
+    } else {
       implicit_update(dtf, used == STEADY);
+    }
     // one global sum per update
     std::vector<double> all(nb + 3);
     MPI_Allreduce(update_sums.data(), all.data(), nb + 3, MPI_DOUBLE, MPI_SUM, world);

@@ -113,7 +113,11 @@ class FixPipedomain : public Fix {
   std::vector<char> steady_row;                  // per domain: no storage term this update
   std::vector<double> side_value;                // per side: a value of the domain across (exchange)
   std::vector<double> side_known, side_diag;     // per side: known pressure / diagonal across
-  std::vector<double> diag, source, dom_value, p_before;    // per domain scratch of a solve
+  std::vector<double> diag, source, dom_value, p_before, p_start;    // per domain scratch of a solve
+  int order = 1;                                 // implicit: 1 backward Euler, 2 BDF2
+  std::vector<double> p_history;                 // per domain: P^(n-1) for BDF2
+  double dt_history = 0.0;                       // the step that led to P^n
+  bool history_valid = false;                    // P^(n-1) holds for this network
   double steady_jumps = 0.0;                           // stored volume set by steady solves, not by flow
 
   // per owned domain (aligned with the compute's arrays)

@@ -10,6 +10,7 @@
 
 #include "domain_anchoring.h"
 #include "pressure_system.h"
+#include "time_weights.h"
 
 #include "comm.h"
 #include "error.h"
@@ -57,14 +58,15 @@ void FixPipedomain::number_rows()
   if (comm->me == 0) offset = 0;
   dom_row.assign(nd, KNOWN_PRESSURE);
   dom_value.assign(nd, -1.0);
-  for (const auto &f : free_ids) dom_value[f.second] = static_cast<double>(dom_row[f.second] = offset++);
+  for (const auto &f : free_ids)
+    dom_value[f.second] = static_cast<double>(dom_row[f.second] = offset++);
   exchange_shared(dom_value);
   side_row.assign(net->dom_first[nd], KNOWN_PRESSURE);
   for (int d = 0; d < nd; ++d)
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
       if (net->side_void[k]) continue;
       const std::int64_t across = other_local[k] >= 0 ? dom_row[other_local[k]]
-                                                       : static_cast<std::int64_t>(side_value[k]);
+                                                      : static_cast<std::int64_t>(side_value[k]);
       side_row[k] = across >= 0 ? across : KNOWN_PRESSURE;
     }
 }
@@ -87,7 +89,8 @@ void FixPipedomain::find_anchored()
     int added = 0, added_all = 0;
     for (int d = 0; d < nd; ++d)
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1] && !anchored[d]; ++k)
-        if (!net->side_void[k] && other_local[k] < 0 && side_value[k] > 0.5) anchored[d] = 1, ++added;
+        if (!net->side_void[k] && other_local[k] < 0 && side_value[k] > 0.5)
+          anchored[d] = 1, ++added;
     MPI_Allreduce(&added, &added_all, 1, MPI_INT, MPI_SUM, world);
     if (added_all == 0) break;
   }
@@ -99,6 +102,7 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
     number_rows();
     find_anchored();
     rows_valid = true;
+    history_valid = false;
   }
   const int nd = net->num_domains(), nside = net->dom_first[nd];
   const int nb = static_cast<int>(conditions.size());
@@ -120,9 +124,19 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
   in.volume = net->dom_area.data();
   in.storage = storage.data();
   in.source = source.data();
-  in.p_old = pressure.data();
+  // BDF2 needs the pressures of the update before, from a transient step on this network
+  TimeWeights w = backward_euler();
+  if (order == 2 && !steady && history_valid && static_cast<int>(p_history.size()) == nd &&
+      bdf2_ratio_ok(dtf / dt_history))
+    w = bdf2(dtf / dt_history);
+  const double dt_eff = dtf / w.a;
+  p_before = pressure;
+  p_start.resize(nd);
+  for (int d = 0; d < nd; ++d)
+    p_start[d] = w.c == 0.0 ? pressure[d] : (w.b * pressure[d] - w.c * p_history[d]) / w.a;
+  in.p_old = p_start.data();
   in.steady = steady_row.data();
-  system_diagonal(in, dtf, diag);
+  system_diagonal(in, dt_eff, diag);
   // across every side: the diagonal of a free domain, or the pressure of a known face
   for (int d = 0; d < nd; ++d) dom_value[d] = fixed[d] ? pressure[d] : diag[d];
   exchange_shared(dom_value);
@@ -131,15 +145,17 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
   for (int d = 0; d < nd; ++d)
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
       const int o = other_local[k];
-      if (net->side_void[k]) side_known[k] = void_bc[k] >= 0 ? conditions[void_bc[k]].current : 0.0;
-      else if (o >= 0) (fixed[o] ? side_known[k] : side_diag[k]) = fixed[o] ? pressure[o] : diag[o];
-      else (side_row[k] == KNOWN_PRESSURE ? side_known[k] : side_diag[k]) = side_value[k];
+      if (net->side_void[k])
+        side_known[k] = void_bc[k] >= 0 ? conditions[void_bc[k]].current : 0.0;
+      else if (o >= 0)
+        (fixed[o] ? side_known[k] : side_diag[k]) = fixed[o] ? pressure[o] : diag[o];
+      else
+        (side_row[k] == KNOWN_PRESSURE ? side_known[k] : side_diag[k]) = side_value[k];
     }
   in.side_known = side_known.data();
-  const PressureSystem sys = assemble_pressure_system(in, dtf, diag, side_diag.data());
+  const PressureSystem sys = assemble_pressure_system(in, dt_eff, diag, side_diag.data());
   std::vector<double> y = sys.guess;
   last_solve = linear->solve(sys, y);
-  p_before = pressure;
   unscale_solution(sys, y, pressure.data());
   publish(false);
   // the flows at the new pressures: backward Euler stores exactly what they bring in
@@ -147,13 +163,24 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
   sums.assign(nb + 2, 0.0);
   measure_flows(sums);
   for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dtf;
+  // stored volume: what the scheme balances against the flows (for BDF2 that is
+  // V S (a P^(n+1) - b P^n + c P^(n-1)), which telescopes to the stored volume plus half the
+  // last change; doc/solvers.md), and for a steady row the jump to its steady state
   for (int d = 0; d < nd; ++d) {
     if (fixed[d]) continue;
-    const double added = net->dom_area[d] * storage[d] * (pressure[d] - p_before[d]);
-    update_sums[nb] += added;
-    if (steady_row[d]) update_sums[nb + 2] += added;
-    else if (law == UpdateLaw::CLASSIC) update_sums[nb + 1] += dvolume[d];
+    const double vs = net->dom_area[d] * storage[d];
+    if (steady_row[d]) {
+      const double jump = vs * (pressure[d] - p_before[d]);
+      update_sums[nb] += jump;
+      update_sums[nb + 2] += jump;
+      continue;
+    }
+    update_sums[nb] += vs * w.a * (pressure[d] - p_start[d]);
+    if (law == UpdateLaw::CLASSIC) update_sums[nb + 1] += dvolume[d];
   }
+  p_history.swap(p_before); // P^n, for the next BDF2 step
+  dt_history = dtf;
+  history_valid = !steady;
   report_solve(dtf);
 }
 
@@ -167,10 +194,12 @@ void FixPipedomain::report_solve(double dtf)
   last_solve.solve_s = tmax[1];
   if (last_solve.converged) return;
   const std::string msg = fmt::format(
-      "Fix pipedomain: the pressure solve of step {} (fluid step {:.6g}) stopped after {} iterations "
+      "Fix pipedomain: the pressure solve of step {} (fluid step {:.6g}) stopped after {} "
+      "iterations "
       "at relative residual {:.3g} > tolerance {:.3g}; raise maxiter, reduce every or the timestep",
       update->ntimestep, dtf, last_solve.iterations, last_solve.residual, solve_settings.tolerance);
   if (nonconverged_error) error->all(FLERR, msg);
   if (comm->me == 0 && ++nonconverged_count <= 10)
-    error->warning(FLERR, msg + (nonconverged_count == 10 ? " (further such warnings suppressed)" : ""));
+    error->warning(FLERR,
+                   msg + (nonconverged_count == 10 ? " (further such warnings suppressed)" : ""));
 }

@@ -22,4 +22,4 @@ int spread_anchoring(int n, const int *first, const int *other_local, std::vecto
   return added;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -19,6 +19,6 @@ namespace pipedomain {
 // Returns how many domains became anchored.
 int spread_anchoring(int n, const int *first, const int *other_local, std::vector<char> &anchored);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

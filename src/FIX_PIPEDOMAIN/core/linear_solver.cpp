@@ -21,4 +21,4 @@ const SolverEntry *find_linear_solver(const std::string &name)
   return nullptr;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -18,15 +18,15 @@
 namespace pipedomain {
 
 struct SolveSettings {
-  double tolerance = 1e-10;    // on ||rhs - B y|| / ||rhs|| of the scaled system
+  double tolerance = 1e-10; // on ||rhs - B y|| / ||rhs|| of the scaled system
   int max_iterations = 1000;
 };
 
 struct SolveReport {
-  int iterations = 0;       // 1 for a direct solve
-  double residual = 0.0;    // final relative residual of the scaled system
-  double setup_s = 0.0;     // factorisation or preconditioner set-up (s)
-  double solve_s = 0.0;     // iterations or back-substitution (s)
+  int iterations = 0;    // 1 for a direct solve
+  double residual = 0.0; // final relative residual of the scaled system
+  double setup_s = 0.0;  // factorisation or preconditioner set-up (s)
+  double solve_s = 0.0;  // iterations or back-substitution (s)
   bool converged = false;
 };
 
@@ -40,7 +40,7 @@ class LinearSolver {
 struct SolverEntry {
   const char *name;
   const char *summary;
-  bool distributed;    // takes rows on several ranks
+  bool distributed; // takes rows on several ranks
   std::unique_ptr<LinearSolver> (*create)(MPI_Comm, const SolveSettings &);
 };
 
@@ -52,6 +52,6 @@ std::unique_ptr<LinearSolver> make_eigen_ldlt(MPI_Comm, const SolveSettings &);
 std::unique_ptr<LinearSolver> make_eigen_cg(MPI_Comm, const SolveSettings &);
 std::unique_ptr<LinearSolver> make_hypre_amg_pcg(MPI_Comm, const SolveSettings &);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

@@ -12,113 +12,116 @@ namespace pipedomain {
 
 namespace {
 
-using Matrix = Eigen::SparseMatrix<double>;
-using Clock = std::chrono::steady_clock;
+  using Matrix = Eigen::SparseMatrix<double>;
+  using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0)
-{
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+  double seconds_since(Clock::time_point t0)
+  {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  }
 
-// The system as an Eigen matrix (symmetric: the rows are its columns too).
-Matrix to_eigen(const PressureSystem &sys)
-{
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(sys.val.size());
-  for (int r = 0; r < sys.n; ++r)
-    for (int e = sys.ptr[r]; e < sys.ptr[r + 1]; ++e) {
-      const std::int64_t c = sys.col[e] - sys.row0;
-      if (c < 0 || c >= sys.n) throw std::invalid_argument("eigen solver: a column on another rank");
-      t.emplace_back(static_cast<int>(c), r, sys.val[e]);
-    }
-  Matrix m(sys.n, sys.n);
-  m.setFromTriplets(t.begin(), t.end());
-  return m;
-}
+  // The system as an Eigen matrix (symmetric: the rows are its columns too).
+  Matrix to_eigen(const PressureSystem &sys)
+  {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(sys.val.size());
+    for (int r = 0; r < sys.n; ++r)
+      for (int e = sys.ptr[r]; e < sys.ptr[r + 1]; ++e) {
+        const std::int64_t c = sys.col[e] - sys.row0;
+        if (c < 0 || c >= sys.n)
+          throw std::invalid_argument("eigen solver: a column on another rank");
+        t.emplace_back(static_cast<int>(c), r, sys.val[e]);
+      }
+    Matrix m(sys.n, sys.n);
+    m.setFromTriplets(t.begin(), t.end());
+    return m;
+  }
 
-SolveReport empty_system()
-{
-  SolveReport rep;
-  rep.converged = true;
-  return rep;
-}
-
-void need_one_rank(MPI_Comm comm)
-{
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  if (size != 1) throw std::invalid_argument("the Eigen solvers run on one rank; use hypre");
-}
-
-// Sparse Cholesky: the symbolic analysis is kept while the sparsity pattern is unchanged
-// (between rebuilds of the network), only the numeric factorisation is redone.
-class EigenLdlt : public LinearSolver {
- public:
-  SolveReport solve(const PressureSystem &sys, std::vector<double> &y) override
+  SolveReport empty_system()
   {
     SolveReport rep;
-    if (sys.n == 0) return empty_system();
-    const auto t0 = Clock::now();
-    const Matrix a = to_eigen(sys);
-    if (sys.ptr != ptr || sys.col != col) {
-      ldlt.analyzePattern(a);
-      ptr = sys.ptr;
-      col = sys.col;
-    }
-    ldlt.factorize(a);
-    rep.setup_s = seconds_since(t0);
-    const auto t1 = Clock::now();
-    if (ldlt.info() == Eigen::Success) {
-      const Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), sys.n);
-      Eigen::VectorXd x = ldlt.solve(b);
-      y.assign(x.data(), x.data() + sys.n);
-      rep.residual = relative_residual(sys, y);
-      rep.converged = std::isfinite(rep.residual);
-    }
-    rep.iterations = 1;
-    rep.solve_s = seconds_since(t1);
+    rep.converged = true;
     return rep;
   }
 
- private:
-  Eigen::SimplicialLDLT<Matrix> ldlt;
-  std::vector<int> ptr;
-  std::vector<std::int64_t> col;
-};
-
-class EigenCg : public LinearSolver {
- public:
-  explicit EigenCg(const SolveSettings &s) : settings(s) {}
-  SolveReport solve(const PressureSystem &sys, std::vector<double> &y) override
+  void need_one_rank(MPI_Comm comm)
   {
-    SolveReport rep;
-    if (sys.n == 0) return empty_system();
-    const auto t0 = Clock::now();
-    const Matrix a = to_eigen(sys);
-    Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
-    cg.setTolerance(settings.tolerance);
-    cg.setMaxIterations(settings.max_iterations);
-    cg.compute(a);
-    rep.setup_s = seconds_since(t0);
-    const auto t1 = Clock::now();
-    if (cg.info() == Eigen::Success) {
-      const Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), sys.n);
-      const Eigen::Map<const Eigen::VectorXd> g(y.data(), sys.n);
-      Eigen::VectorXd x = cg.solveWithGuess(b, g);
-      y.assign(x.data(), x.data() + sys.n);
-      rep.iterations = static_cast<int>(cg.iterations());
-      rep.residual = relative_residual(sys, y);
-      rep.converged = cg.info() == Eigen::Success;
-    }
-    rep.solve_s = seconds_since(t1);
-    return rep;
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    if (size != 1) throw std::invalid_argument("the Eigen solvers run on one rank; use hypre");
   }
 
- private:
-  SolveSettings settings;
-};
+  // Sparse Cholesky: the symbolic analysis is kept while the sparsity pattern is unchanged
+  // (between rebuilds of the network), only the numeric factorisation is redone.
+  class EigenLdlt : public LinearSolver {
+   public:
+    SolveReport solve(const PressureSystem &sys, std::vector<double> &y) override
+    {
+      SolveReport rep;
+      if (sys.n == 0) return empty_system();
+      const auto t0 = Clock::now();
+      const Matrix a = to_eigen(sys);
+      if (sys.ptr != ptr || sys.col != col) {
+        ldlt.analyzePattern(a);
+        ptr = sys.ptr;
+        col = sys.col;
+      }
+      ldlt.factorize(a);
+      rep.setup_s = seconds_since(t0);
+      const auto t1 = Clock::now();
+      if (ldlt.info() == Eigen::Success) {
+        const Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), sys.n);
+        Eigen::VectorXd x = ldlt.solve(b);
+        y.assign(x.data(), x.data() + sys.n);
+        rep.residual = relative_residual(sys, y);
+        rep.converged = std::isfinite(rep.residual);
+      }
+      rep.iterations = 1;
+      rep.solve_s = seconds_since(t1);
+      return rep;
+    }
 
-}    // namespace
+   private:
+    Eigen::SimplicialLDLT<Matrix> ldlt;
+    std::vector<int> ptr;
+    std::vector<std::int64_t> col;
+  };
+
+  class EigenCg : public LinearSolver {
+   public:
+    explicit EigenCg(const SolveSettings &s) : settings(s) {}
+    SolveReport solve(const PressureSystem &sys, std::vector<double> &y) override
+    {
+      SolveReport rep;
+      if (sys.n == 0) return empty_system();
+      const auto t0 = Clock::now();
+      const Matrix a = to_eigen(sys);
+      Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper,
+                               Eigen::IncompleteCholesky<double>>
+          cg;
+      cg.setTolerance(settings.tolerance);
+      cg.setMaxIterations(settings.max_iterations);
+      cg.compute(a);
+      rep.setup_s = seconds_since(t0);
+      const auto t1 = Clock::now();
+      if (cg.info() == Eigen::Success) {
+        const Eigen::Map<const Eigen::VectorXd> b(sys.rhs.data(), sys.n);
+        const Eigen::Map<const Eigen::VectorXd> g(y.data(), sys.n);
+        Eigen::VectorXd x = cg.solveWithGuess(b, g);
+        y.assign(x.data(), x.data() + sys.n);
+        rep.iterations = static_cast<int>(cg.iterations());
+        rep.residual = relative_residual(sys, y);
+        rep.converged = cg.info() == Eigen::Success;
+      }
+      rep.solve_s = seconds_since(t1);
+      return rep;
+    }
+
+   private:
+    SolveSettings settings;
+  };
+
+} // namespace
 
 std::unique_ptr<LinearSolver> make_eigen_ldlt(MPI_Comm comm, const SolveSettings &)
 {
@@ -132,4 +135,4 @@ std::unique_ptr<LinearSolver> make_eigen_cg(MPI_Comm comm, const SolveSettings &
   return std::make_unique<EigenCg>(s);
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -13,150 +13,151 @@ namespace pipedomain {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+  using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0)
-{
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-HYPRE_BigInt big(std::int64_t v)
-{
-  if (v > std::numeric_limits<HYPRE_BigInt>::max())
-    throw std::overflow_error("hypre: more domains than its index type holds");
-  return static_cast<HYPRE_BigInt>(v);
-}
-
-// hypre objects of one solve, destroyed with it
-struct HypreSystem {
-  HYPRE_IJMatrix a = nullptr;
-  HYPRE_IJVector b = nullptr, x = nullptr;
-  HYPRE_Solver pcg = nullptr, amg = nullptr;
-  ~HypreSystem()
+  double seconds_since(Clock::time_point t0)
   {
-    if (amg) HYPRE_BoomerAMGDestroy(amg);
-    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
-    if (x) HYPRE_IJVectorDestroy(x);
-    if (b) HYPRE_IJVectorDestroy(b);
-    if (a) HYPRE_IJMatrixDestroy(a);
-  }
-};
-
-HYPRE_IJVector make_vector(MPI_Comm comm, HYPRE_BigInt lo, HYPRE_BigInt hi,
-                           const std::vector<HYPRE_BigInt> &rows, const std::vector<double> &v)
-{
-  HYPRE_IJVector vec;
-  HYPRE_IJVectorCreate(comm, lo, hi, &vec);
-  HYPRE_IJVectorSetObjectType(vec, HYPRE_PARCSR);
-  HYPRE_IJVectorInitialize(vec);
-  if (!rows.empty())
-    HYPRE_IJVectorSetValues(vec, static_cast<HYPRE_Int>(rows.size()), rows.data(), v.data());
-  HYPRE_IJVectorAssemble(vec);
-  return vec;
-}
-
-class HypreAmgPcg : public LinearSolver {
- public:
-  HypreAmgPcg(MPI_Comm c, const SolveSettings &s) : comm(c), settings(s)
-  {
-    static bool initialised = false;
-    if (!initialised) HYPRE_Init();
-    initialised = true;
+    return std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
-  // hypre wants rows on every rank it runs on: ranks without free domains (a subdomain
-  // inside a prescribed band, or empty) sit out, on a communicator of the others
-  SolveReport solve(const PressureSystem &sys, std::vector<double> &y) override
+  HYPRE_BigInt big(std::int64_t v)
   {
-    MPI_Comm active;
-    MPI_Comm_split(comm, sys.n > 0 ? 0 : MPI_UNDEFINED, 0, &active);
-    SolveReport rep;
-    rep.converged = true;    // a rank that sits out holds nothing unconverged
-    if (active != MPI_COMM_NULL) {
-      rep = solve_on(active, sys, y);
-      MPI_Comm_free(&active);
+    if (v > std::numeric_limits<HYPRE_BigInt>::max())
+      throw std::overflow_error("hypre: more domains than its index type holds");
+    return static_cast<HYPRE_BigInt>(v);
+  }
+
+  // hypre objects of one solve, destroyed with it
+  struct HypreSystem {
+    HYPRE_IJMatrix a = nullptr;
+    HYPRE_IJVector b = nullptr, x = nullptr;
+    HYPRE_Solver pcg = nullptr, amg = nullptr;
+    ~HypreSystem()
+    {
+      if (amg) HYPRE_BoomerAMGDestroy(amg);
+      if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+      if (x) HYPRE_IJVectorDestroy(x);
+      if (b) HYPRE_IJVectorDestroy(b);
+      if (a) HYPRE_IJMatrixDestroy(a);
     }
-    // every rank reports the same numbers
-    double r[4] = {rep.residual, static_cast<double>(rep.iterations), rep.converged ? 0.0 : 1.0, 0.0};
-    double all[4];
-    MPI_Allreduce(r, all, 4, MPI_DOUBLE, MPI_MAX, comm);
-    rep.residual = all[0];
-    rep.iterations = static_cast<int>(all[1]);
-    rep.converged = all[2] == 0.0;
-    return rep;
-  }
+  };
 
- private:
-  SolveReport solve_on(MPI_Comm comm, const PressureSystem &sys, std::vector<double> &y)
+  HYPRE_IJVector make_vector(MPI_Comm comm, HYPRE_BigInt lo, HYPRE_BigInt hi,
+                             const std::vector<HYPRE_BigInt> &rows, const std::vector<double> &v)
   {
-    SolveReport rep;
-    const auto t0 = Clock::now();
-    const HYPRE_BigInt lo = big(sys.row0), hi = big(sys.row0 + sys.n - 1);
-    HypreSystem h;
-    HYPRE_IJMatrixCreate(comm, lo, hi, lo, hi, &h.a);
-    HYPRE_IJMatrixSetObjectType(h.a, HYPRE_PARCSR);
-    std::vector<HYPRE_Int> sizes(sys.n);
-    for (int r = 0; r < sys.n; ++r) sizes[r] = sys.ptr[r + 1] - sys.ptr[r];
-    if (sys.n > 0) HYPRE_IJMatrixSetRowSizes(h.a, sizes.data());
-    HYPRE_IJMatrixInitialize(h.a);
-    std::vector<HYPRE_BigInt> rows(sys.n), cols(sys.col.size());
-    for (int r = 0; r < sys.n; ++r) rows[r] = lo + r;
-    for (std::size_t e = 0; e < cols.size(); ++e) cols[e] = big(sys.col[e]);
-    if (sys.n > 0)
-      HYPRE_IJMatrixSetValues(h.a, sys.n, sizes.data(), rows.data(), cols.data(), sys.val.data());
-    HYPRE_IJMatrixAssemble(h.a);
-    h.b = make_vector(comm, lo, hi, rows, sys.rhs);
-    h.x = make_vector(comm, lo, hi, rows, y);
-    HYPRE_ParCSRMatrix pa;
-    HYPRE_ParVector pb, px;
-    HYPRE_IJMatrixGetObject(h.a, reinterpret_cast<void **>(&pa));
-    HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void **>(&pb));
-    HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void **>(&px));
-
-    HYPRE_ParCSRPCGCreate(comm, &h.pcg);
-    HYPRE_PCGSetTol(h.pcg, settings.tolerance);
-    HYPRE_PCGSetMaxIter(h.pcg, settings.max_iterations);
-    HYPRE_PCGSetTwoNorm(h.pcg, 1);    // the criterion is ||r|| / ||b|| in the 2-norm
-    HYPRE_PCGSetLogging(h.pcg, 1);
-    HYPRE_BoomerAMGCreate(&h.amg);
-    HYPRE_BoomerAMGSetCoarsenType(h.amg, 10);      // HMIS: parallel, low complexity
-    HYPRE_BoomerAMGSetInterpType(h.amg, 6);        // extended+i, the partner of HMIS
-    HYPRE_BoomerAMGSetPMaxElmts(h.amg, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(h.amg, 0.25);    // 2D diffusion
-    HYPRE_BoomerAMGSetRelaxType(h.amg, 8);         // l1 symmetric Gauss-Seidel: SPD for PCG
-    HYPRE_BoomerAMGSetNumSweeps(h.amg, 1);
-    HYPRE_BoomerAMGSetMaxIter(h.amg, 1);
-    HYPRE_BoomerAMGSetTol(h.amg, 0.0);
-    HYPRE_BoomerAMGSetPrintLevel(h.amg, 0);
-    HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
-    HYPRE_ParCSRPCGSetup(h.pcg, pa, pb, px);
-    rep.setup_s = seconds_since(t0);
-
-    const auto t1 = Clock::now();
-    HYPRE_ParCSRPCGSolve(h.pcg, pa, pb, px);
-    HYPRE_Int its = 0;
-    HYPRE_PCGGetNumIterations(h.pcg, &its);
-    HYPRE_PCGGetFinalRelativeResidualNorm(h.pcg, &rep.residual);
-    HYPRE_Int converged = 0;
-    HYPRE_PCGGetConverged(h.pcg, &converged);
-    if (sys.n > 0) HYPRE_IJVectorGetValues(h.x, sys.n, rows.data(), y.data());
-    HYPRE_ClearAllErrors();
-    rep.iterations = its;
-    rep.converged = converged != 0 || rep.residual <= settings.tolerance;
-    rep.solve_s = seconds_since(t1);
-    return rep;
+    HYPRE_IJVector vec;
+    HYPRE_IJVectorCreate(comm, lo, hi, &vec);
+    HYPRE_IJVectorSetObjectType(vec, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(vec);
+    if (!rows.empty())
+      HYPRE_IJVectorSetValues(vec, static_cast<HYPRE_Int>(rows.size()), rows.data(), v.data());
+    HYPRE_IJVectorAssemble(vec);
+    return vec;
   }
 
-  MPI_Comm comm;
-  SolveSettings settings;
-};
+  class HypreAmgPcg : public LinearSolver {
+   public:
+    HypreAmgPcg(MPI_Comm c, const SolveSettings &s) : comm(c), settings(s)
+    {
+      static bool initialised = false;
+      if (!initialised) HYPRE_Init();
+      initialised = true;
+    }
 
-}    // namespace
+    // hypre wants rows on every rank it runs on: ranks without free domains (a subdomain
+    // inside a prescribed band, or empty) sit out, on a communicator of the others
+    SolveReport solve(const PressureSystem &sys, std::vector<double> &y) override
+    {
+      MPI_Comm active;
+      MPI_Comm_split(comm, sys.n > 0 ? 0 : MPI_UNDEFINED, 0, &active);
+      SolveReport rep;
+      rep.converged = true; // a rank that sits out holds nothing unconverged
+      if (active != MPI_COMM_NULL) {
+        rep = solve_on(active, sys, y);
+        MPI_Comm_free(&active);
+      }
+      // every rank reports the same numbers
+      double r[4] = {rep.residual, static_cast<double>(rep.iterations), rep.converged ? 0.0 : 1.0,
+                     0.0};
+      double all[4];
+      MPI_Allreduce(r, all, 4, MPI_DOUBLE, MPI_MAX, comm);
+      rep.residual = all[0];
+      rep.iterations = static_cast<int>(all[1]);
+      rep.converged = all[2] == 0.0;
+      return rep;
+    }
+
+   private:
+    SolveReport solve_on(MPI_Comm comm, const PressureSystem &sys, std::vector<double> &y)
+    {
+      SolveReport rep;
+      const auto t0 = Clock::now();
+      const HYPRE_BigInt lo = big(sys.row0), hi = big(sys.row0 + sys.n - 1);
+      HypreSystem h;
+      HYPRE_IJMatrixCreate(comm, lo, hi, lo, hi, &h.a);
+      HYPRE_IJMatrixSetObjectType(h.a, HYPRE_PARCSR);
+      std::vector<HYPRE_Int> sizes(sys.n);
+      for (int r = 0; r < sys.n; ++r) sizes[r] = sys.ptr[r + 1] - sys.ptr[r];
+      if (sys.n > 0) HYPRE_IJMatrixSetRowSizes(h.a, sizes.data());
+      HYPRE_IJMatrixInitialize(h.a);
+      std::vector<HYPRE_BigInt> rows(sys.n), cols(sys.col.size());
+      for (int r = 0; r < sys.n; ++r) rows[r] = lo + r;
+      for (std::size_t e = 0; e < cols.size(); ++e) cols[e] = big(sys.col[e]);
+      if (sys.n > 0)
+        HYPRE_IJMatrixSetValues(h.a, sys.n, sizes.data(), rows.data(), cols.data(), sys.val.data());
+      HYPRE_IJMatrixAssemble(h.a);
+      h.b = make_vector(comm, lo, hi, rows, sys.rhs);
+      h.x = make_vector(comm, lo, hi, rows, y);
+      HYPRE_ParCSRMatrix pa;
+      HYPRE_ParVector pb, px;
+      HYPRE_IJMatrixGetObject(h.a, reinterpret_cast<void **>(&pa));
+      HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void **>(&pb));
+      HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void **>(&px));
+
+      HYPRE_ParCSRPCGCreate(comm, &h.pcg);
+      HYPRE_PCGSetTol(h.pcg, settings.tolerance);
+      HYPRE_PCGSetMaxIter(h.pcg, settings.max_iterations);
+      HYPRE_PCGSetTwoNorm(h.pcg, 1); // the criterion is ||r|| / ||b|| in the 2-norm
+      HYPRE_PCGSetLogging(h.pcg, 1);
+      HYPRE_BoomerAMGCreate(&h.amg);
+      HYPRE_BoomerAMGSetCoarsenType(h.amg, 10); // HMIS: parallel, low complexity
+      HYPRE_BoomerAMGSetInterpType(h.amg, 6);   // extended+i, the partner of HMIS
+      HYPRE_BoomerAMGSetPMaxElmts(h.amg, 4);
+      HYPRE_BoomerAMGSetStrongThreshold(h.amg, 0.25); // 2D diffusion
+      HYPRE_BoomerAMGSetRelaxType(h.amg, 8);          // l1 symmetric Gauss-Seidel: SPD for PCG
+      HYPRE_BoomerAMGSetNumSweeps(h.amg, 1);
+      HYPRE_BoomerAMGSetMaxIter(h.amg, 1);
+      HYPRE_BoomerAMGSetTol(h.amg, 0.0);
+      HYPRE_BoomerAMGSetPrintLevel(h.amg, 0);
+      HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                          reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
+      HYPRE_ParCSRPCGSetup(h.pcg, pa, pb, px);
+      rep.setup_s = seconds_since(t0);
+
+      const auto t1 = Clock::now();
+      HYPRE_ParCSRPCGSolve(h.pcg, pa, pb, px);
+      HYPRE_Int its = 0;
+      HYPRE_PCGGetNumIterations(h.pcg, &its);
+      HYPRE_PCGGetFinalRelativeResidualNorm(h.pcg, &rep.residual);
+      HYPRE_Int converged = 0;
+      HYPRE_PCGGetConverged(h.pcg, &converged);
+      if (sys.n > 0) HYPRE_IJVectorGetValues(h.x, sys.n, rows.data(), y.data());
+      HYPRE_ClearAllErrors();
+      rep.iterations = its;
+      rep.converged = converged != 0 || rep.residual <= settings.tolerance;
+      rep.solve_s = seconds_since(t1);
+      return rep;
+    }
+
+    MPI_Comm comm;
+    SolveSettings settings;
+  };
+
+} // namespace
 
 std::unique_ptr<LinearSolver> make_hypre_amg_pcg(MPI_Comm comm, const SolveSettings &s)
 {
   return std::make_unique<HypreAmgPcg>(comm, s);
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

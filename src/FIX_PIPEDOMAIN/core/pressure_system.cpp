@@ -7,8 +7,11 @@
 namespace pipedomain {
 
 namespace {
-bool is_steady(const PressureSystemInput &in, int d) { return in.steady && in.steady[d]; }
-}    // namespace
+  bool is_steady(const PressureSystemInput &in, int d)
+  {
+    return in.steady && in.steady[d];
+  }
+} // namespace
 
 void system_diagonal(const PressureSystemInput &in, double dt, std::vector<double> &diag)
 {
@@ -56,7 +59,7 @@ PressureSystem assemble_pressure_system(const PressureSystemInput &in, double dt
       }
       b *= s;
     } else {
-      b = in.p_old[d];    // an unusable row keeps its pressure: 1 * P = P_old
+      b = in.p_old[d]; // an unusable row keeps its pressure: 1 * P = P_old
     }
     // columns in order, one entry per neighbour (two domains may share several pipes)
     std::sort(entries.begin(), entries.end());
@@ -95,4 +98,4 @@ double relative_residual(const PressureSystem &sys, const std::vector<double> &y
   return bb > 0.0 ? std::sqrt(rr / bb) : std::sqrt(rr);
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

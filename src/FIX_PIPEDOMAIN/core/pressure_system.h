@@ -21,20 +21,20 @@
 
 namespace pipedomain {
 
-constexpr std::int64_t KNOWN_PRESSURE = -1;    // a row index: the pressure there is given
+constexpr std::int64_t KNOWN_PRESSURE = -1; // a row index: the pressure there is given
 
 struct PressureSystemInput {
-  int n = 0;                                   // domains on this rank
-  const int *first = nullptr;                  // CSR: sides of domain d, first[d] .. first[d+1]-1
-  const double *cond = nullptr;                // per side: conductance (m^2/(Pa s))
-  const std::int64_t *side_row = nullptr;      // per side: global row across, or KNOWN_PRESSURE
-  const double *side_known = nullptr;          // per side: the pressure across where it is known
-  const std::int64_t *row = nullptr;           // per domain: global row, or KNOWN_PRESSURE
-  const double *volume = nullptr;              // per domain (m^2)
-  const double *storage = nullptr;             // per domain S (1/Pa)
-  const double *source = nullptr;              // per domain (m^2/s); null: none
-  const double *p_old = nullptr;               // per domain
-  const char *steady = nullptr;                // per domain: 1 drops the storage term; null: none
+  int n = 0;                              // domains on this rank
+  const int *first = nullptr;             // CSR: sides of domain d, first[d] .. first[d+1]-1
+  const double *cond = nullptr;           // per side: conductance (m^2/(Pa s))
+  const std::int64_t *side_row = nullptr; // per side: global row across, or KNOWN_PRESSURE
+  const double *side_known = nullptr;     // per side: the pressure across where it is known
+  const std::int64_t *row = nullptr;      // per domain: global row, or KNOWN_PRESSURE
+  const double *volume = nullptr;         // per domain (m^2)
+  const double *storage = nullptr;        // per domain S (1/Pa)
+  const double *source = nullptr;         // per domain (m^2/s); null: none
+  const double *p_old = nullptr;          // per domain
+  const char *steady = nullptr;           // per domain: 1 drops the storage term; null: none
 };
 
 // The scaled system on this rank's rows, in compressed rows with global column indices.
@@ -44,9 +44,9 @@ struct PressureSystem {
   std::vector<int> ptr{0};
   std::vector<std::int64_t> col;
   std::vector<double> val, rhs;
-  std::vector<double> scale;    // per row: D^-1/2; the pressure is scale * solution
-  std::vector<double> guess;    // per row: the old pressure, scaled (a solver's first guess)
-  std::vector<int> domain;      // per row: the local domain it is
+  std::vector<double> scale; // per row: D^-1/2; the pressure is scale * solution
+  std::vector<double> guess; // per row: the old pressure, scaled (a solver's first guess)
+  std::vector<int> domain;   // per row: the local domain it is
 };
 
 // Diagonal A_dd of every free domain (0 for prescribed ones). dt > 0.
@@ -56,8 +56,7 @@ void system_diagonal(const PressureSystemInput &in, double dt, std::vector<doubl
 // system_diagonal on its rank); ignored on other sides. A row whose diagonal is not positive
 // (a domain without volume or pipes) keeps its old pressure.
 PressureSystem assemble_pressure_system(const PressureSystemInput &in, double dt,
-                                        const std::vector<double> &diag,
-                                        const double *side_diag);
+                                        const std::vector<double> &diag, const double *side_diag);
 
 // New pressures of the free domains from a solution of the scaled system.
 void unscale_solution(const PressureSystem &sys, const std::vector<double> &y, double *p);
@@ -65,6 +64,6 @@ void unscale_solution(const PressureSystem &sys, const std::vector<double> &y, d
 // ||rhs - B y|| / ||rhs|| of a system whose columns are all on this rank (0 if rhs = 0).
 double relative_residual(const PressureSystem &sys, const std::vector<double> &y);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif
