@@ -144,7 +144,7 @@ struct Snapshot {
 Snapshot snapshot(Session &s)
 {
   Snapshot sn;
-  for (int k = 0; k < 7; ++k) sn.points.push_back(s.eval("f_flow[" + std::to_string(19 + k) + "]"));
+  for (int k = 0; k < 7; ++k) sn.points.push_back(s.eval("f_flow[" + std::to_string(21 + k) + "]"));
   sn.field = s.pressures();
   return sn;
 }

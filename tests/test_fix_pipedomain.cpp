@@ -34,8 +34,8 @@ TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
   const double sigma = A0 * A0 * A0 / (24.0 * std::sqrt(3.0) * MU * R);
   const double width = std::sqrt(3.0) * R * (ncol - 1);
   const double exact = sigma * P0 / (lo - hi) * width;
-  EXPECT_NEAR(s.eval("f_flow[17]"), exact, 1e-9 * exact);     // in at the top
-  EXPECT_NEAR(s.eval("f_flow[18]"), -exact, 1e-9 * exact);    // out at the bottom
+  EXPECT_NEAR(s.eval("f_flow[19]"), exact, 1e-9 * exact);     // in at the top
+  EXPECT_NEAR(s.eval("f_flow[20]"), -exact, 1e-9 * exact);    // out at the bottom
   EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
 
   // a0 by bond type: twice the aperture, 8 times the flux (cubic law)
@@ -44,7 +44,7 @@ TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
                     {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
                      "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
   t.cmds({"timestep 1000", "run 300"});
-  EXPECT_NEAR(t.eval("f_flow[17]"), 8 * exact, 1e-9 * 8 * exact);
+  EXPECT_NEAR(t.eval("f_flow[19]"), 8 * exact, 1e-9 * 8 * exact);
 }
 
 TEST(FixPipedomain, UniformPressureGivesNoNetForceInside)
@@ -166,7 +166,7 @@ TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
   EXPECT_EQ(s.eval("f_flow[3]"), 0.0);
   s.cmd("run 400");
   const double dt = s.lmp->update->dt;
-  EXPECT_NEAR(s.eval("f_flow[17]"), 1e-9, 1e-21);                  // the condition's rate
+  EXPECT_NEAR(s.eval("f_flow[19]"), 1e-9, 1e-21);                  // the condition's rate
   EXPECT_NEAR(s.eval("f_flow[3]"), 1e-9 * 400 * dt, 1e-12 * 1e-9 * 400 * dt);
   EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));    // measured 5.6e-15
   RecordProperty("rel_stored_vs_injected", sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
@@ -183,7 +183,7 @@ TEST(FixPipedomain, BoundaryPipesCarryTheReservoirPressure)
   s.cmd("run 0");
   s.cmd("timestep " + std::to_string(20 * s.eval("f_flow[8]")));
   s.cmd("run 3000");
-  const double in = s.eval("f_flow[17]"), out = s.eval("f_flow[18]");
+  const double in = s.eval("f_flow[19]"), out = s.eval("f_flow[20]");
   EXPECT_GT(in, 0.0);
   EXPECT_NEAR(in, -out, 1e-6 * in);    // steady: what enters at the top leaves at the bottom
   EXPECT_GT(s.eval("f_flow[5]"), 0.0);

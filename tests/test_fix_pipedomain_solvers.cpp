@@ -18,8 +18,8 @@ namespace {
 // outputs of fix pipedomain (1-based, as in the doc)
 const std::string STORED = "f_flow[1]", INFLOW = "f_flow[3]", BALANCE = "f_flow[4]",
                   PMIN = "f_flow[5]", PMAX = "f_flow[6]", BOUND = "f_flow[8]", USED = "f_flow[12]",
-                  ITERS = "f_flow[13]", RESID = "f_flow[14]", RATE1 = "f_flow[17]",
-                  RATE2 = "f_flow[18]";
+                  ITERS = "f_flow[13]", RESID = "f_flow[14]", RATE1 = "f_flow[19]",
+                  RATE2 = "f_flow[20]";
 
 std::vector<DomainPressure> pressures_of(LammpsSession &s)
 {
@@ -307,4 +307,38 @@ TEST(FixPipedomainSolvers, Bdf2IsMoreAccurateThanBackwardEulerAndBalances)
   EXPECT_NEAR(b2, 0.0, 1e-9); // with the scheme's own storage measure
   RecordProperty("err_be_over_P0", sci(e1 / P0));
   RecordProperty("err_bdf2_over_P0", sci(e2 / P0));
+}
+
+TEST(FixPipedomainSolvers, StagingAdvancesPhysicalFluidTimeOnceSettled)
+{
+  // mechanical steps of 1e-6 s; each fluid update advances 500 s of fluid time, at the step
+  // after the stage variable was found nonzero (checked at the end of every step)
+  const std::string args =
+      "pressure top 1e6 pressure bot 0 forces no solver implicit fluid/dt 500 ";
+  {
+    LammpsSession s;
+    s.cmd("variable settled equal (step%10)==3");
+    s.cmds(flow_model(random_column(), args + "stage v_settled", column_regions()));
+    s.cmds({"timestep 1e-6", "run 30"});
+    EXPECT_EQ(s.eval("f_flow[10]"), 3 * 500.0); // updates at steps 4, 14 and 24
+    EXPECT_EQ(s.eval("f_flow[17]"), 10);        // mechanical steps of the last stage
+    EXPECT_EQ(s.eval("f_flow[18]"), 0);         // none forced
+    EXPECT_GT(s.eval(STORED), 0.0);
+  }
+  {
+    // never settled: stage/max forces an update every 8 steps, and counts it
+    LammpsSession s;
+    s.cmd("variable settled equal 0");
+    s.cmds(flow_model(random_column(), args + "stage v_settled stage/max 8", column_regions()));
+    s.cmds({"timestep 1e-6", "run 30"});
+    EXPECT_EQ(s.eval("f_flow[10]"), 3 * 500.0);
+    EXPECT_EQ(s.eval("f_flow[18]"), 3);
+  }
+  {
+    // without staging, fluid/dt with every 5: one update of 500 s per 5 steps
+    LammpsSession s;
+    s.cmds(flow_model(random_column(), args + "every 5", column_regions()));
+    s.cmds({"timestep 1e-6", "run 30"});
+    EXPECT_EQ(s.eval("f_flow[10]"), 6 * 500.0);
+  }
 }

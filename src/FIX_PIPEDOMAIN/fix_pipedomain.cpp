@@ -171,6 +171,21 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
       else if (v == "auto") solver = AUTO;
       else error->all(FLERR, "Fix pipedomain solver must be explicit, implicit, steady or auto");
       iarg += 2;
+    } else if (kw == "fluid/dt") {
+      need(iarg, 1, "fluid/dt");
+      fluid_dt = positive(arg[iarg + 1], "fluid/dt");
+      iarg += 2;
+    } else if (kw == "stage") {
+      need(iarg, 1, "stage");
+      stage_var = arg[iarg + 1];
+      if (stage_var.rfind("v_", 0) != 0) error->all(FLERR, "Fix pipedomain stage needs v_name of an equal-style variable");
+      stage_var = stage_var.substr(2);
+      iarg += 2;
+    } else if (kw == "stage/max") {
+      need(iarg, 1, "stage/max");
+      stage_max = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (stage_max < 1) error->all(FLERR, "Fix pipedomain: stage/max must be >= 1");
+      iarg += 2;
     } else if (kw == "order") {
       need(iarg, 1, "order");
       order = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -238,7 +253,39 @@ FixPipedomain::~FixPipedomain()
 
 int FixPipedomain::setmask()
 {
-  return PRE_REVERSE;
+  return PRE_REVERSE | (stage_var.empty() ? 0 : END_OF_STEP);
+}
+
+// Staging: the criterion is read at the end of a step, when the forces are complete, and the
+// fluid advances at the next step. Energies or pressures the variable uses are tallied on
+// the check steps (addstep_compute), as fix halt does.
+void FixPipedomain::end_of_step()
+{
+  if (update->ntimestep % every != 0) return;
+  modify->clearstep_compute();
+  const int ivar = input->variable->find(stage_var.c_str());
+  stage_ready = input->variable->compute_equal(ivar) != 0.0;
+  modify->addstep_compute(update->ntimestep + every);
+}
+
+// Is this step a fluid update: every N steps, or with staging once the mechanics settled
+bool FixPipedomain::fluid_update_due()
+{
+  if (stage_var.empty()) return update->ntimestep % every == 0;
+  if (last_fluid_step < 0) last_fluid_step = update->ntimestep - 1;
+  const bool forced = stage_max > 0 && update->ntimestep - last_fluid_step >= stage_max;
+  if (!stage_ready && !forced) return false;
+  if (!stage_ready) stages_forced += 1.0;
+  stage_ready = false;
+  return true;
+}
+
+// the fluid time one update advances
+double FixPipedomain::fluid_step_length() const
+{
+  if (fluid_dt > 0.0) return fluid_dt;
+  if (!stage_var.empty()) return (update->ntimestep - last_fluid_step) * update->dt;
+  return every * update->dt;
 }
 
 void FixPipedomain::attach()
@@ -275,6 +322,13 @@ void FixPipedomain::init()
       if (!input->variable->equalstyle(ivar))
         error->all(FLERR, "Fix pipedomain: variable {} is not equal-style", c.value.substr(2));
     }
+  }
+  if (!stage_var.empty()) {
+    const int ivar = input->variable->find(stage_var.c_str());
+    if (ivar < 0) error->all(FLERR, "Fix pipedomain: stage variable {} does not exist", stage_var);
+    if (!input->variable->equalstyle(ivar))
+      error->all(FLERR, "Fix pipedomain: stage variable {} is not equal-style", stage_var);
+    modify->addstep_compute(update->ntimestep + every - update->ntimestep % every);
   }
   if (solver != EXPLICIT && !linear) {
     std::string name = linear_name;
@@ -337,7 +391,7 @@ double FixPipedomain::prepare_update()
 
 void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
 {
-  const bool fluid = update->ntimestep % every == 0;
+  const bool fluid = fluid_update_due();
   const bool reneighbored = neighbor->ago == 0;
   if (reneighbored) {
     load_ptr_valid = false;
@@ -358,7 +412,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   }
   if (fluid) {
     const double bound = prepare_update();
-    const double dtf = every * update->dt;
+    const double dtf = fluid_step_length();
     const int nexp = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
     used = choose_solver(nexp);
     substeps = used == EXPLICIT ? nexp : 1;
@@ -388,6 +442,8 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     dvolume_total += all[nb + 1];
     steady_jumps += all[nb + 2];
     fluid_time += dtf;
+    stage_steps = static_cast<double>(update->ntimestep - last_fluid_step);
+    last_fluid_step = update->ntimestep;
   }
   // every pressure in the tables before a restart file or the end of a run (a later run or
   // rebuild reads them); other steps send only what other ranks read
@@ -948,6 +1004,8 @@ double FixPipedomain::compute_vector(int n)
     case RESIDUAL: return last_solve.residual;
     case SETUP_TIME: return last_solve.setup_s;
     case SOLVE_TIME: return last_solve.solve_s;
+    case STAGE_STEPS: return stage_steps;
+    case STAGES_FORCED: return stages_forced;
     default: break;
   }
   const int b = n - NBASE;
@@ -1047,10 +1105,11 @@ void FixPipedomain::unpack_reverse_comm(int n, int *list, double *buf)
 void FixPipedomain::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[5] = {fluid_time, inflow_total, stored_added, dvolume_total, steady_jumps};
+  const double list[7] = {fluid_time, inflow_total, stored_added, dvolume_total, steady_jumps,
+                          static_cast<double>(last_fluid_step), stages_forced};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 5, fp);
+  fwrite(list, sizeof(double), 7, fp);
 }
 
 void FixPipedomain::restart(char *buf)
@@ -1061,6 +1120,8 @@ void FixPipedomain::restart(char *buf)
   stored_added = list[2];
   dvolume_total = list[3];
   steady_jumps = list[4];
+  last_fluid_step = static_cast<bigint>(list[5]);
+  stages_forced = list[6];
 }
 
 double FixPipedomain::memory_usage()

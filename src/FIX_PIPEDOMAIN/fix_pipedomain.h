@@ -40,7 +40,7 @@ class FixPipedomain : public Fix {
  public:
   enum Output { STORED, INFLOW_RATE, INFLOW_TOTAL, BALANCE_ERROR, PMIN, PMAX, PMEAN, DT_BOUND,
                 SUBSTEPS, FLUID_TIME, NDOMAINS, SOLVER_USED, ITERATIONS, RESIDUAL, SETUP_TIME,
-                SOLVE_TIME, NBASE };
+                SOLVE_TIME, STAGE_STEPS, STAGES_FORCED, NBASE };
   // how the pressures advance over one fluid update (solver keyword); AUTO picks EXPLICIT or
   // IMPLICIT at each update by estimated cost
   enum Solver { EXPLICIT, IMPLICIT, STEADY, AUTO };
@@ -52,6 +52,7 @@ class FixPipedomain : public Fix {
   void init() override;
   void setup_pre_reverse(int, int) override;
   void pre_reverse(int, int) override;
+  void end_of_step() override;
   double compute_vector(int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -96,6 +97,16 @@ class FixPipedomain : public Fix {
   int local_pipes;
   std::vector<Condition> conditions;
   std::vector<Monitor> monitors;
+
+  // physical fluid time and quasi-static staging: each fluid update advances fluid_dt (if set)
+  // and, with a stage variable, happens once the mechanics has settled (the variable is
+  // nonzero, checked every `every` steps) or after stage_max steps
+  double fluid_dt = 0.0;
+  std::string stage_var;
+  int stage_max = 0;
+  bool stage_ready = false;
+  bigint last_fluid_step = -1;                   // the step of the last fluid update
+  double stage_steps = 0.0, stages_forced = 0.0;
 
   // implicit and steady updates (fix_pipedomain_implicit.cpp)
   Solver solver = EXPLICIT;
@@ -163,6 +174,8 @@ class FixPipedomain : public Fix {
   double **rows;
 
   void attach();
+  bool fluid_update_due();
+  double fluid_step_length() const;
   void sync_state();
   void classify_sides();
   void fill_loads();
