@@ -60,13 +60,18 @@ namespace {
       SolveReport rep;
       if (sys.n == 0) return empty_system();
       const auto t0 = Clock::now();
-      const Matrix a = to_eigen(sys);
+      // symbolic analysis while the pattern holds; the numeric factorisation while the
+      // values hold too (a flow-only run: every update is a back-substitution)
       if (sys.ptr != ptr || sys.col != col) {
-        ldlt.analyzePattern(a);
+        ldlt.analyzePattern(to_eigen(sys));
         ptr = sys.ptr;
         col = sys.col;
+        val.clear();
       }
-      ldlt.factorize(a);
+      if (sys.val != val) {
+        ldlt.factorize(to_eigen(sys));
+        val = sys.val;
+      }
       rep.setup_s = seconds_since(t0);
       const auto t1 = Clock::now();
       if (ldlt.info() == Eigen::Success) {
@@ -85,6 +90,7 @@ namespace {
     Eigen::SimplicialLDLT<Matrix> ldlt;
     std::vector<int> ptr;
     std::vector<std::int64_t> col;
+    std::vector<double> val;
   };
 
   class EigenCg : public LinearSolver {

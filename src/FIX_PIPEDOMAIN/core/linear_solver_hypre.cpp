@@ -27,21 +27,6 @@ namespace {
     return static_cast<HYPRE_BigInt>(v);
   }
 
-  // hypre objects of one solve, destroyed with it
-  struct HypreSystem {
-    HYPRE_IJMatrix a = nullptr;
-    HYPRE_IJVector b = nullptr, x = nullptr;
-    HYPRE_Solver pcg = nullptr, amg = nullptr;
-    ~HypreSystem()
-    {
-      if (amg) HYPRE_BoomerAMGDestroy(amg);
-      if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
-      if (x) HYPRE_IJVectorDestroy(x);
-      if (b) HYPRE_IJVectorDestroy(b);
-      if (a) HYPRE_IJMatrixDestroy(a);
-    }
-  };
-
   HYPRE_IJVector make_vector(MPI_Comm comm, HYPRE_BigInt lo, HYPRE_BigInt hi,
                              const std::vector<HYPRE_BigInt> &rows, const std::vector<double> &v)
   {
@@ -54,6 +39,29 @@ namespace {
     HYPRE_IJVectorAssemble(vec);
     return vec;
   }
+
+  // The matrix and its preconditioner, kept while the system's matrix is unchanged (a
+  // flow-only run, or a run whose apertures do not move): then a solve is iterations only.
+  struct HypreSetup {
+    MPI_Comm comm = MPI_COMM_NULL; // the ranks with rows
+    HYPRE_IJMatrix a = nullptr;
+    HYPRE_Solver pcg = nullptr, amg = nullptr;
+    std::int64_t row0 = 0;
+    std::vector<int> ptr;
+    std::vector<std::int64_t> col;
+    std::vector<double> val;
+    ~HypreSetup()
+    {
+      if (amg) HYPRE_BoomerAMGDestroy(amg);
+      if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+      if (a) HYPRE_IJMatrixDestroy(a);
+      if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+    }
+    bool holds(const PressureSystem &sys) const
+    {
+      return row0 == sys.row0 && ptr == sys.ptr && col == sys.col && val == sys.val;
+    }
+  };
 
   class HypreAmgPcg : public LinearSolver {
    public:
@@ -68,19 +76,23 @@ namespace {
     // inside a prescribed band, or empty) sit out, on a communicator of the others
     SolveReport solve(const PressureSystem &sys, std::vector<double> &y) override
     {
-      MPI_Comm active;
-      MPI_Comm_split(comm, sys.n > 0 ? 0 : MPI_UNDEFINED, 0, &active);
+      const auto t0 = Clock::now();
+      int same = setup && setup->holds(sys), all_same = 0;
+      MPI_Allreduce(&same, &all_same, 1, MPI_INT, MPI_MIN, comm);
+      if (!all_same) {
+        setup.reset();
+        setup = std::make_unique<HypreSetup>();
+        MPI_Comm_split(comm, sys.n > 0 ? 0 : MPI_UNDEFINED, 0, &setup->comm);
+        if (setup->comm != MPI_COMM_NULL) set_up(sys);
+      }
       SolveReport rep;
       rep.converged = true; // a rank that sits out holds nothing unconverged
-      if (active != MPI_COMM_NULL) {
-        rep = solve_on(active, sys, y);
-        MPI_Comm_free(&active);
-      }
+      if (setup->comm != MPI_COMM_NULL) rep = iterate(sys, y);
+      rep.setup_s = seconds_since(t0) - rep.solve_s;
       // every rank reports the same numbers
-      double r[4] = {rep.residual, static_cast<double>(rep.iterations), rep.converged ? 0.0 : 1.0,
-                     0.0};
-      double all[4];
-      MPI_Allreduce(r, all, 4, MPI_DOUBLE, MPI_MAX, comm);
+      double r[3] = {rep.residual, static_cast<double>(rep.iterations), rep.converged ? 0.0 : 1.0};
+      double all[3];
+      MPI_Allreduce(r, all, 3, MPI_DOUBLE, MPI_MAX, comm);
       rep.residual = all[0];
       rep.iterations = static_cast<int>(all[1]);
       rep.converged = all[2] == 0.0;
@@ -88,33 +100,31 @@ namespace {
     }
 
    private:
-    SolveReport solve_on(MPI_Comm comm, const PressureSystem &sys, std::vector<double> &y)
+    MPI_Comm comm;
+    SolveSettings settings;
+    std::unique_ptr<HypreSetup> setup;
+
+    void set_up(const PressureSystem &sys)
     {
-      SolveReport rep;
-      const auto t0 = Clock::now();
+      HypreSetup &h = *setup;
+      h.row0 = sys.row0;
+      h.ptr = sys.ptr;
+      h.col = sys.col;
+      h.val = sys.val;
       const HYPRE_BigInt lo = big(sys.row0), hi = big(sys.row0 + sys.n - 1);
-      HypreSystem h;
-      HYPRE_IJMatrixCreate(comm, lo, hi, lo, hi, &h.a);
+      HYPRE_IJMatrixCreate(h.comm, lo, hi, lo, hi, &h.a);
       HYPRE_IJMatrixSetObjectType(h.a, HYPRE_PARCSR);
       std::vector<HYPRE_Int> sizes(sys.n);
       for (int r = 0; r < sys.n; ++r) sizes[r] = sys.ptr[r + 1] - sys.ptr[r];
-      if (sys.n > 0) HYPRE_IJMatrixSetRowSizes(h.a, sizes.data());
+      HYPRE_IJMatrixSetRowSizes(h.a, sizes.data());
       HYPRE_IJMatrixInitialize(h.a);
       std::vector<HYPRE_BigInt> rows(sys.n), cols(sys.col.size());
       for (int r = 0; r < sys.n; ++r) rows[r] = lo + r;
       for (std::size_t e = 0; e < cols.size(); ++e) cols[e] = big(sys.col[e]);
-      if (sys.n > 0)
-        HYPRE_IJMatrixSetValues(h.a, sys.n, sizes.data(), rows.data(), cols.data(), sys.val.data());
+      HYPRE_IJMatrixSetValues(h.a, sys.n, sizes.data(), rows.data(), cols.data(), sys.val.data());
       HYPRE_IJMatrixAssemble(h.a);
-      h.b = make_vector(comm, lo, hi, rows, sys.rhs);
-      h.x = make_vector(comm, lo, hi, rows, y);
-      HYPRE_ParCSRMatrix pa;
-      HYPRE_ParVector pb, px;
-      HYPRE_IJMatrixGetObject(h.a, reinterpret_cast<void **>(&pa));
-      HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void **>(&pb));
-      HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void **>(&px));
 
-      HYPRE_ParCSRPCGCreate(comm, &h.pcg);
+      HYPRE_ParCSRPCGCreate(h.comm, &h.pcg);
       HYPRE_PCGSetTol(h.pcg, settings.tolerance);
       HYPRE_PCGSetMaxIter(h.pcg, settings.max_iterations);
       HYPRE_PCGSetTwoNorm(h.pcg, 1); // the criterion is ||r|| / ||b|| in the 2-norm
@@ -131,26 +141,48 @@ namespace {
       HYPRE_BoomerAMGSetPrintLevel(h.amg, 0);
       HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                           reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
+      // the preconditioner is built here, once for this matrix (vectors only give the layout)
+      HYPRE_IJVector b = make_vector(h.comm, lo, hi, rows, sys.rhs);
+      HYPRE_IJVector x = make_vector(h.comm, lo, hi, rows, sys.guess);
+      HYPRE_ParCSRMatrix pa;
+      HYPRE_ParVector pb, px;
+      HYPRE_IJMatrixGetObject(h.a, reinterpret_cast<void **>(&pa));
+      HYPRE_IJVectorGetObject(b, reinterpret_cast<void **>(&pb));
+      HYPRE_IJVectorGetObject(x, reinterpret_cast<void **>(&px));
       HYPRE_ParCSRPCGSetup(h.pcg, pa, pb, px);
-      rep.setup_s = seconds_since(t0);
+      HYPRE_IJVectorDestroy(x);
+      HYPRE_IJVectorDestroy(b);
+    }
 
+    SolveReport iterate(const PressureSystem &sys, std::vector<double> &y)
+    {
+      SolveReport rep;
       const auto t1 = Clock::now();
+      HypreSetup &h = *setup;
+      const HYPRE_BigInt lo = big(sys.row0), hi = big(sys.row0 + sys.n - 1);
+      std::vector<HYPRE_BigInt> rows(sys.n);
+      for (int r = 0; r < sys.n; ++r) rows[r] = lo + r;
+      HYPRE_IJVector b = make_vector(h.comm, lo, hi, rows, sys.rhs);
+      HYPRE_IJVector x = make_vector(h.comm, lo, hi, rows, y);
+      HYPRE_ParCSRMatrix pa;
+      HYPRE_ParVector pb, px;
+      HYPRE_IJMatrixGetObject(h.a, reinterpret_cast<void **>(&pa));
+      HYPRE_IJVectorGetObject(b, reinterpret_cast<void **>(&pb));
+      HYPRE_IJVectorGetObject(x, reinterpret_cast<void **>(&px));
       HYPRE_ParCSRPCGSolve(h.pcg, pa, pb, px);
-      HYPRE_Int its = 0;
+      HYPRE_Int its = 0, converged = 0;
       HYPRE_PCGGetNumIterations(h.pcg, &its);
       HYPRE_PCGGetFinalRelativeResidualNorm(h.pcg, &rep.residual);
-      HYPRE_Int converged = 0;
       HYPRE_PCGGetConverged(h.pcg, &converged);
-      if (sys.n > 0) HYPRE_IJVectorGetValues(h.x, sys.n, rows.data(), y.data());
+      HYPRE_IJVectorGetValues(x, sys.n, rows.data(), y.data());
+      HYPRE_IJVectorDestroy(x);
+      HYPRE_IJVectorDestroy(b);
       HYPRE_ClearAllErrors();
       rep.iterations = its;
       rep.converged = converged != 0 || rep.residual <= settings.tolerance;
       rep.solve_s = seconds_since(t1);
       return rep;
     }
-
-    MPI_Comm comm;
-    SolveSettings settings;
   };
 
 } // namespace
