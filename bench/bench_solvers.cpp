@@ -1,7 +1,8 @@
 // Speed against error of the pressure solvers (a benchmark, not a test); tools/bench-solvers.sh
 // runs every part and draws doc/img/solver_speed_error.png.
 //
-//   bench_solvers column  [out.tsv]  the paper's seepage column (1 m x 2 m, radii 0.01-0.015 m,
+//   bench_solvers column  [out.tsv [only]]  the paper's seepage column (1 m x 2 m, radii 0.01-0.015
+//   m,
 //                                    mu 0.8333, 1 MPa on top, flow only): error at points A-G
 //                                    and over the whole field against a converged reference,
 //                                    against wall time and fluid steps, for every solver
@@ -201,7 +202,7 @@ Trajectory transient(const std::string &data, const std::string &method, const s
   return t;
 }
 
-void bench_column(const std::string &out)
+void bench_column(const std::string &out, const std::string &only)
 {
   const std::string data = "/tmp/bench_solvers_column.data";
   write_packing(data, 1.0, 2.0);
@@ -222,6 +223,10 @@ void bench_column(const std::string &out)
   std::FILE *f = me == 0 ? std::fopen(out.c_str(), "w") : nullptr;
   if (f)
     std::fprintf(f, "method\tdt_s\tfluid_time_s\tfluid_steps\twall_s\terr_points\terr_field\n");
+  // only: run just the methods whose name contains it (the references always run)
+  auto wanted = [&](const std::string &m) {
+    return only.empty() || m.find(only) != std::string::npos;
+  };
   auto row = [&](const Trajectory &t) {
     for (std::size_t c = 0; c < checkpoints.size(); ++c) {
       const auto e = error_of(t.at[c], ref.at[c]);
@@ -235,17 +240,20 @@ void bench_column(const std::string &out)
     }
   };
   row(ref);
-  row(transient(data, "explicit at the bound", "safety 1", 0.9, 0));
-  row(transient(data, "explicit sub-cycled", "", 0, 2000));
+  if (wanted("explicit at the bound"))
+    row(transient(data, "explicit at the bound", "safety 1", 0.9, 0));
+  if (wanted("explicit sub-cycled")) row(transient(data, "explicit sub-cycled", "", 0, 2000));
   for (double k : {10.0, 100.0, 1000.0, 1e4})
-    row(transient(data, "implicit " + num(k) + "x", "solver implicit", k, 0));
-  for (double k : {10.0, 100.0, 1000.0, 1e4})
-    row(transient(data, "BDF2 " + num(k) + "x", "solver implicit order 2", k, 0));
+    if (wanted("implicit " + num(k) + "x"))
+      row(transient(data, "implicit " + num(k) + "x", "solver implicit", k, 0));
+  for (double k : {10.0, 100.0, 300.0, 1000.0, 1e4})
+    if (wanted("BDF2 " + num(k) + "x"))
+      row(transient(data, "BDF2 " + num(k) + "x", "solver implicit order 2", k, 0));
 
   // the steady state: the explicit path (sub-cycled, 2000 s steps) until it is within
   // 1e-6 P0 of the steady solve everywhere, against one steady solve
   double explicit_wall = 0.0, fluid = 0.0, err = 1.0;
-  {
+  if (wanted("steady")) {
     Session s;
     column_flow(s, data, "");
     s.cmd("timestep 2000");
@@ -341,9 +349,10 @@ int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0); // progress lines as they come
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "column") {
-    bench_column(argc > 2 ? argv[2] : "solver_bench_column.tsv");
+    bench_column(argc > 2 ? argv[2] : "solver_bench_column.tsv", argc > 3 ? argv[3] : "");
   } else if (mode == "network") {
     bench_network(argc > 3 ? std::atof(argv[2]) : 8.0, argc > 3 ? std::atof(argv[3]) : 8.0);
   } else if (me == 0) {

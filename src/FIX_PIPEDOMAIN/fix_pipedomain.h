@@ -129,6 +129,7 @@ class FixPipedomain : public Fix {
   std::vector<double> p_history;                 // per domain: P^(n-1) for BDF2
   double dt_history = 0.0;                       // the step that led to P^n
   bool history_valid = false;                    // P^(n-1) holds for this network
+  std::vector<double> substep_lengths;           // the implicit solves of one update
   double steady_jumps = 0.0;                           // stored volume set by steady solves, not by flow
 
   // per owned domain (aligned with the compute's arrays)
@@ -186,6 +187,7 @@ class FixPipedomain : public Fix {
   void measure_flows(std::vector<double> &sums);
   Solver choose_solver(int explicit_substeps) const;
   void implicit_update(double dtf, bool steady);
+  void implicit_solve(double dt, double dtf, bool steady);
   void number_rows();
   void find_anchored();
   void exchange_shared(const std::vector<double> &value);

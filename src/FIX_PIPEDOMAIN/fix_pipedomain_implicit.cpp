@@ -104,6 +104,43 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
     rows_valid = true;
     history_valid = false;
   }
+  // BDF2 starts from backward Euler; a sudden change (a load applied at t = 0, a first
+  // update) costs BE's first-order error over that step, so the start is taken in steps of
+  // 1/8, 1/8, 1/4 and 1/2 of it (BE, then BDF2 at step ratios 1, 2, 2). A step more than
+  // 1 + sqrt(2) times the one before (BDF2's stability limit) is reached by doubling.
+  std::vector<double> &parts = substep_lengths;
+  parts.clear();
+  const bool history = history_valid && static_cast<int>(p_history.size()) == net->num_domains();
+  if (order != 2 || steady) {
+    parts.push_back(dtf);
+  } else if (!history) {
+    for (double f : {0.125, 0.125, 0.25, 0.5}) parts.push_back(f * dtf);
+  } else {
+    double rest = dtf, last = dt_history;
+    while (rest > 2.4 * last) {
+      parts.push_back(2.0 * last);
+      rest -= 2.0 * last;
+      last *= 2.0;
+    }
+    parts.push_back(rest);
+  }
+  SolveReport total;
+  total.converged = true;
+  for (const double dt : parts) {
+    implicit_solve(dt, dtf, steady);
+    total.iterations += last_solve.iterations;
+    total.residual = std::max(total.residual, last_solve.residual);
+    total.setup_s += last_solve.setup_s;
+    total.solve_s += last_solve.solve_s;
+    total.converged = total.converged && last_solve.converged;
+  }
+  last_solve = total;
+  report_solve(dtf);
+}
+
+// One implicit solve over dt (a part of the update's dtf) from the current pressures.
+void FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
+{
   const int nd = net->num_domains(), nside = net->dom_first[nd];
   const int nb = static_cast<int>(conditions.size());
   // a steady row drops the storage term; a cluster cut off from every prescribed pressure
@@ -127,9 +164,9 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
   // BDF2 needs the pressures of the update before, from a transient step on this network
   TimeWeights w = backward_euler();
   if (order == 2 && !steady && history_valid && static_cast<int>(p_history.size()) == nd &&
-      bdf2_ratio_ok(dtf / dt_history))
-    w = bdf2(dtf / dt_history);
-  const double dt_eff = dtf / w.a;
+      bdf2_ratio_ok(dt / dt_history))
+    w = bdf2(dt / dt_history);
+  const double dt_eff = dt / w.a;
   p_before = pressure;
   p_start.resize(nd);
   for (int d = 0; d < nd; ++d)
@@ -162,7 +199,7 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
   std::vector<double> &sums = step_sums;
   sums.assign(nb + 2, 0.0);
   measure_flows(sums);
-  for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dtf;
+  for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
   // stored volume: what the scheme balances against the flows (for BDF2 that is
   // V S (a P^(n+1) - b P^n + c P^(n-1)), which telescopes to the stored volume plus half the
   // last change; doc/solvers.md), and for a steady row the jump to its steady state
@@ -176,12 +213,11 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
       continue;
     }
     update_sums[nb] += vs * w.a * (pressure[d] - p_start[d]);
-    if (law == UpdateLaw::CLASSIC) update_sums[nb + 1] += dvolume[d];
+    if (law == UpdateLaw::CLASSIC) update_sums[nb + 1] += dvolume[d] * dt / dtf;
   }
   p_history.swap(p_before); // P^n, for the next BDF2 step
-  dt_history = dtf;
+  dt_history = dt;
   history_valid = !steady;
-  report_solve(dtf);
 }
 
 // Times of the slowest rank; a solve that missed its tolerance warns (the first 10 times) or
