@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Speed against error of the pressure solvers on the seepage column, from the table that
+`bench_solvers column` writes (tools/bench-solvers.sh runs both).
+
+    tools/plot_solver_bench.py solver_bench_column.tsv doc/img/solver_speed_error.png
+
+Prints a markdown table: per method, the largest error at the points A-G over the
+checkpoints (fraction of P0), the fluid steps and the wall time to the last checkpoint."""
+import sys
+from collections import OrderedDict
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+src, out = sys.argv[1], sys.argv[2]
+rows, steady = OrderedDict(), None
+for line in open(src):
+    if line.startswith("# steady"):
+        f = line.split("\t")
+        steady = dict(explicit_wall=float(f[2]), fluid=float(f[4]), wall=float(f[6]), solver=float(f[8]))
+        continue
+    if line.startswith("method"):
+        continue
+    m, dt, t, steps, wall, ep, ef = line.rstrip("\n").split("\t")
+    if m == "reference":
+        continue
+    rows.setdefault(m, []).append((float(t), float(steps), float(wall), float(ep), float(ef)))
+
+print("| method | fluid step (s) | fluid steps to 1.2e5 s | wall to 1.2e5 s (s) | largest error at A-G (% P0) | at 1.2e5 s (% P0) |")
+print("|---|---|---|---|---|---|")
+for m, r in rows.items():
+    last = r[-1]
+    dt = 1.2e5 / last[1] if last[1] else 0
+    print(f"| {m} | {dt:.4g} | {last[1]:.0f} | {last[2]:.3g} | {100 * max(x[3] for x in r):.2g} | {100 * last[3]:.2g} |")
+if steady:
+    print(f"\nsteady state to 1e-6 P0: explicit sub-cycled {steady['explicit_wall']:.3g} s wall "
+          f"({steady['fluid']:.3g} s of fluid time); one steady solve {steady['wall']:.3g} s wall "
+          f"(run 1), {steady['solver']:.3g} s in the solver: {steady['explicit_wall'] / steady['wall']:.0f}x and "
+          f"{steady['explicit_wall'] / steady['solver']:.0f}x less")
+
+fig, ax = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
+styles = {"explicit": ("k", "o"), "implicit": ("tab:blue", "s"), "BDF2": ("tab:red", "^")}
+for m, r in rows.items():
+    kind = m.split()[0]
+    color, marker = styles.get(kind, ("gray", "x"))
+    ls = "--" if "bound" in m else "-"
+    worst = [max(x[3] for x in r[: k + 1]) for k in range(len(r))]    # largest error so far
+    for a, xs in ((ax[0], [x[2] for x in r]), (ax[1], [x[1] for x in r])):
+        a.loglog(xs, [100 * w for w in worst], ls, color=color, marker=marker, ms=4,
+                 alpha=0.35 + 0.65 * (("1000" in m) or ("sub" in m) or ("bound" in m)), label=m)
+for a, lab, letter in ((ax[0], "wall time (s), one core", "(a)"), (ax[1], "fluid steps (solves or explicit steps)", "(b)")):
+    a.axhline(1.0, color="gray", lw=0.8, ls=":")
+    a.set_xlabel(lab)
+    a.set_ylabel("largest error at points A-G so far (% of P0)")
+    a.set_title(letter, loc="left", fontweight="bold")
+    a.grid(True, which="major", alpha=0.3)
+ax[1].legend(fontsize=7, ncol=2, loc="lower left")
+fig.suptitle("Seepage column 1 m x 2 m, 3207 domains: error against a converged reference up to 1.2e5 s")
+fig.savefig(out, dpi=130)
