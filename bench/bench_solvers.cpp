@@ -298,13 +298,13 @@ void bench_network(double w, double h)
   s.cmd("run 20");
   int np;
   MPI_Comm_size(MPI_COMM_WORLD, &np);
-  // rounds: mechanical steps, then one steady solve in the same run (every 1000: only the
-  // run's first step solves), as a ratio within the round
+  // rounds: mechanical steps, then one step with one steady solve in the same run, as a
+  // ratio within the round
   std::vector<double> step, solve_ratio, solver_ratio;
   double its = 0.0;
   const std::string flow =
       "fix flow all pipedomain net mu 1e-3 aperture 1e-5 1e6 0.1 pressure top 1e6 "
-      "pressure bot 0 solver steady every 1000";
+      "pressure bot 0 solver steady";
   for (int round = 0; round < 3; ++round) {
     const double mech = s.timed("run 50") / 50;
     s.cmd(flow);
@@ -329,17 +329,19 @@ void bench_network(double w, double h)
   f.cmd("timestep " + num(1e3 * f.eval("f_flow[8]")));
   std::vector<double> runs;
   for (int r = 0; r < 3; ++r) runs.push_back(f.timed("run 20") / 20);
+  const double ndomains = f.eval("f_flow[11]"), iterations = f.eval("f_flow[13]"); // on all ranks
   if (me == 0) {
     std::printf("network: disks %lld ranks %d domains %.0f\n",
-                static_cast<long long>(s.lmp->atom->natoms), np, s.eval("c_net[1]"));
+                static_cast<long long>(s.lmp->atom->natoms), np, ndomains);
     std::printf("mechanical step (median of 3 runs of 50)          %10.4e s\n", median(step));
     std::printf("one steady solve, added to that step (median of 3)  %10.2f mechanical steps (%g "
                 "PCG iterations)\n",
                 median(solve_ratio), its);
     std::printf("  of which in the linear solver                     %10.2f mechanical steps\n",
                 median(solver_ratio));
-    std::printf("implicit flow update at 1e3 x bound (median of 3 x 20, hypre) %10.4e s\n",
-                median(runs));
+    std::printf("implicit flow update at 1e3 x bound (median of 3 x 20, hypre, %g PCG iterations) "
+                "%10.4e s\n",
+                iterations, median(runs));
   }
 }
 

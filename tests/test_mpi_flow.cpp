@@ -12,17 +12,22 @@
 
 namespace {
 
-std::string packing() { return shared_packing("flow.data", 0.5, 0.4, 12); }
+std::string packing()
+{
+  return shared_packing("flow.data", 0.5, 0.4, 12);
+}
 
 // A fast fluid (mu 1e-9 Pa s) so that pressures and their forces change within a short
 // mechanical run: ~30 fluid sub-steps per step of 2e-7 s.
 void build(LammpsSession &s, const std::string &data, const std::string &solver = "")
 {
   s.cmds(data_scene(data, "f f p", 0.15));
-  s.cmds({"region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box"});
+  s.cmds({"region top block INF INF 0.37 INF INF INF units box",
+          "region bot block INF INF INF 0.03 INF INF units box"});
   s.cmds(bonded_model());
   s.cmds({"compute net all pipedomain/polygon",
-          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0 boundary top 5e6 " +
+          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot "
+          "0 boundary top 5e6 " +
               solver,
           "fix nve all nve/sphere disc", "fix plane all enforce2d", "timestep 2e-7",
           "thermo_style custom step f_flow[*]", "thermo 50", "run 200"});
@@ -34,7 +39,46 @@ std::vector<double> positions(LammpsSession &s)
   lammps_gather_atoms(s.lmp, (char *)"x", 1, 3, x.data());
   return x;
 }
-}    // namespace
+
+// The largest pressure difference, relative to the largest pressure, between a run of 200
+// steps and the same run restarted from a file written at step 100, on all ranks.
+double restart_difference(const std::string &data, const std::string &name,
+                          const std::string &solver)
+{
+  const std::string restart = mpi_workdir() + "/" + name;
+  std::vector<DomainPressure> cont;
+  {
+    LammpsSession s;
+    build(s, data, solver);
+    s.cmd("run 100");
+    cont = all_pressures(s, MPI_COMM_WORLD);
+  }
+  {
+    LammpsSession s;
+    build(s, data, solver);
+    s.cmd("write_restart " + restart);
+  }
+  LammpsSession s;
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
+          "pair_coeff * *", "region top block INF INF 0.37 INF INF INF units box",
+          "region bot block INF INF INF 0.03 INF INF units box",
+          "compute net all pipedomain/polygon",
+          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot "
+          "0 boundary top 5e6 " +
+              solver,
+          "fix nve all nve/sphere disc", "fix plane all enforce2d",
+          "thermo_style custom step f_flow[*]", "run 100"});
+  const auto after = all_pressures(s, MPI_COMM_WORLD);
+  EXPECT_EQ(after.size(), cont.size());
+  double pmax = 0.0, dp = 0.0;
+  for (std::size_t k = 0; k < after.size() && k < cont.size(); ++k) {
+    EXPECT_EQ(after[k].id, cont[k].id);
+    pmax = std::max(pmax, std::fabs(cont[k].p));
+    dp = std::max(dp, std::fabs(after[k].p - cont[k].p));
+  }
+  return dp / pmax;
+}
+} // namespace
 
 TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
 {
@@ -78,8 +122,8 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
     dx = std::max(dx, std::fabs(x[k] - xref[k]));
     moved = std::max(moved, std::fabs(xref[k] - x0[k]));
   }
-  EXPECT_GT(pmax, 1e5);       // the fluid got in
-  EXPECT_GT(moved, 1e-12);    // and pushed the particles
+  EXPECT_GT(pmax, 1e5);    // the fluid got in
+  EXPECT_GT(moved, 1e-12); // and pushed the particles
   // only the order of sums can differ between decompositions (measured: 0)
   EXPECT_LT(dp, 1e-12 * pmax);
   EXPECT_LT(dx, 1e-12 * moved);
@@ -89,37 +133,10 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
 
 TEST(MpiFlow, RestartOnManyRanksContinuesTheRun)
 {
-  const std::string data = packing(), restart = mpi_workdir() + "/flow.restart";
-  std::vector<DomainPressure> cont;
-  {
-    LammpsSession s;
-    build(s, data);
-    s.cmd("run 100");
-    cont = all_pressures(s, MPI_COMM_WORLD);
-  }
-  {
-    LammpsSession s;
-    build(s, data);
-    s.cmd("write_restart " + restart);
-  }
-  LammpsSession s;
-  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *",
-          "region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box",
-          "compute net all pipedomain/polygon",
-          "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot 0 boundary top 5e6",
-          "fix nve all nve/sphere disc", "fix plane all enforce2d", "thermo_style custom step f_flow[*]",
-          "run 100"});
-  const auto after = all_pressures(s, MPI_COMM_WORLD);
-  ASSERT_EQ(after.size(), cont.size());
-  double pmax = 0.0, dp = 0.0;
-  for (std::size_t k = 0; k < after.size(); ++k) {
-    ASSERT_EQ(after[k].id, cont[k].id);
-    pmax = std::max(pmax, std::fabs(cont[k].p));
-    dp = std::max(dp, std::fabs(after[k].p - cont[k].p));
-  }
+  const double d = restart_difference(packing(), "flow.restart", "");
   // velocity-dependent forces are absent (no damping): only the order of sums can differ
-  EXPECT_LT(dp, 1e-12 * pmax);
-  RecordProperty("rel_diff_pressure", sci(dp / pmax));
+  EXPECT_LT(d, 1e-12);
+  RecordProperty("rel_diff_pressure", sci(d));
 }
 
 // The implicit solve on all ranks (hypre) against one rank (Eigen's direct solve): the same
@@ -155,43 +172,17 @@ TEST(MpiFlow, ImplicitSolveAgreesWithOneRankToTheTolerance)
   EXPECT_LT(dp, 1e-10 * pmax);
   // the volume the residual may create: of the order of the tolerance times the stored volume
   EXPECT_NEAR(all.eval("f_flow[4]"), 0.0, 1e-10 * all.eval("f_flow[1]"));
-  RecordProperty("rel_balance_implicit", sci(std::fabs(all.eval("f_flow[4]") / all.eval("f_flow[1]"))));
+  RecordProperty("rel_balance_implicit",
+                 sci(std::fabs(all.eval("f_flow[4]") / all.eval("f_flow[1]"))));
   RecordProperty("rel_diff_pressure_implicit", sci(dp / pmax));
 }
 
 TEST(MpiFlow, ImplicitRestartOnManyRanksContinuesTheRun)
 {
-  const std::string data = packing(), restart = mpi_workdir() + "/implicit.restart";
-  const std::string fix = "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 "
-                          "pressure bot 0 boundary top 5e6 solver implicit";
-  std::vector<DomainPressure> cont;
-  {
-    LammpsSession s;
-    build(s, data, "solver implicit");
-    s.cmd("run 100");
-    cont = all_pressures(s, MPI_COMM_WORLD);
-  }
-  {
-    LammpsSession s;
-    build(s, data, "solver implicit");
-    s.cmd("write_restart " + restart);
-  }
-  LammpsSession s;
-  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *",
-          "region top block INF INF 0.37 INF INF INF units box", "region bot block INF INF INF 0.03 INF INF units box",
-          "compute net all pipedomain/polygon", fix, "fix nve all nve/sphere disc", "fix plane all enforce2d",
-          "thermo_style custom step f_flow[*]", "run 100"});
-  const auto after = all_pressures(s, MPI_COMM_WORLD);
-  ASSERT_EQ(after.size(), cont.size());
-  double pmax = 0.0, dp = 0.0;
-  for (std::size_t k = 0; k < after.size(); ++k) {
-    ASSERT_EQ(after[k].id, cont[k].id);
-    pmax = std::max(pmax, std::fabs(cont[k].p));
-    dp = std::max(dp, std::fabs(after[k].p - cont[k].p));
-  }
+  const double d = restart_difference(packing(), "implicit.restart", "solver implicit");
   // After the restart the network is rebuilt and its domains are spread over the ranks by
   // the atoms' owners now, not at step 0 as in the continued run: hypre's iterates differ by
   // the partition, so the runs agree to the solver's tolerance (1e-10), not to round-off
-  EXPECT_LT(dp, 1e-8 * pmax);
-  RecordProperty("rel_diff_pressure", sci(dp / pmax));
+  EXPECT_LT(d, 1e-8);
+  RecordProperty("rel_diff_pressure", sci(d));
 }

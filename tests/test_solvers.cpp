@@ -191,6 +191,20 @@ double stored(const Problem &pb, const std::vector<double> &p)
   return v;
 }
 
+// Two domains of area V joined by one pipe C, no known pressure anywhere
+Problem two_closed_domains(double V, double C)
+{
+  Problem pb;
+  pb.net.first = {0, 1, 2};
+  pb.net.other = {1, 0};
+  pb.net.cond = {C, C};
+  pb.net.volume = {V, V};
+  pb.net.storage = {S, S};
+  pb.net.fixed = {0, 0};
+  pb.steady = {0, 0};
+  return pb;
+}
+
 // The exact-solution tests check the time discretisation, not the solver's tolerance
 SolveSettings tight()
 {
@@ -239,14 +253,7 @@ TEST(ImplicitSolve, SingleDomainAgainstReservoirIsExactBackwardEuler)
 TEST(ImplicitSolve, TwoClosedDomainsConserveAndDecayExactly)
 {
   const double V = 4e-4, C = 2e-15, dt = 50 * V * S / C;
-  Problem pb;
-  pb.net.first = {0, 1, 2};
-  pb.net.other = {1, 0};
-  pb.net.cond = {C, C};
-  pb.net.volume = {V, V};
-  pb.net.storage = {S, S};
-  pb.net.fixed = {0, 0};
-  pb.steady = {0, 0};
+  const Problem pb = two_closed_domains(V, C);
   for (const auto &e : linear_solvers()) {
     if (!e.distributed && size_of(MPI_COMM_WORLD) > 1) continue;
     std::vector<double> p = {3e6, -1e6};
@@ -452,14 +459,7 @@ TEST(SteadySolve, FloatingClusterTakesATransientStepAndKeepsItsFluid)
   // two domains without a known pressure anywhere: as steady rows the matrix is singular;
   // as transient rows (what an unanchored cluster gets) the mean is kept exactly
   const double V = 4e-4, C = 2e-15;
-  Problem pb;
-  pb.net.first = {0, 1, 2};
-  pb.net.other = {1, 0};
-  pb.net.cond = {C, C};
-  pb.net.volume = {V, V};
-  pb.net.storage = {S, S};
-  pb.net.fixed = {0, 0};
-  pb.steady = {0, 0};
+  const Problem pb = two_closed_domains(V, C);
   std::vector<double> p = {2e6, 0.0};
   advance(pb, p, 1e6 * V * S / C, "hypre", MPI_COMM_WORLD);
   EXPECT_NEAR(p[0] + p[1], 2e6, 1e-9 * 2e6);

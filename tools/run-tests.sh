@@ -3,7 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup-debian.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo ${PIPEDOMAIN_CMAKE_ARGS:-}
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPIPEDOMAIN_TESTS=ON ${PIPEDOMAIN_CMAKE_ARGS:-}
 cmake --build build -j "$(nproc)"
 cd build
-ctest --output-on-failure -j 2
+ctest --output-on-failure --no-tests=error -j 2
