@@ -128,6 +128,8 @@ const ErrorCase cases[] = {
      "compute n all pipedomain/polygon\nfix f all pipedomain n stage v_nope\nrun 0", "stage variable nope does not exist"},
     {"FlowBadStageMax", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n stage/max 0",
      "stage/max must be >= 1"},
+    {"FlowBadSubstepsMax", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n substeps/max 0",
+     "substeps/max must be >= 1"},
     {"WriteNeedsPolygonCompute", BONDED, "compute c all bond/parallel\nwrite_pipedomain c x.vtk",
      "compute c is not a pipedomain/polygon compute"},
 };

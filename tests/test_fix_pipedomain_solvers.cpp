@@ -342,3 +342,35 @@ TEST(FixPipedomainSolvers, StagingAdvancesPhysicalFluidTimeOnceSettled)
     EXPECT_EQ(s.eval("f_flow[10]"), 6 * 500.0);
   }
 }
+
+namespace {
+std::string run_far_above_the_bound(const std::string &extra, const std::string &log)
+{
+  LammpsSession s(MPI_COMM_WORLD, extra.empty() ? "none" : "/dev/stderr");
+  if (!log.empty()) s.cmd("log " + log);
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no " + extra,
+                    column_regions()));
+  s.cmd("run 0");
+  s.cmd("timestep " + std::to_string(3000 * s.eval(BOUND)));
+  s.cmd("run 3");
+  return log;
+}
+} // namespace
+
+TEST(FixPipedomainSolvers, RunawaySubstepsWarnOnceOrEndTheRun)
+{
+  const std::string log = run_far_above_the_bound("", tmp("substeps.log"));
+  std::FILE *f = std::fopen(log.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  std::string text;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), f)) > 0;) text.append(buf, n);
+  std::fclose(f);
+  const auto first = text.find("explicit sub-steps in the fluid update");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_EQ(text.find("explicit sub-steps in the fluid update", first + 1),
+            std::string::npos); // once
+  EXPECT_NE(text.find("use solver implicit or auto"), std::string::npos);
+  EXPECT_DEATH(run_far_above_the_bound("substeps/max 100", ""),
+               "explicit sub-steps .* \\(substeps/max 100\\)");
+}

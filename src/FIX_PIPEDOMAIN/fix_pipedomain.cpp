@@ -171,6 +171,11 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
       else if (v == "auto") solver = AUTO;
       else error->all(FLERR, "Fix pipedomain solver must be explicit, implicit, steady or auto");
       iarg += 2;
+    } else if (kw == "substeps/max") {
+      need(iarg, 1, "substeps/max");
+      substeps_max = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (substeps_max < 1) error->all(FLERR, "Fix pipedomain: substeps/max must be >= 1");
+      iarg += 2;
     } else if (kw == "fluid/dt") {
       need(iarg, 1, "fluid/dt");
       fluid_dt = positive(arg[iarg + 1], "fluid/dt");
@@ -278,6 +283,21 @@ bool FixPipedomain::fluid_update_due()
   if (!stage_ready) stages_forced += 1.0;
   stage_ready = false;
   return true;
+}
+
+// Explicit cost runs away when apertures grow (cracks) or the step is far above the bound:
+// warn once above 1000 sub-steps per update with the numbers and the remedies, and end the
+// run above substeps/max
+void FixPipedomain::check_substeps(int n, double dtf, double bound)
+{
+  if (n <= 1000 && (substeps_max == 0 || n <= substeps_max)) return;
+  const std::string msg = fmt::format(
+      "Fix pipedomain: {} explicit sub-steps in the fluid update of step {} (fluid step {:.6g} s, stable "
+      "step {:.6g} s); use solver implicit or auto, a smaller every or timestep, or amax",
+      n, update->ntimestep, dtf, bound);
+  if (substeps_max > 0 && n > substeps_max) error->all(FLERR, msg + fmt::format(" (substeps/max {})", substeps_max));
+  if (!substeps_warned && comm->me == 0) error->warning(FLERR, msg);
+  substeps_warned = true;
 }
 
 // the fluid time one update advances
@@ -426,6 +446,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     const int nb = static_cast<int>(conditions.size());
     update_sums.assign(nb + 3, 0.0);
     if (used == EXPLICIT) {
+      check_substeps(substeps, dtf, bound);
       for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
       history_valid = false;    // a BDF2 step needs an implicit step before it
     } else {

@@ -101,6 +101,8 @@ class FixPipedomain : public Fix {
   // physical fluid time and quasi-static staging: each fluid update advances fluid_dt (if set)
   // and, with a stage variable, happens once the mechanics has settled (the variable is
   // nonzero, checked every `every` steps) or after stage_max steps
+  int substeps_max = 0;                          // > 0: more explicit sub-steps is an error
+  bool substeps_warned = false;
   double fluid_dt = 0.0;
   std::string stage_var;
   int stage_max = 0;
@@ -176,6 +178,7 @@ class FixPipedomain : public Fix {
 
   void attach();
   bool fluid_update_due();
+  void check_substeps(int n, double dtf, double bound);
   double fluid_step_length() const;
   void sync_state();
   void classify_sides();
