@@ -13,6 +13,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -353,4 +354,28 @@ void BondParallel::write_data(FILE *fp)
             p.stiffness_ratio, p.radius_factor, p.moment_factor, p.tensile_strength, p.cohesion,
             p.friction_angle);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+// The state record of slot (i, m) if it belongs to the bond now in that slot, else null
+// (slots are re-used after a bond is removed).
+static const double *record_of(FixBondParallelState *st, const Atom *atom, int i, int m)
+{
+  if (!st) return nullptr;
+  const double *rec = st->raw(i, m);
+  return static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m] ? rec : nullptr;
+}
+
+double BondParallel::compressive_force(int i, int m) const
+{
+  if (atom->bond_type[i][m] <= 0) return 0.0;
+  const double *rec = record_of(fix_state, atom, i, m);
+  return rec ? std::max(0.0, -rec[FixBondParallelState::FN]) : 0.0;
+}
+
+int BondParallel::original_type(int i, int m) const
+{
+  const double *rec = record_of(fix_state, atom, i, m);
+  return rec ? static_cast<int>(rec[FixBondParallelState::BOND_TYPE]) : 0;
 }

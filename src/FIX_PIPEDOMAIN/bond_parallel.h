@@ -15,13 +15,14 @@ BondStyle(parallel,BondParallel);
 #define LMP_BOND_PARALLEL_H
 
 #include "bond.h"
+#include "bond_load_source.h"
 #include "parallel_bond_law.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class BondParallel : public Bond {
+class BondParallel : public Bond, public BondLoadSource {
  public:
   BondParallel(class LAMMPS *);
   ~BondParallel() override;
@@ -42,6 +43,9 @@ class BondParallel : public Bond {
   // present on this rank or the slot holds no state yet.
   bool evaluate_slot(int i, int m, pipedomain::ParallelBondResult &result);
   class FixBondParallelState *state_fix() const { return fix_state; }
+  // BondLoadSource: read from the per-bond state record of the slot
+  double compressive_force(int i, int m) const override;
+  int original_type(int i, int m) const override;
 
  protected:
   std::vector<pipedomain::ParallelBondParams> coeffs;

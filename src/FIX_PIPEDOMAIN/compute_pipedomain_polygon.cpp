@@ -1,7 +1,6 @@
 #include "compute_pipedomain_polygon.h"
 
-#include "bond_parallel.h"
-#include "fix_bond_parallel_state.h"
+#include "bond_load_source.h"
 #include "fix_pipedomain_polygon_state.h"
 
 #include "contact_search.h"
@@ -12,6 +11,7 @@
 #include "polygon_geometry.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -177,12 +177,8 @@ int ComputePipedomainPolygon::material_type(int i, int m) const
   const int type = atom->bond_type[i][m];
   if (type < 0) return -type;
   if (type > 0) return type;
-  auto *bp = dynamic_cast<BondParallel *>(force->bond);
-  FixBondParallelState *st = bp ? bp->state_fix() : nullptr;
-  if (!st) return 0;
-  const double *rec = st->raw(i, m);
-  const bool same = static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m];
-  return same ? static_cast<int>(rec[FixBondParallelState::BOND_TYPE]) : 0;
+  const auto *src = dynamic_cast<const BondLoadSource *>(force->bond);
+  return src ? src->original_type(i, m) : 0;
 }
 
 // Bonds as stored by the owner of each atom (newton_bond: one end only), sent to ghosts.

@@ -1,14 +1,14 @@
 #include "fix_pipedomain.h"
 
-#include "bond_parallel.h"
+#include "bond_load_source.h"
 #include "compute_pipedomain_polygon.h"
-#include "fix_bond_parallel_state.h"
 #include "fix_pipedomain_pressure.h"
 
 #include "fluid_force.h"
 #include "pressure_update.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -362,8 +362,9 @@ void FixPipedomain::init()
   law_type.assign(a0_type.size(), aperture_law);
   for (std::size_t t = 0; t < a0_type.size(); ++t)
     if (a0_type[t] > 0.0) law_type[t].a0 = a0_type[t];
-  if (force->bond && !dynamic_cast<BondParallel *>(force->bond) && comm->me == 0)
-    error->warning(FLERR, "Fix pipedomain: bond style is not parallel; apertures see contact forces only");
+  if (force->bond && !dynamic_cast<BondLoadSource *>(force->bond) && comm->me == 0)
+    error->warning(FLERR, "Fix pipedomain: bond style gives no bond forces (bond_style parallel does); "
+                   "apertures see contact forces only");
 }
 
 // boundary values at this step (variables may ramp); fixed domains take theirs
@@ -702,20 +703,13 @@ void FixPipedomain::fill_loads()
     memory->create(loads, nmax_loads, load_width, "pipedomain:loads");
     load_ptr_valid = false;
   }
-  auto *bp = dynamic_cast<BondParallel *>(force->bond);
-  FixBondParallelState *st = bp ? bp->state_fix() : nullptr;
+  const auto *src = dynamic_cast<const BondLoadSource *>(force->bond);
   for (int i = 0; i < nlocal; ++i) {
     int n = 0;
     double *row = loads[i];
     for (int m = 0; m < atom->num_bond[i]; ++m) {
-      double force = 0.0;
-      if (st && atom->bond_type[i][m] > 0) {
-        const double *rec = st->raw(i, m);
-        if (static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m])
-          force = std::max(0.0, -rec[FixBondParallelState::FN]);
-      }
       row[1 + 2 * n] = ubuf(atom->bond_atom[i][m]).d;
-      row[2 + 2 * n] = force;
+      row[2 + 2 * n] = src ? src->compressive_force(i, m) : 0.0;
       ++n;
     }
     row[0] = n;

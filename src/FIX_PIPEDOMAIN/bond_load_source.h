@@ -1,0 +1,27 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   FIX_PIPEDOMAIN: what the seepage styles read from a bond style.
+   compute pipedomain/polygon needs a pipe's material (a broken bond keeps its original
+   type) and fix pipedomain the compressive force a bond carries (Eq. 3). A bond style that
+   offers them derives from this interface; the seepage styles ask for it with one
+   dynamic_cast and know nothing else of the style (bond_style parallel is one).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PIPEDOMAIN_BOND_LOAD_SOURCE_H
+#define LMP_PIPEDOMAIN_BOND_LOAD_SOURCE_H
+
+namespace LAMMPS_NS {
+
+class BondLoadSource {
+ public:
+  virtual ~BondLoadSource() = default;
+  // compressive normal force (>= 0, N per metre) of bond slot m of owned atom i at its last
+  // evaluation; 0 for a broken bond or a slot without state
+  virtual double compressive_force(int i, int m) const = 0;
+  // the material type of bond slot m of atom i: the original type of a broken bond, 0 if
+  // unknown
+  virtual int original_type(int i, int m) const = 0;
+};
+
+} // namespace LAMMPS_NS
+
+#endif
