@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 // Equal disks of radius R in ncol columns along y (x = sqrt(3) R i, y = 2 R j + (i % 2) R):
-// the side walls are straight bond chains, as an exact linear field needs (method-notes 6).
+// the side walls are straight bond chains, as an exact linear field needs (doc/theory.md 6).
 inline void write_hex_columns(const std::string &path, int ncol, int nrow, double R)
 {
   std::vector<pipedomain::Disk> disks;

@@ -50,7 +50,7 @@ TEST(ParallelBondLaw, TensileFailureAtStrengthTimesArea)
 
 TEST(ParallelBondLaw, PaperParametersFailInShearUnderTension)
 {
-  // method-notes 3.2: c = 0.1 GPa, phi = 80 deg -> tau_c = 0 at 17.6 MPa of tension
+  // doc/theory.md 3.2: c = 0.1 GPa, phi = 80 deg -> tau_c = 0 at 17.6 MPa of tension
   const ParallelBondParams p = rock(80.0);
   const BondSection b = bond_section(p, R1, R2);
   const double sigma0 = p.cohesion / std::tan(80.0 * M_PI / 180.0);

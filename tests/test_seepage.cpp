@@ -1,4 +1,4 @@
-// Seepage core: aperture law, the exact explicit solutions of method-notes section 4, the
+// Seepage core: aperture law, the exact explicit solutions of doc/theory.md section 4, the
 // stability bound, the fluid force of a uniform pressure, the exact steady flux through a
 // hexagonal lattice, and conservation of fluid volume.
 #include "contact_search.h"
@@ -32,7 +32,7 @@ TEST(ApertureLaw, BranchesMeetAtTouchAndHalveAtF0)
   EXPECT_DOUBLE_EQ(law.aperture(-1.0, 1e-3), 1.5e-5);
   EXPECT_NEAR(conductance(1e-5, 1.0 / 1.2, 0.025), 1e-15 / (12 / 1.2 * 0.025), 1e-30);
   Storage s;
-  EXPECT_NEAR(s.coefficient(UpdateLaw::FLOW), 2.5667e-10, 1e-14);    // method-notes: 2.567e-10
+  EXPECT_NEAR(s.coefficient(UpdateLaw::FLOW), 2.5667e-10, 1e-14);    // doc/theory.md: 2.567e-10
 }
 
 TEST(PressureUpdate, SingleDomainAgainstReservoirIsExact)

@@ -114,7 +114,7 @@ def main():
     balance = max(abs(float(r[5])) for r in thermo)
     print(f"\nmid-height (D) within 1 % of steady at t = {t1:.4e} s = {t1 * D / H ** 2:.3f} H^2/D (1D theory: 0.491)")
     print(f"explicit cost: stable step {bound:.4g} s, {nsub} sub-steps per {dt_step:.0f} s step: "
-          f"{t1 / (dt_step / nsub):.3e} fluid steps to that point; method-notes estimate 0.54 x 3 (H/R)^2 = "
+          f"{t1 / (dt_step / nsub):.3e} fluid steps to that point; doc/theory.md estimate 0.54 x 3 (H/R)^2 = "
           f"{0.54 * 3 * (H / 0.0125) ** 2:.3e}")
     print(f"mass balance: largest |error| in the log {balance:.2e} m^2, inflow at the end {base['qin'][-1]:.3e} m^2/s")
 

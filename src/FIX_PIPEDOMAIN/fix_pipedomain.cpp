@@ -484,7 +484,7 @@ void FixPipedomain::add_fluid_forces()
   }
 }
 
-// the stable explicit step over all ranks (method-notes section 2), for the conductances now
+// the stable explicit step over all ranks (doc/theory.md section 2), for the conductances now
 double FixPipedomain::update_bound()
 {
   double here = pipedomain::stable_dt(domain_set()), all = 0.0;

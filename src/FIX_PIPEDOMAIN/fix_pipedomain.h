@@ -6,7 +6,7 @@
      per pipe:    aperture from the normal force it carries (Eqs. 3, 4), cubic-law
                   conductance (Eq. 2)
      per domain:  explicit pressure update (Eq. 8, Eq. 9 or the classic PFC form), sub-cycled
-                  below the stable step (method-notes section 2)
+                  below the stable step (doc/theory.md section 2)
      per particle: fluid force of every domain around it (Eq. 1)
    Pressures cross subdomains through per-atom tables (domain id, pressure) on the domains'
    vertex atoms: each rank writes its domains' pressures, a reverse and a forward

@@ -95,7 +95,7 @@ ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2
   r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * b.radius / b.inertia;
   r.tau = std::fabs(r.fs) / b.area;
   r.shear_strength = shear_strength(t, sigma_n);
-  // With a large friction angle tension can drive tau_c to zero or below (method-notes
+  // With a large friction angle tension can drive tau_c to zero or below (doc/theory.md
   // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
   const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength
                                                     : 1.0 - r.shear_strength / p.cohesion;

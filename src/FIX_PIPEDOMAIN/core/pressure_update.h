@@ -34,7 +34,7 @@ void net_inflow(const DomainSet &s, const double *p_other, const double *p, doub
 double explicit_update(const DomainSet &s, UpdateLaw law, double dt, const double *inflow,
                        const double *dvolume, double *p);
 
-// min over free domains of V S / sum cond (method-notes section 2)
+// min over free domains of V S / sum cond (doc/theory.md section 2)
 double stable_dt(const DomainSet &s);
 
 }    // namespace pipedomain

@@ -1,5 +1,5 @@
 /* FIX_PIPEDOMAIN core: the local laws of the pipe-domain seepage model (paper's Eqs. 2-4,
-   8-10; method-notes sections 1-2). 2D, unit thickness: flows in m^2/s, domain "volumes"
+   8-10; doc/theory.md section 1-2). 2D, unit thickness: flows in m^2/s, domain "volumes"
    in m^2, forces in N per metre. */
 
 #ifndef PIPEDOMAIN_SEEPAGE_LAW_H
@@ -58,7 +58,7 @@ inline double pressure_increment(UpdateLaw law, double storage, double volume, d
 }
 
 // Forward Euler is monotone for dt <= V S / sum C over all the domain's pipes (boundary
-// pipes included); method-notes section 2. Returns +inf for a domain without pipes.
+// pipes included); doc/theory.md section 2. Returns +inf for a domain without pipes.
 double stable_dt(double volume, double storage, double sum_conductance);
 
 }    // namespace pipedomain
