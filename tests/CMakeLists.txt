@@ -12,11 +12,15 @@ add_test(NAME core COMMAND test_core)
 # Implicit and steady solves (core, no LAMMPS): Eigen on one rank, hypre on 1, 2 and 4
 add_executable(test_solvers test_main.cpp test_solvers.cpp)
 target_link_libraries(test_solvers PRIVATE pipedomain_core GTest::gtest)
-foreach(np 1 2 4)
-  add_test(NAME solvers_np${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
-           -np ${np} $<TARGET_FILE:test_solvers>)
-  set_tests_properties(solvers_np${np} PROPERTIES PROCESSORS ${np})
-endforeach()
+# one ctest entry per rank count: NAME_np1, NAME_np2, NAME_np4
+function(add_mpi_tests name target)
+  foreach(np 1 2 4)
+    add_test(NAME ${name}_np${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
+             -np ${np} $<TARGET_FILE:${target}>)
+    set_tests_properties(${name}_np${np} PROPERTIES PROCESSORS ${np})
+  endforeach()
+endfunction()
+add_mpi_tests(solvers test_solvers)
 
 # In-process LAMMPS instances (serial): physics of the styles and error messages
 add_executable(test_styles test_main.cpp test_bond_parallel.cpp test_supporting_styles.cpp
@@ -29,11 +33,7 @@ target_compile_definitions(test_styles PRIVATE PIPEDOMAIN_POTENTIALS_DIR="${PROJ
 # The same checks on 1, 2 and 4 ranks, each compared with a 1-rank run of the same scene
 add_executable(test_mpi test_main.cpp test_mpi_consistency.cpp test_mpi_polygon.cpp test_mpi_flow.cpp)
 target_link_libraries(test_mpi PRIVATE pipedomain_styles GTest::gtest)
-foreach(np 1 2 4)
-  add_test(NAME mpi_np${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
-           -np ${np} $<TARGET_FILE:test_mpi>)
-  set_tests_properties(mpi_np${np} PROPERTIES PROCESSORS ${np})
-endforeach()
+add_mpi_tests(mpi test_mpi)
 
 # The launcher itself: -h lists the package's styles
 add_test(NAME launcher_help COMMAND lmp_pipedomain -h)

@@ -21,6 +21,18 @@ const std::string STORED = "f_flow[1]", INFLOW = "f_flow[3]", BALANCE = "f_flow[
                   ITERS = "f_flow[13]", RESID = "f_flow[14]", RATE1 = "f_flow[19]",
                   RATE2 = "f_flow[20]";
 
+// what a LAMMPS log file holds ("" if it cannot be read)
+std::string file_text(const std::string &path)
+{
+  std::string text;
+  if (std::FILE *f = std::fopen(path.c_str(), "r")) {
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), f)) > 0;) text.append(buf, n);
+    std::fclose(f);
+  }
+  return text;
+}
+
 std::vector<DomainPressure> pressures_of(LammpsSession &s)
 {
   return all_pressures(s, MPI_COMM_WORLD);
@@ -62,7 +74,8 @@ TEST(FixPipedomainSolvers, SteadyHexColumnFluxIsExact)
     EXPECT_EQ(s.eval(USED), 2) << linear;
     EXPECT_NEAR(s.eval(RATE1), exact, 1e-9 * exact) << linear;
     EXPECT_NEAR(s.eval(RATE2), -exact, 1e-9 * exact) << linear;
-    // a steady field creates or loses no fluid: the balance error is the residual's volume
+    // a steady field creates or loses no fluid: the balance error is the volume the
+    // residual leaves over the one update of 1000 s, against 1e-9 of the volume through
     EXPECT_NEAR(s.eval(BALANCE), 0.0, 1e-9 * exact * 1000) << linear;
     EXPECT_LE(s.eval(RESID), 1e-10) << linear;
   }
@@ -270,12 +283,8 @@ TEST(FixPipedomainSolvers, UnconvergedSolveWarnsWithTheNumbersOrEnds)
 {
   const std::string log = tmp("unconverged.log");
   run_unconverged("warn", log);
-  std::FILE *f = std::fopen(log.c_str(), "r");
-  ASSERT_NE(f, nullptr);
-  std::string text;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), f)) > 0;) text.append(buf, n);
-  std::fclose(f);
+  const std::string text = file_text(log);
+  ASSERT_FALSE(text.empty());
   EXPECT_NE(text.find("stopped after 1 iterations"), std::string::npos);
   EXPECT_NE(text.find("> tolerance 1e-14; raise maxiter"), std::string::npos);
   EXPECT_DEATH(run_unconverged("error", ""),
@@ -360,12 +369,8 @@ std::string run_far_above_the_bound(const std::string &extra, const std::string 
 TEST(FixPipedomainSolvers, RunawaySubstepsWarnOnceOrEndTheRun)
 {
   const std::string log = run_far_above_the_bound("", tmp("substeps.log"));
-  std::FILE *f = std::fopen(log.c_str(), "r");
-  ASSERT_NE(f, nullptr);
-  std::string text;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), f)) > 0;) text.append(buf, n);
-  std::fclose(f);
+  const std::string text = file_text(log);
+  ASSERT_FALSE(text.empty());
   const auto first = text.find("explicit sub-steps in the fluid update");
   ASSERT_NE(first, std::string::npos);
   EXPECT_EQ(text.find("explicit sub-steps in the fluid update", first + 1),

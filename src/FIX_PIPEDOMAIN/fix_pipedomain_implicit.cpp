@@ -25,8 +25,9 @@ FixPipedomain::Solver FixPipedomain::choose_solver(int explicit_substeps) const
 {
   if (solver != AUTO) return solver;
   // cost in units of one explicit sub-step (a pass over the sides and a table exchange):
-  // an AMG set-up costs about 10, a PCG iteration about 3 (doc/solvers.md); deterministic,
-  // so every rank and every rerun makes the same choice
+  // a rough model, a set-up of about 10 and about 3 per iteration, not a measurement (on the
+  // column a whole implicit update measured ~50 sub-steps with Eigen, so auto switches
+  // early); deterministic, so every rank and every rerun makes the same choice
   const int its = last_solve.iterations > 0 ? last_solve.iterations : 10;
   return explicit_substeps <= 10 + 3 * its ? EXPLICIT : IMPLICIT;
 }

@@ -63,6 +63,30 @@ namespace {
     }
   };
 
+  // The right-hand side and the solution of one solve, and the objects PCG takes
+  struct Vectors {
+    HYPRE_IJVector b, x;
+    HYPRE_ParCSRMatrix pa;
+    HYPRE_ParVector pb, px;
+    Vectors(const HypreSetup &h, HYPRE_BigInt lo, HYPRE_BigInt hi,
+            const std::vector<HYPRE_BigInt> &rows, const std::vector<double> &rhs,
+            const std::vector<double> &guess) :
+        b(make_vector(h.comm, lo, hi, rows, rhs)),
+        x(make_vector(h.comm, lo, hi, rows, guess))
+    {
+      HYPRE_IJMatrixGetObject(h.a, reinterpret_cast<void **>(&pa));
+      HYPRE_IJVectorGetObject(b, reinterpret_cast<void **>(&pb));
+      HYPRE_IJVectorGetObject(x, reinterpret_cast<void **>(&px));
+    }
+    ~Vectors()
+    {
+      HYPRE_IJVectorDestroy(x);
+      HYPRE_IJVectorDestroy(b);
+    }
+    Vectors(const Vectors &) = delete;
+    Vectors &operator=(const Vectors &) = delete;
+  };
+
   class HypreAmgPcg : public LinearSolver {
    public:
     HypreAmgPcg(MPI_Comm c, const SolveSettings &s) : comm(c), settings(s)
@@ -142,16 +166,8 @@ namespace {
       HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                           reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
       // the preconditioner is built here, once for this matrix (vectors only give the layout)
-      HYPRE_IJVector b = make_vector(h.comm, lo, hi, rows, sys.rhs);
-      HYPRE_IJVector x = make_vector(h.comm, lo, hi, rows, sys.guess);
-      HYPRE_ParCSRMatrix pa;
-      HYPRE_ParVector pb, px;
-      HYPRE_IJMatrixGetObject(h.a, reinterpret_cast<void **>(&pa));
-      HYPRE_IJVectorGetObject(b, reinterpret_cast<void **>(&pb));
-      HYPRE_IJVectorGetObject(x, reinterpret_cast<void **>(&px));
-      HYPRE_ParCSRPCGSetup(h.pcg, pa, pb, px);
-      HYPRE_IJVectorDestroy(x);
-      HYPRE_IJVectorDestroy(b);
+      Vectors v(h, lo, hi, rows, sys.rhs, sys.guess);
+      HYPRE_ParCSRPCGSetup(h.pcg, v.pa, v.pb, v.px);
     }
 
     SolveReport iterate(const PressureSystem &sys, std::vector<double> &y)
@@ -162,21 +178,13 @@ namespace {
       const HYPRE_BigInt lo = big(sys.row0), hi = big(sys.row0 + sys.n - 1);
       std::vector<HYPRE_BigInt> rows(sys.n);
       for (int r = 0; r < sys.n; ++r) rows[r] = lo + r;
-      HYPRE_IJVector b = make_vector(h.comm, lo, hi, rows, sys.rhs);
-      HYPRE_IJVector x = make_vector(h.comm, lo, hi, rows, y);
-      HYPRE_ParCSRMatrix pa;
-      HYPRE_ParVector pb, px;
-      HYPRE_IJMatrixGetObject(h.a, reinterpret_cast<void **>(&pa));
-      HYPRE_IJVectorGetObject(b, reinterpret_cast<void **>(&pb));
-      HYPRE_IJVectorGetObject(x, reinterpret_cast<void **>(&px));
-      HYPRE_ParCSRPCGSolve(h.pcg, pa, pb, px);
+      Vectors v(h, lo, hi, rows, sys.rhs, y);
+      HYPRE_ParCSRPCGSolve(h.pcg, v.pa, v.pb, v.px);
       HYPRE_Int its = 0, converged = 0;
       HYPRE_PCGGetNumIterations(h.pcg, &its);
       HYPRE_PCGGetFinalRelativeResidualNorm(h.pcg, &rep.residual);
       HYPRE_PCGGetConverged(h.pcg, &converged);
-      HYPRE_IJVectorGetValues(x, sys.n, rows.data(), y.data());
-      HYPRE_IJVectorDestroy(x);
-      HYPRE_IJVectorDestroy(b);
+      HYPRE_IJVectorGetValues(v.x, sys.n, rows.data(), y.data());
       HYPRE_ClearAllErrors();
       rep.iterations = its;
       rep.converged = converged != 0 || rep.residual <= settings.tolerance;
