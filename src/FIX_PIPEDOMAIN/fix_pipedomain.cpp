@@ -244,6 +244,8 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
     local_freq = local_every;
   }
   restart_global = 1;
+  // the halo's own communicator: its messages never meet LAMMPS's on world
+  MPI_Comm_dup(world, &halo_comm);
 }
 
 FixPipedomain::~FixPipedomain()
@@ -254,6 +256,8 @@ FixPipedomain::~FixPipedomain()
   memory->destroy(out);
   memory->destroy(out_atom);
   memory->destroy(rows);
+  halo = DomainHalo();    // before its communicator goes
+  MPI_Comm_free(&halo_comm);
 }
 
 int FixPipedomain::setmask()
@@ -395,7 +399,7 @@ void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
   sync_state();
   loads_width_stale = true;
   prepare_update();
-  publish(true);
+  publish();
   pre_reverse_forces();
   (void) eflag;
   (void) vflag;
@@ -432,6 +436,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     sync_state();
   }
   if (fluid) {
+    if (!halo_valid) build_halo();
     const double bound = prepare_update();
     const double dtf = fluid_step_length();
     const int nexp = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
@@ -470,7 +475,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   // every pressure in the tables before a restart file or the end of a run (a later run or
   // rebuild reads them); other steps send only what other ranks read
   if (!tables_complete && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep))
-    publish(true);
+    publish();
   if (fluid || reneighbored) pre_reverse_forces();
   else if (forces_on) add_fluid_forces();
 }
@@ -530,8 +535,8 @@ void FixPipedomain::sync_state()
   p_other.assign(nside, 0.0);
   void_bc.assign(nside, -1);
   own_slot.assign(nside, 0);
-  other_slot.assign(nside, 0);
   tables_fresh = false;
+  halo_valid = false;
   // neighbours on this rank are read directly; only domains next to another rank's need
   // their pressure sent on every sub-step
   {
@@ -541,17 +546,12 @@ void FixPipedomain::sync_state()
     twin_side.assign(nside, -1);
     load_ptr.assign(nside, nullptr);
     load_ptr_valid = false;
-    shared_domains.clear();
-    for (int d = 0; d < nd; ++d) {
-      bool shared = false;
+    for (int d = 0; d < nd; ++d)
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
         if (net->side_void[k]) continue;
         auto it = local_of.find(net->side_other[k]);
         if (it != local_of.end()) other_local[k] = it->second;
-        else shared = true;
       }
-      if (shared) shared_domains.push_back(d);
-    }
     // the side of the same pipe in the other domain: u -> v here is v -> u there
     for (int d = 0; d < nd; ++d)
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
@@ -778,37 +778,70 @@ void FixPipedomain::update_conductances()
 /* ---------------------------------------------------------------------- */
 
 // Every domain's pressure into the tables of all its vertices, then ghosts -> owners
-// (merge), owners -> ghosts (copy): afterwards each vertex knows all its domains. Ghost
-// tables are cleared first (they must carry only this rank's domains back); owned tables
-// only when the set of domains changed, since every entry is rewritten in place otherwise.
-void FixPipedomain::publish(bool all)
+// (merge), owners -> ghosts (copy): afterwards each vertex knows all its domains, which is
+// what a rebuild reads back by id. Ghost tables are cleared first (they must carry only this
+// rank's domains back); owned tables only when the set of domains changed, since every entry
+// is rewritten in place otherwise. The solvers do not read the tables: they use the halo.
+void FixPipedomain::publish()
 {
-  publish_values(pressure, all);
+  publish_values(pressure);
+  tables_complete = true;
 }
 
-// publish() for any per-domain value (the solvers exchange rows, diagonals and anchoring so)
-void FixPipedomain::publish_values(const std::vector<double> &value, bool all)
+// publish() for any per-domain value; the tables then hold those values, not pressures
+void FixPipedomain::publish_values(const std::vector<double> &value)
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = tables_fresh ? nlocal : 0; i < nall; ++i) table->clear(i);
-  auto put_domain = [&](int d) {
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d)
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
       if (!table->put(net->side_atom[k], net->dom_id[d], value[d], own_slot[k]))
         error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
                    "of compute {}", atom->tag[net->side_atom[k]], table->slots(), compute_id);
-  };
-  const bool every_domain = all || !tables_fresh;
-  if (every_domain) {
-    const int nd = net->num_domains();
-    for (int d = 0; d < nd; ++d) put_domain(d);
-  } else {
-    for (int d : shared_domains) put_domain(d);
-  }
   comm_mode = COMM_TABLE;
   comm->reverse_comm_fix(this);
   comm->forward_comm_fix(this);
   tables_fresh = true;
-  tables_complete = every_domain;
+  tables_complete = false;
+}
+
+// The halo of this network: the owner rank of every remote domain across a pipe comes once
+// through the tables (each rank publishes its rank as the value of its domains), then the
+// halo agrees with each neighbouring rank which values it sends (domain_halo.h).
+void FixPipedomain::build_halo()
+{
+  const int nd = net->num_domains(), nside = net->dom_first[nd];
+  publish_values(std::vector<double>(nd, static_cast<double>(comm->me)));
+  std::unordered_map<std::int64_t, int> slot_of;
+  std::vector<std::int64_t> wanted;
+  std::vector<int> owner;
+  side_halo.assign(nside, -1);
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      if (net->side_void[k] || other_local[k] >= 0) continue;
+      const auto it = slot_of.emplace(net->side_other[k], static_cast<int>(wanted.size()));
+      if (it.second) {
+        int hint = 0;
+        wanted.push_back(net->side_other[k]);
+        owner.push_back(static_cast<int>(table_lookup(net->side_atom[k], net->side_other[k], hint)));
+      }
+      side_halo[k] = it.first->second;
+    }
+  try {
+    halo = DomainHalo(halo_comm, net->dom_id, wanted, owner);
+  } catch (std::exception &e) {
+    error->one(FLERR, "Fix pipedomain: {}", e.what());
+  }
+  halo_pressure.assign(wanted.size(), 0.0);
+  halo_value.assign(wanted.size(), 0.0);
+  halo_valid = true;
+}
+
+// the pressures of the remote domains across this rank's pipes
+void FixPipedomain::exchange_pressures()
+{
+  halo.exchange(pressure.data(), halo_pressure.data());
 }
 
 // After re-neighbouring the domains' vertex indices are stale until the compute re-maps
@@ -850,7 +883,7 @@ void FixPipedomain::measure_flows(std::vector<double> &sums)
       double po;
       if (net->side_void[k]) po = void_bc[k] >= 0 ? conditions[void_bc[k]].current : pd;
       else if (other_local[k] >= 0) po = pressure[other_local[k]];
-      else po = table_lookup(net->side_atom[k], net->side_other[k], other_slot[k]);
+      else po = halo_pressure[side_halo[k]];
       p_other[k] = po;
       const double dq = cond[k] * (po - pd);
       q += dq;
@@ -874,6 +907,7 @@ void FixPipedomain::fluid_step(double dt)
   // per condition: rate into the sample; then the volume stored and the classic law's dV
   std::vector<double> &sums = step_sums;
   sums.assign(nb + 2, 0.0);
+  exchange_pressures();
   measure_flows(sums);
   if (law == UpdateLaw::CLASSIC)
     for (int d = 0; d < nd; ++d)
@@ -883,7 +917,6 @@ void FixPipedomain::fluid_step(double dt)
   for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
   update_sums[nb] += sums[nb];
   update_sums[nb + 1] += sums[nb + 1];
-  publish(false);
 }
 
 // Eq. 1 on every vertex of every owned domain. Contributions to ghost vertices go to their

@@ -25,6 +25,7 @@ FixStyle(pipedomain,FixPipedomain);
 
 #include "fix.h"
 
+#include "domain_halo.h"
 #include "linear_solver.h"
 #include "pressure_update.h"
 #include "seepage_law.h"
@@ -146,17 +147,24 @@ class FixPipedomain : public Fix {
   // per side, from the radii (fixed): 1/(12 mu L) of its pipe, and where the vertex's contact
   // points sit on its two pipes (R_u/(R_u + R_prev), R_u/(R_u + R_next))
   std::vector<double> cond_factor, frac_prev, frac_next;
-  std::vector<int> own_slot, other_slot;    // table slots last used per side (hints)
+  std::vector<int> own_slot;                // table slot last used per side (a hint)
   std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
   std::vector<int> twin_side;               // per side: the same pipe in that domain, else -1
   std::vector<const double *> load_ptr;     // per side: the bond's force in loads, or null
   bool load_ptr_valid;                      // until re-neighbouring or a new loads array
   bool tables_complete;                     // every domain's pressure is in the tables
   int load_width;                           // 1 + 2 x most bonds stored on one atom
-  std::vector<int> shared_domains;          // domains with a neighbour on another rank
   double last_rebuilds;
   bool have_state;
   bool tables_fresh;                        // owned tables hold exactly the current domains
+  // the domain halo (domain_halo.h): the domains of other ranks read across pipes, built
+  // at the first update after each rebuild; every solver exchanges through it
+  MPI_Comm halo_comm;
+  pipedomain::DomainHalo halo;
+  bool halo_valid = false;
+  std::vector<int> side_halo;           // per side: halo slot of the remote domain across, or -1
+  std::vector<double> halo_pressure;    // per slot: pressure, as the last sub-step or solve read it
+  std::vector<double> halo_value;       // per slot: any other value exchanged (rows, diagonals)
 
   // global bookkeeping (restart_global)
   double fluid_time, inflow_total, stored_added, dvolume_total;
@@ -184,7 +192,7 @@ class FixPipedomain : public Fix {
   void classify_sides();
   void fill_loads();
   void update_conductances();
-  void publish(bool all);
+  void publish();
   void publish_by_tag();
   void fluid_step(double dt);
   void measure_flows(std::vector<double> &sums);
@@ -195,7 +203,9 @@ class FixPipedomain : public Fix {
   void find_anchored();
   void exchange_shared(const std::vector<double> &value);
   void report_solve(double dtf);
-  void publish_values(const std::vector<double> &value, bool all);
+  void publish_values(const std::vector<double> &value);
+  void build_halo();
+  void exchange_pressures();
   double prepare_update();
   void pre_reverse_forces();
   void add_fluid_forces();

@@ -35,13 +35,11 @@ FixPipedomain::Solver FixPipedomain::choose_solver(int explicit_substeps) const
 // side_value[k]: value[] of the domain across side k where that domain is on another rank
 void FixPipedomain::exchange_shared(const std::vector<double> &value)
 {
-  publish_values(value, false);
-  const int nd = net->num_domains();
-  side_value.assign(net->dom_first[nd], 0.0);
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
-      if (!net->side_void[k] && other_local[k] < 0)
-        side_value[k] = table_lookup(net->side_atom[k], net->side_other[k], other_slot[k]);
+  halo.exchange(value.data(), halo_value.data());
+  const int nside = net->dom_first[net->num_domains()];
+  side_value.assign(nside, 0.0);
+  for (int k = 0; k < nside; ++k)
+    if (side_halo[k] >= 0) side_value[k] = halo_value[side_halo[k]];
 }
 
 // Free domains numbered contiguously per rank (rank order), by domain id within a rank so that
@@ -195,7 +193,7 @@ void FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
   std::vector<double> y = sys.guess;
   last_solve = linear->solve(sys, y);
   unscale_solution(sys, y, pressure.data());
-  publish(false);
+  exchange_pressures();
   // the flows at the new pressures: backward Euler stores exactly what they bring in
   std::vector<double> &sums = step_sums;
   sums.assign(nb + 2, 0.0);
