@@ -74,21 +74,20 @@ int main(int argc, char **argv)
     cmd("run " + std::to_string(nsteps));
     return (MPI_Wtime() - t0) / nsteps;
   };
-  auto *net = dynamic_cast<ComputePipedomainPolygon *>(lmp->modify->compute[lmp->modify->find_compute("net")]);
+  auto *net = dynamic_cast<ComputePipedomainPolygon *>(lmp->modify->compute[lmp->modify->find_compute("net")])->network();
   // rounds of (mechanical steps, rebuild, geometry updates): the machine's speed drifts, so
   // each ratio is taken within a round and the median over rounds is reported
   std::vector<double> steps, rebuild, geometry;
   for (int round = 0; round < 5; ++round) {
     steps.push_back(timed_run(""));
-    net->request_rebuild();
     MPI_Barrier(MPI_COMM_WORLD);
     double t0 = MPI_Wtime();
-    net->sync_network();
+    net->rebuild_now();
     rebuild.push_back((MPI_Wtime() - t0) / steps.back());
     std::vector<double> g;
     for (int k = 0; k < 20; ++k) {
       t0 = MPI_Wtime();
-      net->sync_network();
+      net->geometry(false);
       g.push_back(MPI_Wtime() - t0);
     }
     geometry.push_back(median(g) / steps.back());
@@ -123,8 +122,8 @@ int main(int argc, char **argv)
     MPI_Comm_size(MPI_COMM_WORLD, &np);
     std::printf("disks %lld  bonds %lld  ranks %d  domains %.0f  voids %.0f  pipes %.0f\n",
                 static_cast<long long>(lmp->atom->natoms), static_cast<long long>(lmp->atom->nbonds), np,
-                net->global[ComputePipedomainPolygon::DOMAINS], net->global[ComputePipedomainPolygon::VOIDS],
-                net->global[ComputePipedomainPolygon::PIPES]);
+                net->global[FixPipedomainNetwork::DOMAINS], net->global[FixPipedomainNetwork::VOIDS],
+                net->global[FixPipedomainNetwork::PIPES]);
     std::printf("%-44s %12s %10s\n", "what", "seconds", "x step");
     std::printf("%-44s %12.4e %10.3f\n", "mechanical step (median of 5 runs of 100)", step, 1.0);
     std::printf("%-44s %12.4e %10.3f\n", "network rebuild (median ratio of 5)", median(rebuild) * step, median(rebuild));
@@ -136,7 +135,7 @@ int main(int argc, char **argv)
     std::printf("%-44s %12.4e %10.4f  (fluid updated every 10 steps, forces every step)\n",
                 "step with fix pipedomain every 10", median(flow10_ratio) * step, median(flow10_ratio));
   }
-  if (me == 0) std::printf("rebuilds in all: %.0f\n", net->global[ComputePipedomainPolygon::REBUILDS]);
+  if (me == 0) std::printf("rebuilds in all: %.0f\n", net->global[FixPipedomainNetwork::REBUILDS]);
   delete lmp;
   MPI_Finalize();
   return 0;

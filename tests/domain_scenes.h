@@ -65,10 +65,10 @@ inline std::vector<std::string> restarted_scene(const std::string &restart)
           "run 0"};
 }
 
-inline LAMMPS_NS::ComputePipedomainPolygon *network(LammpsSession &s, const std::string &id = "net")
+inline LAMMPS_NS::FixPipedomainNetwork *network(LammpsSession &s, const std::string &id = "net")
 {
   auto *m = s.lmp->modify;
-  return dynamic_cast<LAMMPS_NS::ComputePipedomainPolygon *>(m->compute[m->find_compute(id)]);
+  return dynamic_cast<LAMMPS_NS::ComputePipedomainPolygon *>(m->compute[m->find_compute(id)])->network();
 }
 
 struct DomainRow {
@@ -90,9 +90,9 @@ inline std::vector<double> gather_rows(const std::vector<double> &mine, MPI_Comm
 }
 
 // Every domain of the network, from all ranks, sorted by id (on every rank).
-inline std::vector<DomainRow> all_domains(LAMMPS_NS::ComputePipedomainPolygon *net, MPI_Comm comm)
+inline std::vector<DomainRow> all_domains(LAMMPS_NS::FixPipedomainNetwork *net, MPI_Comm comm)
 {
-  net->sync_network(true);
+  net->geometry(true);
   std::vector<double> mine;
   for (int d = 0; d < net->num_domains(); ++d)
     mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), net->dom_area[d], net->dom_cx[d],

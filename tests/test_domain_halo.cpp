@@ -25,29 +25,35 @@ int size_of(MPI_Comm c)
   return n;
 }
 constexpr int PER_RANK = 7;
-std::int64_t id_on(int rank, int j) { return 1000 * rank + 3 * j + 1; }    // not contiguous
-}    // namespace
+std::int64_t id_on(int rank, int j)
+{
+  return 1000 * rank + 3 * j + 1;
+} // not contiguous
+} // namespace
 
 TEST(DomainHalo, RingNeighboursReadTheirOwnersValuesOnEveryExchange)
 {
   const int me = rank_of(MPI_COMM_WORLD), np = size_of(MPI_COMM_WORLD);
   std::vector<std::int64_t> owned(PER_RANK);
-  for (int j = 0; j < PER_RANK; ++j) owned[j] = id_on(me, PER_RANK - 1 - j);    // any order
+  for (int j = 0; j < PER_RANK; ++j) owned[j] = id_on(me, PER_RANK - 1 - j); // any order
   // the upper half of the left neighbour, the lower half of the right one (on one rank both
   // are this rank: a halo to itself, as a periodic box gives)
   std::vector<std::int64_t> wanted;
   std::vector<int> owner;
   const int left = (me + np - 1) % np, right = (me + 1) % np;
-  for (int j = PER_RANK / 2; j < PER_RANK; ++j) wanted.push_back(id_on(left, j)), owner.push_back(left);
+  for (int j = PER_RANK / 2; j < PER_RANK; ++j)
+    wanted.push_back(id_on(left, j)), owner.push_back(left);
   if (right != left || np == 1)
-    for (int j = 0; j < PER_RANK / 2; ++j) wanted.push_back(id_on(right, j)), owner.push_back(right);
+    for (int j = 0; j < PER_RANK / 2; ++j)
+      wanted.push_back(id_on(right, j)), owner.push_back(right);
   const DomainHalo halo(MPI_COMM_WORLD, owned, wanted, owner);
   EXPECT_EQ(halo.num_wanted(), static_cast<int>(wanted.size()));
   EXPECT_LE(halo.num_neighbours(), 2);
-  std::int64_t sent = halo.values_sent(), sent_all = 0, wanted_all = 0, wanted_here = halo.num_wanted();
+  std::int64_t sent = halo.values_sent(), sent_all = 0, wanted_all = 0,
+               wanted_here = halo.num_wanted();
   MPI_Allreduce(&sent, &sent_all, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
   MPI_Allreduce(&wanted_here, &wanted_all, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
-  EXPECT_EQ(sent_all, wanted_all);    // every value sent is read once, nothing more goes out
+  EXPECT_EQ(sent_all, wanted_all); // every value sent is read once, nothing more goes out
   for (int round = 0; round < 3; ++round) {
     std::vector<double> value(PER_RANK), got(wanted.size(), -1.0);
     for (int j = 0; j < PER_RANK; ++j) value[j] = 0.5 * static_cast<double>(owned[j]) + round;

@@ -199,7 +199,7 @@ TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
   s.cmds({"timestep 50", "run 300"});
   const auto before = all_pressures(s, MPI_COMM_WORLD);
   s.cmds(cut_bonds(0.08, 0.12, 0.28, 0.32));    // the faces there merge: a rebuild
-  EXPECT_EQ(network(s)->global[LAMMPS_NS::ComputePipedomainPolygon::REBUILDS], 2);
+  EXPECT_EQ(network(s)->global[LAMMPS_NS::FixPipedomainNetwork::REBUILDS], 2);
   const auto after = all_pressures(s, MPI_COMM_WORLD);
   int kept = 0;
   for (const auto &a : after) {

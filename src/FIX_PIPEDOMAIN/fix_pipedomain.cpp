@@ -2,6 +2,7 @@
 
 #include "bond_load_source.h"
 #include "compute_pipedomain_polygon.h"
+#include "fix_pipedomain_network.h"
 #include "fix_pipedomain_pressure.h"
 
 #include "fluid_force.h"
@@ -39,7 +40,7 @@ constexpr int NOUT = 4;    // per-atom scratch: pressure sum, domain count, fx, 
 FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), compute_id(nullptr), net(nullptr), table(nullptr), mu(1e-3),
     law(UpdateLaw::FLOW), contact_kn(0.0), forces_on(1), every(1), safety(0.9), p_initial(0.0),
-    local_pipes(0), last_rebuilds(-1.0), have_state(false), tables_fresh(false),
+    local_pipes(0), tables_fresh(false),
  fluid_time(0.0), inflow_total(0.0),
     stored_added(0.0), dvolume_total(0.0), dt_bound(0.0), substeps(0), comm_mode(COMM_TABLE),
     nslot(0), nmax_loads(0), loads(nullptr), nmax_out(0), out(nullptr), out_atom(nullptr),
@@ -227,9 +228,7 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
-  load_ptr_valid = false;
   tables_complete = false;
-  loads_width_stale = true;
   load_width = 1;
   vector_flag = 1;
   size_vector = NBASE + static_cast<int>(conditions.size() + monitors.size());
@@ -262,7 +261,7 @@ FixPipedomain::~FixPipedomain()
 
 int FixPipedomain::setmask()
 {
-  return PRE_REVERSE | (stage_var.empty() ? 0 : END_OF_STEP);
+  return PRE_REVERSE | PRE_NEIGHBOR | (stage_var.empty() ? 0 : END_OF_STEP);
 }
 
 // Staging: the criterion is read at the end of a step, when the forces are complete, and the
@@ -316,8 +315,12 @@ void FixPipedomain::attach()
 {
   const int icompute = modify->find_compute(compute_id);
   if (icompute < 0) error->all(FLERR, "Fix pipedomain: no compute with ID {}", compute_id);
-  net = dynamic_cast<ComputePipedomainPolygon *>(modify->compute[icompute]);
-  if (!net) error->all(FLERR, "Fix pipedomain: compute {} is not a pipedomain/polygon compute", compute_id);
+  auto *view = dynamic_cast<ComputePipedomainPolygon *>(modify->compute[icompute]);
+  if (!view) error->all(FLERR, "Fix pipedomain: compute {} is not a pipedomain/polygon compute", compute_id);
+  net = view->network();
+  // a compute defined anew has a network of its own, whose versions count from the start
+  if (net != built_for_net) built_for = BuiltFor();
+  built_for_net = net;
 }
 
 // The pressure tables live in an internal fix so that read_restart hands them back.
@@ -388,16 +391,37 @@ double FixPipedomain::value_of(const Condition &c)
 
 /* ---------------------------------------------------------------------- */
 
+// Atoms were exchanged and ghosts rebuilt; the network re-maps or rebuilds next (its
+// post_neighbor), and a rebuild reads every pressure back by domain id from the tables: they
+// get every pressure now, while the old network still says where its domains' vertices are.
+void FixPipedomain::pre_neighbor()
+{
+  if (tables_complete) {
+    comm_mode = COMM_TABLE;
+    comm->forward_comm_fix(this);    // owners' tables are current, ghosts' are not
+  } else {
+    publish_by_tag();
+  }
+}
+
+// before a run: the tables are complete from the end of the last run (or a restart file), or
+// the last run stopped early
+void FixPipedomain::setup_pre_neighbor()
+{
+  if (built_for.state >= 0 && built_for.state == net->topology_version()) pre_neighbor();
+  else if (tables_complete || built_for.state < 0) {
+    comm_mode = COMM_TABLE;
+    comm->forward_comm_fix(this);
+  } else {
+    publish_by_tag();
+  }
+}
+
 void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
 {
-  // atoms were re-sorted and ghosts rebuilt: owners' tables are current, ghosts' are not,
-  // and pointers into per-atom rows are stale
-  load_ptr_valid = false;
-  comm_mode = COMM_TABLE;
-  comm->forward_comm_fix(this);
-  net->sync_network();
+  if (!net->built()) error->all(FLERR, "Fix pipedomain: compute {} built no network", compute_id);
+  net->geometry(false);
   sync_state();
-  loads_width_stale = true;
   prepare_update();
   publish();
   pre_reverse_forces();
@@ -417,26 +441,16 @@ double FixPipedomain::prepare_update()
 void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
 {
   const bool fluid = fluid_update_due();
-  const bool reneighbored = neighbor->ago == 0;
-  if (reneighbored) {
-    load_ptr_valid = false;
-    loads_width_stale = true;    // bonds are created or removed only with re-neighbouring
-    if (tables_complete) {
-      comm_mode = COMM_TABLE;
-      comm->forward_comm_fix(this);
-    } else {
-      publish_by_tag();    // a rebuild may follow and reads every pressure from the tables
-    }
-  }
-  // between fluid updates nothing moves the pressures: the network is only brought up to
-  // date (re-map, rebuild) when atoms were re-neighboured, and the fluid forces of the last
-  // update are applied again (local indices hold until re-neighbouring)
-  if (fluid || reneighbored) {
-    net->sync_network();
+  // between fluid updates nothing moves the pressures: the state follows the network only
+  // where it changed (re-map, rebuild), and the fluid forces of the last update are applied
+  // again (local indices hold until re-neighbouring)
+  const bool remapped = built_for.forces != net->mapping_version();
+  if (fluid || remapped) {
+    net->geometry(false);
     sync_state();
   }
   if (fluid) {
-    if (!halo_valid) build_halo();
+    if (built_for.halo != net->topology_version()) build_halo();
     const double bound = prepare_update();
     const double dtf = fluid_step_length();
     const int nexp = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
@@ -476,7 +490,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   // rebuild reads them); other steps send only what other ranks read
   if (!tables_complete && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep))
     publish();
-  if (fluid || reneighbored) pre_reverse_forces();
+  if (fluid || remapped) pre_reverse_forces();
   else if (forces_on) add_fluid_forces();
 }
 
@@ -517,8 +531,8 @@ DomainSet FixPipedomain::domain_set() const
 // of the pressures found on its vertices.
 void FixPipedomain::sync_state()
 {
-  if (have_state && net->global[ComputePipedomainPolygon::REBUILDS] == last_rebuilds) return;
-  last_rebuilds = net->global[ComputePipedomainPolygon::REBUILDS];
+  if (built_for.state == net->topology_version()) return;
+  built_for.state = net->topology_version();
   const int nd = net->num_domains();
   const int nside = net->dom_first[nd];
   pressure.assign(nd, p_initial);
@@ -536,7 +550,6 @@ void FixPipedomain::sync_state()
   void_bc.assign(nside, -1);
   own_slot.assign(nside, 0);
   tables_fresh = false;
-  halo_valid = false;
   // neighbours on this rank are read directly; only domains next to another rank's need
   // their pressure sent on every sub-step
   {
@@ -545,7 +558,7 @@ void FixPipedomain::sync_state()
     other_local.assign(nside, -1);
     twin_side.assign(nside, -1);
     load_ptr.assign(nside, nullptr);
-    load_ptr_valid = false;
+    built_for.loads = -1;
     for (int d = 0; d < nd; ++d)
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
         if (net->side_void[k]) continue;
@@ -586,7 +599,6 @@ void FixPipedomain::sync_state()
     if (nfound) pressure[d] = sum / nfound;
   }
   classify_sides();
-  rows_valid = false;
   double *radius = atom->radius;
   cond_factor.assign(nside, 0.0);
   frac_prev.assign(nside, 0.0);
@@ -602,14 +614,13 @@ void FixPipedomain::sync_state()
       frac_next[k] = ru / (ru + rn);
     }
   }
-  have_state = true;
 }
 
 // Storage per domain (mean over its pipes' bond types), fixed-pressure and injection
 // domains by centroid, boundary conditions of void sides by pipe midpoint.
 void FixPipedomain::classify_sides()
 {
-  net->sync_network(true);    // centroids
+  net->geometry(true);    // centroids
   double **x = atom->x;
   const int nd = net->num_domains();
   std::vector<double> region_area(conditions.size(), 0.0);
@@ -687,21 +698,20 @@ void FixPipedomain::fill_loads()
 {
   const int nlocal = atom->nlocal;
   int width = load_width;
-  if (loads_width_stale) {
+  if (built_for.loads != net->mapping_version()) {
     // every rank must pack the same width; the most bonds on one atom changes only with
     // the bonds themselves (re-neighbouring steps, runs)
     int most = 0, most_all = 0;
     for (int i = 0; i < nlocal; ++i) most = std::max(most, atom->num_bond[i]);
     MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
     width = 1 + 2 * std::max(most_all, 1);
-    loads_width_stale = false;
   }
   if (atom->nmax > nmax_loads || width != load_width) {
     nmax_loads = std::max(nmax_loads, atom->nmax);
     load_width = width;
     memory->destroy(loads);
     memory->create(loads, nmax_loads, load_width, "pipedomain:loads");
-    load_ptr_valid = false;
+    built_for.loads = -1;    // the pointers into it
   }
   const auto *src = dynamic_cast<const BondLoadSource *>(force->bond);
   for (int i = 0; i < nlocal; ++i) {
@@ -734,14 +744,14 @@ void FixPipedomain::update_conductances()
       if (static_cast<tagint>(ubuf(row[1 + 2 * q]).i) == partner) return row + 2 + 2 * q;
     return nullptr;
   };
-  if (!load_ptr_valid) {
+  if (built_for.loads != net->mapping_version()) {
     for (int d = 0; d < nd; ++d)
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
         const int u = net->side_atom[k], v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
         const double *p = find_bond(u, tag[v]);
         load_ptr[k] = p ? p : find_bond(v, tag[u]);
       }
-    load_ptr_valid = true;
+    built_for.loads = net->mapping_version();
   }
   const bool typed = !a0_type.empty();
   for (int d = 0; d < nd; ++d) {
@@ -835,7 +845,7 @@ void FixPipedomain::build_halo()
   }
   halo_pressure.assign(wanted.size(), 0.0);
   halo_value.assign(wanted.size(), 0.0);
-  halo_valid = true;
+  built_for.halo = net->topology_version();
 }
 
 // the pressures of the remote domains across this rank's pipes
@@ -924,6 +934,7 @@ void FixPipedomain::fluid_step(double dt)
 // its total, which is kept for the steps until the next fluid update.
 void FixPipedomain::pre_reverse_forces()
 {
+  built_for.forces = net->mapping_version();
   if (atom->nmax > nmax_out) {
     nmax_out = atom->nmax;
     memory->destroy(out);
@@ -985,7 +996,7 @@ void FixPipedomain::fill_local()
     memory->destroy(rows);
     memory->create(rows, nrows, size_local_cols, "pipedomain:local");
   }
-  if (!local_pipes) net->sync_network(true);
+  if (!local_pipes) net->geometry(true);
   for (int d = 0; d < nd; ++d) {
     if (!local_pipes) {
       double *r = rows[d];
@@ -1033,7 +1044,7 @@ double FixPipedomain::compute_vector(int n)
       case PMIN: return -ma[0];
       case PMAX: return ma[1];
       case PMEAN: return sa[2] > 0.0 ? sa[1] / sa[2] : 0.0;
-      case NDOMAINS: return net->global[ComputePipedomainPolygon::DOMAINS];
+      case NDOMAINS: return net->global[FixPipedomainNetwork::DOMAINS];
       default: return stored_added - steady_jumps - (inflow_total - dvolume_total);
     }
   }

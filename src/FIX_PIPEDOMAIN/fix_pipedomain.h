@@ -51,6 +51,8 @@ class FixPipedomain : public Fix {
   int setmask() override;
   void post_constructor() override;
   void init() override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
   void setup_pre_reverse(int, int) override;
   void pre_reverse(int, int) override;
   void end_of_step() override;
@@ -81,7 +83,7 @@ class FixPipedomain : public Fix {
   };
 
   char *compute_id;
-  class ComputePipedomainPolygon *net;
+  class FixPipedomainNetwork *net;    // the network of the compute (fix_pipedomain_network.h)
   class FixPipedomainPressure *table;    // per atom: (domain id + 1, pressure) x slots
   std::string table_id;
 
@@ -120,7 +122,6 @@ class FixPipedomain : public Fix {
   pipedomain::SolveReport last_solve;
   int used = EXPLICIT;                                // the Solver of the last update
   int nonconverged_count = 0;
-  bool rows_valid = false;                             // rows and anchoring hold for this network
   std::vector<std::int64_t> dom_row;             // per domain: global row, or KNOWN_PRESSURE
   std::vector<std::int64_t> side_row;            // per side: global row across, or KNOWN_PRESSURE
   std::vector<char> anchored;                    // per domain: reaches a known pressure
@@ -134,6 +135,19 @@ class FixPipedomain : public Fix {
   bool history_valid = false;                    // P^(n-1) holds for this network
   std::vector<double> substep_lengths;           // the implicit solves of one update
   double steady_jumps = 0.0;                           // stored volume set by steady solves, not by flow
+
+  // The network versions (topology: rebuilds; mapping: local atom indices) that each piece
+  // of derived data was made for: a piece is stale when the network's version differs. This
+  // is the whole of the fix's knowledge of what changed.
+  struct BuiltFor {
+    bigint state = -1;    // topology: per-domain state and per-side tables (sync_state)
+    bigint halo = -1;     // topology: the domain halo
+    bigint rows = -1;     // topology: solver rows and anchoring
+    bigint loads = -1;    // mapping: bond-load pointers and the loads width (bonds change
+                          // only where LAMMPS re-neighbours)
+    bigint forces = -1;   // mapping: the fluid forces per local atom
+  } built_for;
+  const FixPipedomainNetwork *built_for_net = nullptr;    // the network those versions count
 
   // per owned domain (aligned with the compute's arrays)
   std::vector<double> pressure, volume_prev, storage, inflow, dvolume;
@@ -151,17 +165,13 @@ class FixPipedomain : public Fix {
   std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
   std::vector<int> twin_side;               // per side: the same pipe in that domain, else -1
   std::vector<const double *> load_ptr;     // per side: the bond's force in loads, or null
-  bool load_ptr_valid;                      // until re-neighbouring or a new loads array
   bool tables_complete;                     // every domain's pressure is in the tables
   int load_width;                           // 1 + 2 x most bonds stored on one atom
-  double last_rebuilds;
-  bool have_state;
   bool tables_fresh;                        // owned tables hold exactly the current domains
   // the domain halo (domain_halo.h): the domains of other ranks read across pipes, built
   // at the first update after each rebuild; every solver exchanges through it
   MPI_Comm halo_comm;
   pipedomain::DomainHalo halo;
-  bool halo_valid = false;
   std::vector<int> side_halo;           // per side: halo slot of the remote domain across, or -1
   std::vector<double> halo_pressure;    // per slot: pressure, as the last sub-step or solve read it
   std::vector<double> halo_value;       // per slot: any other value exchanged (rows, diagonals)
@@ -172,7 +182,6 @@ class FixPipedomain : public Fix {
   int substeps;
   std::vector<double> update_sums;    // this rank's volumes over the sub-steps of an update
   std::vector<double> step_sums;      // the same for one sub-step (kept: no allocation per sub-step)
-  bool loads_width_stale;             // the bonds may have changed: agree on the loads width again
 
   int comm_mode;
   int nslot;

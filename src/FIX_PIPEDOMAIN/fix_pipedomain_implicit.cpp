@@ -6,7 +6,7 @@
 // network, instead of one per explicit sub-step. See doc/solvers.md.
 #include "fix_pipedomain.h"
 
-#include "compute_pipedomain_polygon.h"
+#include "fix_pipedomain_network.h"
 
 #include "domain_anchoring.h"
 #include "pressure_system.h"
@@ -97,10 +97,10 @@ void FixPipedomain::find_anchored()
 
 void FixPipedomain::implicit_update(double dtf, bool steady)
 {
-  if (!rows_valid) {
+  if (built_for.rows != net->topology_version()) {
     number_rows();
     find_anchored();
-    rows_valid = true;
+    built_for.rows = net->topology_version();
     history_valid = false;
   }
   // BDF2 starts from backward Euler; a sudden change (a load applied at t = 0, a first

@@ -7,6 +7,7 @@
 #include "fix_bond_parallel_state.h"
 #include "fix_damping_local.h"
 #include "fix_pipedomain.h"
+#include "fix_pipedomain_network.h"
 #include "fix_pipedomain_polygon_state.h"
 #include "fix_pipedomain_pressure.h"
 #include "write_pipedomain.h"
@@ -49,6 +50,7 @@ void register_styles(LAMMPS *lmp)
   (*lmp->force->bond_map)["parallel"] = &make_bond<BondParallel>;
   (*lmp->modify->compute_map)["bond/parallel"] = &make_compute<ComputeBondParallel>;
   (*lmp->modify->compute_map)["pipedomain/polygon"] = &make_compute<ComputePipedomainPolygon>;
+  (*lmp->modify->fix_map)["PIPEDOMAIN/NETWORK"] = &make_fix<FixPipedomainNetwork>;
   (*lmp->modify->fix_map)["PIPEDOMAIN/POLYGON/STATE"] = &make_fix<FixPipedomainPolygonState>;
   (*lmp->modify->fix_map)["pipedomain"] = &make_fix<FixPipedomain>;
   (*lmp->modify->fix_map)["PIPEDOMAIN/PRESSURE"] = &make_fix<FixPipedomainPressure>;

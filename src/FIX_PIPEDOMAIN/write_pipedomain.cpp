@@ -20,10 +20,12 @@ void WritePipedomain::command(int narg, char **arg)
     error->all(FLERR, "Illegal write_pipedomain command: write_pipedomain compute-ID file [fix fix-ID]");
   const int icompute = modify->find_compute(arg[0]);
   if (icompute < 0) error->all(FLERR, "write_pipedomain: no compute with ID {}", arg[0]);
-  auto *net = dynamic_cast<ComputePipedomainPolygon *>(modify->compute[icompute]);
-  if (!net) error->all(FLERR, "write_pipedomain: compute {} is not a pipedomain/polygon compute", arg[0]);
+  auto *view = dynamic_cast<ComputePipedomainPolygon *>(modify->compute[icompute]);
+  if (!view) error->all(FLERR, "write_pipedomain: compute {} is not a pipedomain/polygon compute", arg[0]);
+  FixPipedomainNetwork *net = view->network();
   // the network needs ghost atoms and their bond lists, which exist once a run has set up
-  if (update->first_update == 0) error->all(FLERR, "write_pipedomain needs a run (run 0 will do) first");
+  if (update->first_update == 0 || !net->built())
+    error->all(FLERR, "write_pipedomain needs a run (run 0 will do) first");
   // optional seepage fix: its domain pressures become a field
   FixPipedomain *flow = nullptr;
   if (narg == 4) {
@@ -32,7 +34,7 @@ void WritePipedomain::command(int narg, char **arg)
     if (ifix >= 0) flow = dynamic_cast<FixPipedomain *>(modify->fix[ifix]);
     if (!flow) error->all(FLERR, "write_pipedomain: {} is not a fix pipedomain", arg[3]);
   }
-  net->sync_network(true);
+  net->geometry(true);
 
   // per owned domain: id, class, area, pressure, n, then n x and n y
   std::vector<double> mine;

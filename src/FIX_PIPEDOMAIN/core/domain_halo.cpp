@@ -8,8 +8,8 @@
 namespace pipedomain {
 
 namespace {
-constexpr int TAG_IDS = 7301, TAG_VALUES = 7302;
-}    // namespace
+  constexpr int TAG_IDS = 7301, TAG_VALUES = 7302;
+} // namespace
 
 DomainHalo::DomainHalo(MPI_Comm comm_in, const std::vector<std::int64_t> &owned_ids,
                        const std::vector<std::int64_t> &wanted_ids,
@@ -19,8 +19,9 @@ DomainHalo::DomainHalo(MPI_Comm comm_in, const std::vector<std::int64_t> &owned_
   int nprocs = 1;
   MPI_Comm_size(comm, &nprocs);
   // what this rank asks of each owner, in a fixed order (by owner, then as listed)
-  std::map<int, std::vector<int>> asked;    // owner -> wanted slots
-  for (std::size_t w = 0; w < wanted_ids.size(); ++w) asked[wanted_owner[w]].push_back(static_cast<int>(w));
+  std::map<int, std::vector<int>> asked; // owner -> wanted slots
+  for (std::size_t w = 0; w < wanted_ids.size(); ++w)
+    asked[wanted_owner[w]].push_back(static_cast<int>(w));
   std::vector<int> ask_count(nprocs, 0), asked_of_me(nprocs, 0);
   for (const auto &a : asked) ask_count[a.first] = static_cast<int>(a.second.size());
   // the one collective of the build: how many values each rank asks of each other rank
@@ -43,11 +44,11 @@ DomainHalo::DomainHalo(MPI_Comm comm_in, const std::vector<std::int64_t> &owned_
   requests.clear();
   for (const Peer &peer : peers) {
     requests.emplace_back();
-    MPI_Irecv(ids_of_me.data() + peer.send_first, peer.send_count, MPI_LONG_LONG, peer.rank, TAG_IDS, comm,
-              &requests.back());
+    MPI_Irecv(ids_of_me.data() + peer.send_first, peer.send_count, MPI_LONG_LONG, peer.rank,
+              TAG_IDS, comm, &requests.back());
     requests.emplace_back();
-    MPI_Isend(ask_ids.data() + peer.recv_first, peer.recv_count, MPI_LONG_LONG, peer.rank, TAG_IDS, comm,
-              &requests.back());
+    MPI_Isend(ask_ids.data() + peer.recv_first, peer.recv_count, MPI_LONG_LONG, peer.rank, TAG_IDS,
+              comm, &requests.back());
   }
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
 
@@ -57,8 +58,8 @@ DomainHalo::DomainHalo(MPI_Comm comm_in, const std::vector<std::int64_t> &owned_
   for (int s = 0; s < nsend; ++s) {
     auto it = local_of.find(ids_of_me[s]);
     if (it == local_of.end())
-      throw std::runtime_error("domain halo: a neighbouring rank reads domain " + std::to_string(ids_of_me[s]) +
-                               ", which its owner does not hold");
+      throw std::runtime_error("domain halo: a neighbouring rank reads domain " +
+                               std::to_string(ids_of_me[s]) + ", which its owner does not hold");
     send_index[s] = it->second;
   }
   send_buf.resize(nsend);
@@ -72,17 +73,17 @@ void DomainHalo::exchange(const double *owned, double *wanted) const
   for (const Peer &peer : peers) {
     if (peer.recv_count > 0) {
       requests.emplace_back();
-      MPI_Irecv(recv_buf.data() + peer.recv_first, peer.recv_count, MPI_DOUBLE, peer.rank, TAG_VALUES, comm,
-                &requests.back());
+      MPI_Irecv(recv_buf.data() + peer.recv_first, peer.recv_count, MPI_DOUBLE, peer.rank,
+                TAG_VALUES, comm, &requests.back());
     }
     if (peer.send_count > 0) {
       requests.emplace_back();
-      MPI_Isend(send_buf.data() + peer.send_first, peer.send_count, MPI_DOUBLE, peer.rank, TAG_VALUES, comm,
-                &requests.back());
+      MPI_Isend(send_buf.data() + peer.send_first, peer.send_count, MPI_DOUBLE, peer.rank,
+                TAG_VALUES, comm, &requests.back());
     }
   }
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
   for (std::size_t r = 0; r < recv_slot.size(); ++r) wanted[recv_slot[r]] = recv_buf[r];
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

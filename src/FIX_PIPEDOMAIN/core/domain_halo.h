@@ -40,17 +40,17 @@ class DomainHalo {
  private:
   struct Peer {
     int rank;
-    int send_first, send_count;    // into send_index
-    int recv_first, recv_count;    // into recv_slot
+    int send_first, send_count; // into send_index
+    int recv_first, recv_count; // into recv_slot
   };
   MPI_Comm comm = MPI_COMM_NULL;
   std::vector<Peer> peers;
-  std::vector<int> send_index;    // owned domain of each value sent, grouped by peer
-  std::vector<int> recv_slot;     // wanted slot of each value received, grouped by peer
+  std::vector<int> send_index; // owned domain of each value sent, grouped by peer
+  std::vector<int> recv_slot;  // wanted slot of each value received, grouped by peer
   mutable std::vector<double> send_buf, recv_buf;
   mutable std::vector<MPI_Request> requests;
 };
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

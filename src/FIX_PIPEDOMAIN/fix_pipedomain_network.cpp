@@ -1,0 +1,422 @@
+// The network fix: keywords, re-neighbouring hooks, re-mapping, geometry and the bond lists
+// the rebuild reads. The rebuild itself is in fix_pipedomain_network_build.cpp.
+#include "fix_pipedomain_network.h"
+
+#include "bond_load_source.h"
+#include "fix_pipedomain_polygon_state.h"
+
+#include "contact_search.h"
+
+#include "atom.h"
+#include "bond.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "utils.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace pipedomain;
+using State = FixPipedomainPolygonState;
+
+FixPipedomainNetwork::FixPipedomainNetwork(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), maxslot(12), maxlength(2.0), contacts(0), contact_tol(1e-3),
+    state(nullptr), topology(0), mapping(0), signature(0), edge_max(0.0), cutmin_all(INFINITY),
+    comm_mode(COMM_STORED), nmax_lists(0), stored(nullptr), full(nullptr)
+{
+  if (narg < 4)
+    error->all(
+        FLERR,
+        "Illegal fix PIPEDOMAIN/NETWORK command (internal: made by compute pipedomain/polygon)");
+  compute_id = arg[3];
+  if (domain->dimension != 2)
+    error->all(FLERR, "Compute pipedomain/polygon requires a 2d simulation");
+  if (!atom->molecular || atom->bond_per_atom <= 0)
+    error->all(FLERR, "Compute pipedomain/polygon requires an atom style with bonds");
+  if (!atom->radius_flag)
+    error->all(FLERR, "Compute pipedomain/polygon requires atom attribute radius");
+  if (domain->triclinic)
+    error->all(FLERR, "Compute pipedomain/polygon does not support triclinic boxes");
+
+  int iarg = 4;
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Compute pipedomain/polygon keyword {} needs a value", kw);
+    const char *val = arg[iarg + 1];
+    if (kw == "void/vertices") {
+      rule.max_vertices = utils::inumeric(FLERR, val, false, lmp);
+      if (rule.max_vertices < 3)
+        error->all(FLERR, "Compute pipedomain/polygon void/vertices must be >= 3");
+    } else if (kw == "void/area") {
+      rule.max_area = utils::numeric(FLERR, val, false, lmp);
+      if (rule.max_area <= 0.0)
+        error->all(FLERR, "Compute pipedomain/polygon void/area must be > 0");
+    } else if (kw == "maxlength") {
+      maxlength = utils::numeric(FLERR, val, false, lmp);
+      if (maxlength < 1.0) error->all(FLERR, "Compute pipedomain/polygon maxlength must be >= 1");
+    } else if (kw == "contacts") {
+      if (strcmp(val, "yes") == 0)
+        contacts = 1;
+      else if (strcmp(val, "no") == 0)
+        contacts = 0;
+      else
+        error->all(FLERR, "Compute pipedomain/polygon contacts must be yes or no");
+    } else if (kw == "tol") {
+      contact_tol = utils::numeric(FLERR, val, false, lmp);
+      if (contact_tol < 0.0 || contact_tol >= 1.0)
+        error->all(FLERR, "Compute pipedomain/polygon tol must be in [0, 1)");
+    } else if (kw == "maxpipes") {
+      maxslot = utils::inumeric(FLERR, val, false, lmp);
+      if (maxslot < 3) error->all(FLERR, "Compute pipedomain/polygon maxpipes must be >= 3");
+    } else {
+      error->all(FLERR, "Unknown compute pipedomain/polygon keyword: {}", kw);
+    }
+    iarg += 2;
+  }
+
+  comm_forward = std::max(1 + 2 * maxslot, maxslot * static_cast<int>(State::NFIELD));
+  std::fill(global, global + NOUTPUT, 0.0);
+}
+
+// The face records live on the atoms, in a fix of their own: a fix of the same ID after
+// read_restart gets them back. Made here, not in the constructor: add_fix must not nest.
+void FixPipedomainNetwork::post_constructor()
+{
+  state_id = compute_id + "_FACES";
+  if (modify->find_fix(state_id) < 0)
+    modify->add_fix(fmt::format("{} all PIPEDOMAIN/POLYGON/STATE {}", state_id, maxslot));
+  state = dynamic_cast<State *>(modify->fix[modify->find_fix(state_id)]);
+  if (!state || state->slots() != maxslot)
+    error->all(FLERR, "Compute pipedomain/polygon: fix {} exists with another layout", state_id);
+}
+
+FixPipedomainNetwork::~FixPipedomainNetwork()
+{
+  if (modify && !state_id.empty() && modify->find_fix(state_id) >= 0) modify->delete_fix(state_id);
+  memory->destroy(stored);
+  memory->destroy(full);
+}
+
+int FixPipedomainNetwork::setmask()
+{
+  return POST_NEIGHBOR | MIN_POST_NEIGHBOR;
+}
+
+void FixPipedomainNetwork::init()
+{
+  const int ifix = modify->find_fix(state_id);
+  if (ifix < 0) error->all(FLERR, "Compute pipedomain/polygon lost its fix {}", state_id);
+  state = dynamic_cast<State *>(modify->fix[ifix]);
+  if (force->newton_bond == 0 && comm->me == 0)
+    error->warning(FLERR, "Compute pipedomain/polygon: bonds stored twice (newton_bond off) are "
+                          "merged; the network is the same");
+}
+
+// Atoms were exchanged and ghosts rebuilt: the network is rebuilt if its pipes changed (bonds
+// broke or formed, contacts opened, commands between runs) and re-mapped otherwise.
+void FixPipedomainNetwork::setup_post_neighbor()
+{
+  if (!built() || pipe_signature() != signature)
+    rebuild();
+  else
+    remap();
+}
+
+void FixPipedomainNetwork::post_neighbor()
+{
+  setup_post_neighbor();
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool FixPipedomainNetwork::include_bond(int i, int j) const
+{
+  const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
+  const double reach = maxlength * (atom->radius[i] + atom->radius[j]);
+  return dx * dx + dy * dy <= reach * reach;
+}
+
+// two vertices of a domain are neighbours along its cycle: no farther apart than the
+// longest pipe at the last rebuild, plus what the skin lets them move since
+bool FixPipedomainNetwork::within_reach(int i, int j) const
+{
+  const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
+  const double reach = edge_max + neighbor->skin;
+  return dx * dx + dy * dy <= reach * reach;
+}
+
+void FixPipedomainNetwork::grow_lists()
+{
+  if (atom->nmax <= nmax_lists) return;
+  nmax_lists = atom->nmax;
+  memory->destroy(stored);
+  memory->destroy(full);
+  memory->create(stored, nmax_lists, 1 + 2 * maxslot, "pipedomain/polygon:stored");
+  memory->create(full, nmax_lists, 1 + 2 * maxslot, "pipedomain/polygon:full");
+}
+
+// The pipe's material: the bond's type, also once it broke (type 0; bond_style parallel
+// keeps the original in its record) or was turned off (negative type).
+int FixPipedomainNetwork::material_type(int i, int m) const
+{
+  const int type = atom->bond_type[i][m];
+  if (type < 0) return -type;
+  if (type > 0) return type;
+  const auto *src = dynamic_cast<const BondLoadSource *>(force->bond);
+  return src ? src->original_type(i, m) : 0;
+}
+
+// Bonds as stored by the owner of each atom (newton_bond: one end only), sent to ghosts.
+// Only the owner decides which bonds are pipes, so every rank sees the same pipe set.
+void FixPipedomainNetwork::fill_stored_lists()
+{
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    double *list = stored[i];
+    int n = 0;
+    if (atom->mask[i] & groupbit) {
+      for (int m = 0; m < atom->num_bond[i]; ++m) {
+        const tagint p = atom->bond_atom[i][m];
+        const int j = domain->closest_image(i, atom->map(p));
+        if (j < 0 || !(atom->mask[j] & groupbit) || !include_bond(i, j)) continue;
+        if (n == maxslot)
+          error->one(FLERR,
+                     "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
+                     atom->tag[i], maxslot);
+        list[1 + 2 * n] = ubuf(p).d;
+        list[2 + 2 * n] = material_type(i, m);
+        ++n;
+      }
+    }
+    list[0] = n;
+  }
+  comm_mode = COMM_STORED;
+  comm->forward_comm_fix(this);
+}
+
+// Each owner collects the bonds stored on its partners (owned or ghost), then sends the
+// complete list to its ghosts: afterwards every local atom knows all of its pipes.
+void FixPipedomainNetwork::fill_full_lists()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nlocal; ++i)
+    std::memcpy(full[i], stored[i], sizeof(double) * (1 + 2 * maxslot));
+  for (int s = 0; s < nall; ++s) {
+    if (!(atom->mask[s] & groupbit)) continue;
+    const int n = static_cast<int>(stored[s][0]);
+    for (int k = 0; k < n; ++k) {
+      const tagint p = static_cast<tagint>(ubuf(stored[s][1 + 2 * k]).i);
+      const int j = domain->closest_image(s, atom->map(p));
+      if (j < 0 || j >= nlocal || j == s) continue;
+      if (!include_bond(s, j)) continue; // another image of s
+      double *list = full[j];
+      const int nj = static_cast<int>(list[0]);
+      bool seen = false;
+      for (int q = 0; q < nj && !seen; ++q) seen = ubuf(list[1 + 2 * q]).i == atom->tag[s];
+      if (seen) continue;
+      if (nj == maxslot)
+        error->one(FLERR,
+                   "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
+                   atom->tag[j], maxslot);
+      list[1 + 2 * nj] = ubuf(atom->tag[s]).d;
+      list[2 + 2 * nj] = stored[s][2 + 2 * k];
+      list[0] = nj + 1;
+    }
+  }
+  comm_mode = COMM_FULL;
+  comm->forward_comm_fix(this);
+}
+
+std::vector<std::pair<int, int>>
+FixPipedomainNetwork::local_contacts(const std::vector<int> &vertices) const
+{
+  const int nv = static_cast<int>(vertices.size());
+  std::vector<double> x(nv), y(nv), r(nv);
+  for (int v = 0; v < nv; ++v) {
+    x[v] = atom->x[vertices[v]][0];
+    y[v] = atom->x[vertices[v]][1];
+    r[v] = atom->radius[vertices[v]];
+  }
+  return find_close_pairs(nv, x.data(), y.data(), r.data(), contact_tol);
+}
+
+// Order-independent signature of the pipe set and of the group's atoms: equal sums mean the
+// network is unchanged and no rebuild is needed.
+std::uint64_t FixPipedomainNetwork::pipe_signature()
+{
+  const int nlocal = atom->nlocal;
+  std::uint64_t sig = 0;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    sig += pair_signature(atom->tag[i], -1);
+    for (int m = 0; m < atom->num_bond[i]; ++m) {
+      const int j = domain->closest_image(i, atom->map(atom->bond_atom[i][m]));
+      if (j < 0 || !(atom->mask[j] & groupbit) || !include_bond(i, j)) continue;
+      sig += pair_signature(atom->tag[i], atom->bond_atom[i][m]);
+    }
+  }
+  if (contacts) {
+    std::vector<int> vertices;
+    for (int i = 0; i < nlocal + atom->nghost; ++i)
+      if (atom->mask[i] & groupbit) vertices.push_back(i);
+    for (const auto &p : local_contacts(vertices)) {
+      const int i = vertices[p.first], j = vertices[p.second];
+      const int lo = atom->tag[i] < atom->tag[j] ? i : j;
+      if (lo < nlocal) sig += 3 * pair_signature(atom->tag[i], atom->tag[j]);
+    }
+  }
+  std::uint64_t all = 0;
+  MPI_Allreduce(&sig, &all, 1, MPI_UINT64_T, MPI_SUM, world);
+  return all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+// After re-neighbouring the domains stay on their rank; their vertices are found again by
+// tag. A vertex that left this rank's atoms (large drift, load balancing) forces a rebuild,
+// which hands the domain to the rank that owns its anchor atom now.
+void FixPipedomainNetwork::remap()
+{
+  ++mapping;
+  int missing = 0;
+  const int nd = num_domains();
+  for (int d = 0; d < nd && !missing; ++d) {
+    // the first vertex: the image nearest to where it was at the last re-map
+    const double c[3] = {dom_ref[2 * d], dom_ref[2 * d + 1], 0.0};
+    int prev = -1;
+    for (int k = dom_first[d]; k < dom_first[d + 1]; ++k) {
+      const int j = atom->map(static_cast<tagint>(side_tag[k]));
+      const int img = prev < 0 ? domain->closest_image(c, j) : domain->closest_image(prev, j);
+      // the image next to the previous vertex may be absent (beyond the ghost shell), and
+      // the closest one left is then across the box
+      if (img < 0 || (prev >= 0 && !within_reach(prev, img))) {
+        missing = 1;
+        break;
+      }
+      side_atom[k] = prev = img;
+    }
+    if (!missing) {
+      dom_ref[2 * d] = atom->x[side_atom[dom_first[d]]][0];
+      dom_ref[2 * d + 1] = atom->x[side_atom[dom_first[d]]][1];
+    }
+  }
+  // void corners: the corner by tag (the prev atom is owned here), its neighbours next to it
+  for (int cn = 0; cn < num_corners() && !missing; ++cn) {
+    const int prev = atom->map(static_cast<tagint>(corner_tag[3 * cn]));
+    const int mid =
+        prev < 0
+            ? -1
+            : domain->closest_image(prev, atom->map(static_cast<tagint>(corner_tag[3 * cn + 1])));
+    const int next =
+        mid < 0
+            ? -1
+            : domain->closest_image(mid, atom->map(static_cast<tagint>(corner_tag[3 * cn + 2])));
+    if (next < 0 || !within_reach(prev, mid) || !within_reach(mid, next)) {
+      missing = 1;
+      break;
+    }
+    corner_atom[3 * cn] = prev;
+    corner_atom[3 * cn + 1] = mid;
+    corner_atom[3 * cn + 2] = next;
+  }
+  int any = 0;
+  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) rebuild();
+}
+
+// Shoelace sums relative to each domain's first vertex (see polygon_geometry.h), straight
+// from the atom arrays. Areas are what the flow update needs every step; centroids and
+// perimeters only when something reads them (local output, VTK).
+void FixPipedomainNetwork::geometry(bool full)
+{
+  double **x = atom->x;
+  const int nd = num_domains();
+  const int *vat = side_atom.data();
+  for (int d = 0; d < nd; ++d) {
+    const int k0 = dom_first[d], k1 = dom_first[d + 1];
+    const double x0 = x[vat[k0]][0], y0 = x[vat[k0]][1];
+    double a2 = 0.0, sx = 0.0, sy = 0.0, per = 0.0, px = 0.0, py = 0.0;
+    for (int k = k0 + 1; k <= k1; ++k) {
+      const double *q = x[vat[k < k1 ? k : k0]];
+      const double qx = q[0] - x0, qy = q[1] - y0;
+      const double cr = px * qy - qx * py;
+      a2 += cr;
+      if (full) {
+        sx += (px + qx) * cr;
+        sy += (py + qy) * cr;
+        per += std::sqrt((qx - px) * (qx - px) + (qy - py) * (qy - py));
+      }
+      px = qx;
+      py = qy;
+    }
+    dom_area[d] = 0.5 * a2;
+    if (full) {
+      dom_cx[d] = a2 != 0.0 ? x0 + sx / (3.0 * a2) : x0;
+      dom_cy[d] = a2 != 0.0 ? y0 + sy / (3.0 * a2) : y0;
+      dom_perimeter[d] = per;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+/* ---------------------------------------------------------------------- */
+
+int FixPipedomainNetwork::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                            int * /*pbc*/)
+{
+  int m = 0;
+  if (comm_mode == COMM_RECORDS) {
+    const int w = state->width();
+    for (int k = 0; k < n; ++k) {
+      std::memcpy(buf + m, state->row(list[k]), sizeof(double) * w);
+      m += w;
+    }
+    return m;
+  }
+  double **src = comm_mode == COMM_STORED ? stored : full;
+  for (int k = 0; k < n; ++k) {
+    const double *row = src[list[k]];
+    const int len = 1 + 2 * maxslot;
+    std::memcpy(buf + m, row, sizeof(double) * len);
+    m += len;
+  }
+  return m;
+}
+
+void FixPipedomainNetwork::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  if (comm_mode == COMM_RECORDS) {
+    const int w = state->width();
+    for (int i = first; i < first + n; ++i) {
+      std::memcpy(state->row(i), buf + m, sizeof(double) * w);
+      m += w;
+    }
+    return;
+  }
+  double **dst = comm_mode == COMM_STORED ? stored : full;
+  const int len = 1 + 2 * maxslot;
+  for (int i = first; i < first + n; ++i) {
+    std::memcpy(dst[i], buf + m, sizeof(double) * len);
+    m += len;
+  }
+}
+
+double FixPipedomainNetwork::memory_usage()
+{
+  double bytes = 2.0 * nmax_lists * (1 + 2 * maxslot) * sizeof(double);
+  bytes += side_tag.size() * (2 * sizeof(std::int64_t) + sizeof(int) * 2 + 1);
+  bytes += dom_id.size() * (sizeof(std::int64_t) + 4 * sizeof(double) + sizeof(int));
+  return bytes;
+}

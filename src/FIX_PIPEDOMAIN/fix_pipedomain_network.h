@@ -1,0 +1,204 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   FIX_PIPEDOMAIN: the pipe-domain network of a compute pipedomain/polygon.
+
+   Internal fix (style PIPEDOMAIN/NETWORK, created by the compute, which is its read-only
+   view for output). It owns the network of the bond graph of a group: domains (pore
+   polygons through particle centres), voids (cavities, the outer boundary, faces around the
+   periodic box) and the pipes between them. Each rank keeps the domains anchored on its
+   atoms, as flat arrays a flow update or a sparse solver can use directly:
+
+     domain d:  id, area, centroid, perimeter; vertices first[d] .. first[d+1]-1
+     side k:    the pipe from vertex k to vertex k+1 of its domain: the face on its other
+                side (a domain id, or a void id with void flag set), pipe type
+
+   The network changes only where LAMMPS re-neighbours: at setup_post_neighbor and
+   post_neighbor it is rebuilt if the set of pipes changed (one global sum) and otherwise
+   re-mapped (vertices found again by tag). Two version numbers tell consumers what changed:
+   topology (a rebuild: new domain arrays) and mapping (new local atom indices). Geometry
+   (areas, centroids) follows the particles and is recomputed on request.
+   See doc/compute_pipedomain_polygon.rst and doc/pipedomain_network.md.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(PIPEDOMAIN/NETWORK,FixPipedomainNetwork);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PIPEDOMAIN_NETWORK_H
+#define LMP_FIX_PIPEDOMAIN_NETWORK_H
+
+#include "fix.h"
+
+#include "face_classification.h"
+#include "face_identity.h"
+#include "face_stitching.h"
+#include "face_tracing.h"
+#include "planar_graph.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixPipedomainNetwork : public Fix {
+ public:
+  static constexpr int CONTACT_PIPE = -1; // side_type of a never-bonded contact pipe
+  enum Output {
+    DOMAINS,
+    VOIDS,
+    PIPES,
+    BOUNDARY_PIPES,
+    DROPPED,
+    DOMAIN_AREA,
+    CAVITY_AREA,
+    OUTER_AREA,
+    REBUILDS,
+    LARGEST_DOMAIN,
+    SMALLEST_VOID,
+    INNER_EDGES,
+    NOUTPUT
+  };
+
+  // args: ID group PIPEDOMAIN/NETWORK compute-ID [compute keywords]
+  FixPipedomainNetwork(class LAMMPS *, int, char **);
+  ~FixPipedomainNetwork() override;
+  int setmask() override;
+  void post_constructor() override;
+  void init() override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
+  void min_setup_post_neighbor() { setup_post_neighbor(); }
+  void min_post_neighbor() override { post_neighbor(); }
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+  // what changed since a consumer last looked: a rebuild (new domain arrays and ids) bumps
+  // both numbers, a re-map (same domains, new local atom indices) only the mapping
+  bigint topology_version() const { return topology; }
+  bigint mapping_version() const { return mapping; }
+  bool built() const { return topology > 0; }
+  // areas of the owned domains from the current positions; with full also their centroids
+  // and perimeters
+  void geometry(bool full);
+
+  // ---- the network on this rank ----
+  struct Void {
+    std::int64_t id;
+    int face_class;
+    bool wraps; // goes around a periodic box: area and centroid undefined
+    double area, cx, cy, perimeter;
+    std::vector<double> x, y; // vertex cycle (positions at the last rebuild)
+  };
+  int num_domains() const { return static_cast<int>(dom_id.size()); }
+  int max_pipes() const { return maxslot; }
+  std::vector<std::int64_t> dom_id;
+  std::vector<double> dom_area, dom_cx, dom_cy, dom_perimeter;
+  std::vector<int> dom_first;           // CSR offsets into the per-side arrays
+  std::vector<std::int64_t> side_tag;   // vertex tag (origin of the side's pipe)
+  std::vector<int> side_atom;           // its local index (the image closest along the cycle)
+  std::vector<std::int64_t> side_other; // id of the face across the pipe
+  std::vector<char> side_void;          // 1 if that face is a void
+  std::vector<int> side_type;           // pipe material: bond type (original type of a broken
+                                        // or turned-off bond), CONTACT_PIPE for a contact
+  std::vector<Void> voids;              // all voids, the same on every rank
+  // void corners of this rank (the void half-edge prev -> corner leaves an owned atom):
+  // a corner particle between two void pipes, where a void pressure pushes it (Eq. 1)
+  int num_corners() const { return static_cast<int>(corner_void.size()); }
+  std::vector<std::int64_t> corner_tag; // 3 per corner: prev, corner, next
+  std::vector<int> corner_atom;         // 3 per corner, local indices
+  std::vector<int> corner_void;         // index into voids
+  double global[NOUTPUT];
+
+ private:
+  enum CommMode { COMM_STORED, COMM_FULL, COMM_RECORDS };
+  std::string compute_id; // the compute users name in their input (and in our errors)
+  pipedomain::VoidRule rule;
+  int maxslot;      // pipes per atom
+  double maxlength; // a bond longer than maxlength * (R1 + R2) is no pipe
+  int contacts;     // never-bonded touching pairs are pipes too
+  double contact_tol;
+  class FixPipedomainPolygonState *state;
+  std::string state_id;
+
+  bigint topology, mapping;    // versions: rebuilds and re-maps so far
+  std::vector<double> dom_ref; // first vertex of each domain at the last re-map (x, y)
+  std::uint64_t signature;     // of the pipe set at the last rebuild
+  double edge_max;             // longest pipe at the last rebuild
+  double cutmin_all;           // smallest ghost cutoff over the ranks at the last rebuild
+
+  int comm_mode;
+  int nmax_lists;
+  double **stored, **full; // [nmax][1 + 2 maxslot]: count, then (tag, type) pairs
+
+  // ---- the rebuild, phase by phase (fix_pipedomain_network_build.cpp) ----
+  // the group's atoms this rank holds, owned or ghost, and the pipes among them
+  struct LocalGraph {
+    std::vector<int> vertices, vertex_of; // vertex -> atom, atom -> vertex (-1: none)
+    std::vector<double> vx, vy;
+    std::vector<char> complete, seed; // all edges near it are here / it is owned
+    std::vector<pipedomain::GraphEdge> edges;
+    std::vector<int> edge_type;
+  };
+  struct ClosedFace {
+    pipedomain::FaceKey key;
+    pipedomain::FaceClass cls;
+  };
+  // the faces traced on the planar graph of this rank, classified on first use (periodic
+  // images trace a face twice: one copy is kept)
+  struct LocalFaces {
+    std::vector<pipedomain::GraphEdge> kept;
+    std::vector<int> kept_type;
+    std::optional<pipedomain::HalfEdgeGraph> graph;
+    pipedomain::TracedFaces faces;
+    std::unordered_map<int, ClosedFace> closed;
+  };
+  struct CornerCandidate {
+    int prev, corner, next; // local vertices
+  };
+  // for benchmarks: a full rebuild now (collective)
+ public:
+  void rebuild_now() { rebuild(); }
+
+ private:
+  struct OwnedFace {
+    int face; // local face, or -1 for a void
+    int void_index;
+    pipedomain::FaceKey key;
+    pipedomain::FaceClass cls;
+    std::int64_t id;
+  };
+  void rebuild();
+  LocalGraph collect_edges();
+  void mark_incomplete_near_shell(LocalGraph &g);
+  LocalFaces planar_faces(const LocalGraph &g);
+  const ClosedFace &closed_face(LocalFaces &lf, const LocalGraph &g, int f);
+  std::unordered_map<std::uint64_t, int> stitch_voids(LocalFaces &lf, const LocalGraph &g,
+                                                      std::vector<pipedomain::FaceKey> &void_keys);
+  void shell_too_small(const pipedomain::StitchedFace &s,
+                       const std::vector<pipedomain::OpenHalfEdge> &open);
+  std::vector<OwnedFace> assign_ids(LocalFaces &lf, const LocalGraph &g,
+                                    const std::vector<pipedomain::FaceKey> &void_keys);
+  void fill_domain_arrays(LocalFaces &lf, const LocalGraph &g, std::vector<OwnedFace> &owned,
+                          const std::unordered_map<std::uint64_t, int> &void_of_half_edge);
+  void count_globals(double pipes_here, double boundary_here, double inner_here, int largest_here);
+
+  void remap();
+  std::uint64_t pipe_signature();
+  void grow_lists();
+  void fill_stored_lists();
+  void fill_full_lists();
+  bool include_bond(int i, int j) const;
+  int material_type(int i, int m) const;
+  bool within_reach(int i, int j) const;
+  std::vector<std::pair<int, int>> local_contacts(const std::vector<int> &vertices) const;
+};
+
+} // namespace LAMMPS_NS
+
+#endif
+#endif
