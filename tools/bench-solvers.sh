@@ -7,9 +7,27 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup-debian.sh >/dev/null
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j 2 --target bench_solvers >/dev/null
+cmake --build build -j 2 --target bench_solvers lmp_pipedomain pipedomain_pack >/dev/null
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "LAMMPS: $(dpkg-query -W -f='${Version}' liblammps-dev), hypre $(dpkg-query -W -f='${Version}' libhypre-dev)"
+# the explicit path on 1 and 2 ranks: 5 alternating pairs of runs, the median of each
+./build/pipedomain_pack --box 0 1 0 2 --radius 0.01 0.015 --seed 1 -o /tmp/bench_column.data >/dev/null
+echo "--- explicit column, 150 steps (~1e5 sub-steps), wall seconds of 5 runs per rank count"
+for round in 1 2 3 4 5; do
+  for np in 1 2; do
+    /usr/bin/time -f "$np %e" mpirun --oversubscribe --allow-run-as-root -np $np build/lmp_pipedomain \
+      -in bench/in.explicit_column -log none -screen none 2>&1 | tail -1
+  done
+done | /usr/bin/python3 -c '
+import sys, statistics
+t = {}
+for line in sys.stdin:
+    n, s = line.split()
+    t.setdefault(n, []).append(float(s))
+for n in sorted(t):
+    print(f"explicit column on {n} rank(s): median {statistics.median(t[n]):.2f} s of {t[n]}")
+m = {n: statistics.median(v) for n, v in t.items()}
+print(f"2 ranks against 1: {m[str(1)] / m[str(2)]:.2f}x")'
 ./build/bench_solvers column build/solver_bench_column.tsv
 /usr/bin/python3 tools/plot_solver_bench.py build/solver_bench_column.tsv doc/img/solver_speed_error.png
 for np in 1 2; do
