@@ -379,3 +379,21 @@ TEST(FixPipedomainSolvers, RunawaySubstepsWarnOnceOrEndTheRun)
   EXPECT_DEATH(run_far_above_the_bound("substeps/max 100", ""),
                "explicit sub-steps .* \\(substeps/max 100\\)");
 }
+
+namespace {
+// a boundary pressure no bond can hold, with the fluid forces on: the particles fly apart
+void run_with_a_pressure_no_rock_holds()
+{
+  LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
+  s.cmds(flow_model(random_column(), "pressure top 1e30 pressure bot 0 forces yes solver implicit",
+                    column_regions()));
+  s.cmds({"fix integrate all nve/sphere disc", "fix plane all enforce2d", "timestep 1e-5", "run 200"});
+}
+} // namespace
+
+TEST(FixPipedomainSolvers, PressuresOrAreasThatAreNotFiniteEndTheRunWithTheCause)
+{
+  EXPECT_DEATH(run_with_a_pressure_no_rock_holds(),
+               "domain pressures or areas are not finite after the fluid update of step .* boundary "
+               "values up to 1e\\+30 Pa");
+}

@@ -141,6 +141,16 @@ void BondParallel::init_style()
     error->all(FLERR, "Bond style parallel requires newton_bond on (newton on)");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Bond style parallel requires ghost velocities (comm_modify vel yes)");
+  // its bond records are found by slot on each atom and the seepage styles read its forces
+  // through force->bond: as a sub-style of hybrid neither holds
+  if (force->bond != this)
+    error->all(FLERR, "Bond style parallel cannot be a sub-style of bond_style hybrid; use it alone "
+                      "(bond types of other materials take their own bond_coeff)");
+  // it breaks its own bonds (keyword break); fix bond/break would delete them behind its records
+  for (int k = 0; k < modify->nfix; ++k)
+    if (utils::strmatch(modify->fix[k]->style, "^bond/break"))
+      error->all(FLERR, "Bond style parallel breaks its own bonds (bond_style parallel break yes); "
+                        "fix {} (bond/break) cannot be used with it", modify->fix[k]->id);
 
   int ifix = modify->find_fix(STATE_FIX_ID);
   if (ifix < 0) {
@@ -231,6 +241,9 @@ void BondParallel::compute(int eflag, int vflag)
     if (m < 0) error->one(FLERR, "Bond style parallel: bond {}-{} not stored on atom {}", tag[i], tag[j], tag[i]);
 
     const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
+    if (dx == 0.0 && dy == 0.0)
+      error->one(FLERR, "Bond style parallel: bond {}-{} has zero length (the two atoms coincide: "
+                 "duplicate atoms in the data file?)", tag[i], tag[j]);
     bool fresh;
     double *rec = fix_state->record(i, m, fresh);
     ParallelBondState s;

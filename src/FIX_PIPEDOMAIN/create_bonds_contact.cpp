@@ -119,6 +119,9 @@ void CreateBondsContact::command(int narg, char **arg)
 
     int bt = default_type;
     const double d = std::hypot(xs[j] - xs[i], ys[j] - ys[i]);
+    if (d <= 1e-9 * (rs[i] + rs[j]))
+      error->one(FLERR, "Create_bonds/contact: atoms {} and {} coincide (distance {:.3g}); a bond "
+                 "between them has no direction (duplicate atoms in the data file?)", tag[i], tag[j], d);
     const double li = rs[i] + 0.5 * (d - rs[i] - rs[j]);
     const double cx = xs[i] + li * (xs[j] - xs[i]) / d, cy = ys[i] + li * (ys[j] - ys[i]) / d;
     for (const Rule &r : rules) {

@@ -4,6 +4,7 @@
 #include "compute_pipedomain_polygon.h"
 #include "fix_pipedomain_network.h"
 #include "fix_pipedomain_pressure.h"
+#include "input_reader.h"
 
 #include "fluid_force.h"
 #include "pressure_update.h"
@@ -25,6 +26,8 @@
 #include "variable.h"
 
 #include <algorithm>
+#include <climits>
+#include <functional>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
@@ -51,182 +54,7 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
   compute_id = utils::strdup(arg[3]);
   int local_every = 0;
 
-  auto need = [&](int iarg, int n, const char *kw) {
-    if (iarg + n >= narg) error->all(FLERR, "Fix pipedomain keyword {} needs {} value(s)", kw, n);
-  };
-  auto positive = [&](const char *s, const char *what) {
-    const double v = utils::numeric(FLERR, s, false, lmp);
-    if (!(v > 0.0)) error->all(FLERR, "Fix pipedomain: {} must be > 0", what);
-    return v;
-  };
-  auto porosity = [&](const char *s) {
-    const double v = utils::numeric(FLERR, s, false, lmp);
-    if (!(v > 0.0 && v < 1.0)) error->all(FLERR, "Fix pipedomain: porosity must be in (0, 1)");
-    return v;
-  };
-  int iarg = 4;
-  while (iarg < narg) {
-    const std::string kw = arg[iarg];
-    if (kw == "mu") {
-      need(iarg, 1, "mu");
-      mu = positive(arg[iarg + 1], "mu");
-      iarg += 2;
-    } else if (kw == "law") {
-      need(iarg, 1, "law");
-      const std::string v = arg[iarg + 1];
-      if (v == "flow") law = UpdateLaw::FLOW;
-      else if (v == "incompressible") law = UpdateLaw::INCOMPRESSIBLE;
-      else if (v == "classic") law = UpdateLaw::CLASSIC;
-      else error->all(FLERR, "Fix pipedomain law must be flow, incompressible or classic");
-      iarg += 2;
-    } else if (kw == "aperture") {
-      need(iarg, 3, "aperture");
-      aperture_law.a0 = positive(arg[iarg + 1], "a0");
-      aperture_law.f0 = positive(arg[iarg + 2], "F0");
-      aperture_law.lambda = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-      if (aperture_law.lambda < 0.0) error->all(FLERR, "Fix pipedomain: lambda must be >= 0");
-      iarg += 4;
-    } else if (kw == "aperture/type") {
-      need(iarg, 2, "aperture/type");
-      const int t = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (t < 1) error->all(FLERR, "Fix pipedomain: aperture/type needs a bond type >= 1");
-      if (static_cast<int>(a0_type.size()) <= t) a0_type.resize(t + 1, -1.0);
-      a0_type[t] = positive(arg[iarg + 2], "a0");
-      iarg += 3;
-    } else if (kw == "amax") {
-      need(iarg, 1, "amax");
-      aperture_law.amax = positive(arg[iarg + 1], "amax");
-      iarg += 2;
-    } else if (kw == "storage" || kw == "storage/type") {
-      const bool typed = kw == "storage/type";
-      need(iarg, typed ? 4 : 3, kw.c_str());
-      int t = 0;
-      if (typed) {
-        t = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-        if (t < 1) error->all(FLERR, "Fix pipedomain: storage/type needs a bond type >= 1");
-      }
-      const int o = iarg + (typed ? 2 : 1);
-      Storage s{positive(arg[o], "Ks"), porosity(arg[o + 1]), positive(arg[o + 2], "Kf")};
-      if (typed) {
-        if (static_cast<int>(storage_type.size()) <= t) storage_type.resize(t + 1, Storage{-1, 0, 0});
-        storage_type[t] = s;
-      } else {
-        storage_all = s;
-      }
-      iarg = o + 3;
-    } else if (kw == "contact/kn") {
-      need(iarg, 1, "contact/kn");
-      contact_kn = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (contact_kn < 0.0) error->all(FLERR, "Fix pipedomain: contact/kn must be >= 0");
-      iarg += 2;
-    } else if (kw == "pressure" || kw == "boundary" || kw == "inject") {
-      need(iarg, 2, kw.c_str());
-      Condition c;
-      c.kind = kw == "pressure" ? BC_DOMAIN : kw == "boundary" ? BC_VOID : BC_INJECT;
-      c.region = arg[iarg + 1];
-      c.value = arg[iarg + 2];
-      if (domain->find_region(c.region) < 0)
-        error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
-      if (c.value.rfind("v_", 0) != 0) c.current = utils::numeric(FLERR, c.value.c_str(), false, lmp);
-      conditions.push_back(c);
-      iarg += 3;
-    } else if (kw == "forces") {
-      need(iarg, 1, "forces");
-      const std::string v = arg[iarg + 1];
-      if (v != "yes" && v != "no") error->all(FLERR, "Fix pipedomain forces must be yes or no");
-      forces_on = v == "yes";
-      iarg += 2;
-    } else if (kw == "every") {
-      need(iarg, 1, "every");
-      every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (every < 1) error->all(FLERR, "Fix pipedomain: every must be >= 1");
-      iarg += 2;
-    } else if (kw == "safety") {
-      need(iarg, 1, "safety");
-      safety = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(safety > 0.0 && safety <= 1.0)) error->all(FLERR, "Fix pipedomain: safety must be in (0, 1]");
-      iarg += 2;
-    } else if (kw == "initial") {
-      need(iarg, 1, "initial");
-      p_initial = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      iarg += 2;
-    } else if (kw == "monitor") {
-      need(iarg, 2, "monitor");
-      monitors.push_back({utils::numeric(FLERR, arg[iarg + 1], false, lmp),
-                          utils::numeric(FLERR, arg[iarg + 2], false, lmp)});
-      iarg += 3;
-    } else if (kw == "local") {
-      need(iarg, 2, "local");
-      const std::string v = arg[iarg + 1];
-      if (v != "domains" && v != "pipes") error->all(FLERR, "Fix pipedomain local must be domains or pipes");
-      local_pipes = v == "pipes";
-      local_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
-      if (local_every < 1) error->all(FLERR, "Fix pipedomain: local output interval must be >= 1");
-      iarg += 3;
-    } else if (kw == "solver") {
-      need(iarg, 1, "solver");
-      const std::string v = arg[iarg + 1];
-      if (v == "explicit") solver = EXPLICIT;
-      else if (v == "implicit") solver = IMPLICIT;
-      else if (v == "steady") solver = STEADY;
-      else if (v == "auto") solver = AUTO;
-      else error->all(FLERR, "Fix pipedomain solver must be explicit, implicit, steady or auto");
-      iarg += 2;
-    } else if (kw == "substeps/max") {
-      need(iarg, 1, "substeps/max");
-      substeps_max = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (substeps_max < 1) error->all(FLERR, "Fix pipedomain: substeps/max must be >= 1");
-      iarg += 2;
-    } else if (kw == "fluid/dt") {
-      need(iarg, 1, "fluid/dt");
-      fluid_dt = positive(arg[iarg + 1], "fluid/dt");
-      iarg += 2;
-    } else if (kw == "stage") {
-      need(iarg, 1, "stage");
-      stage_var = arg[iarg + 1];
-      if (stage_var.rfind("v_", 0) != 0) error->all(FLERR, "Fix pipedomain stage needs v_name of an equal-style variable");
-      stage_var = stage_var.substr(2);
-      iarg += 2;
-    } else if (kw == "stage/max") {
-      need(iarg, 1, "stage/max");
-      stage_max = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (stage_max < 1) error->all(FLERR, "Fix pipedomain: stage/max must be >= 1");
-      iarg += 2;
-    } else if (kw == "order") {
-      need(iarg, 1, "order");
-      order = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (order != 1 && order != 2) error->all(FLERR, "Fix pipedomain order must be 1 (backward Euler) or 2 (BDF2)");
-      iarg += 2;
-    } else if (kw == "linear") {
-      need(iarg, 1, "linear");
-      linear_name = arg[iarg + 1];
-      if (linear_name != "auto" && !find_linear_solver(linear_name)) {
-        std::string names = "auto";
-        for (const auto &e : linear_solvers()) names += std::string(", ") + e.name;
-        error->all(FLERR, "Fix pipedomain linear {} is unknown; choose one of: {}", linear_name, names);
-      }
-      iarg += 2;
-    } else if (kw == "tolerance") {
-      need(iarg, 1, "tolerance");
-      solve_settings.tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(solve_settings.tolerance > 0.0 && solve_settings.tolerance < 1.0))
-        error->all(FLERR, "Fix pipedomain: tolerance must be in (0, 1)");
-      iarg += 2;
-    } else if (kw == "maxiter") {
-      need(iarg, 1, "maxiter");
-      solve_settings.max_iterations = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (solve_settings.max_iterations < 1) error->all(FLERR, "Fix pipedomain: maxiter must be >= 1");
-      iarg += 2;
-    } else if (kw == "nonconverged") {
-      need(iarg, 1, "nonconverged");
-      const std::string v = arg[iarg + 1];
-      if (v != "warn" && v != "error") error->all(FLERR, "Fix pipedomain nonconverged must be warn or error");
-      nonconverged_error = v == "error";
-      iarg += 2;
-    } else {
-      error->all(FLERR, "Unknown fix pipedomain keyword: {}", kw);
-    }
-  }
+  parse_keywords(narg, arg, local_every);
 
   tables_complete = false;
   load_width = 1;
@@ -245,6 +73,109 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   // the halo's own communicator: its messages never meet LAMMPS's on world
   MPI_Comm_dup(world, &halo_comm);
+}
+
+// The keywords, one handler each; every value is checked as it is read (input_reader.h).
+void FixPipedomain::parse_keywords(int narg, char **arg, int &local_every)
+{
+  InputReader in(lmp, "Fix pipedomain", narg, arg, 4);
+  auto storage_of = [&](InputReader &r) {
+    const double ks = r.positive("Ks"), n = r.fraction("porosity"), kf = r.positive("Kf");
+    return Storage{ks, n, kf};
+  };
+  auto condition = [&](InputReader &r, BcKind kind) {
+    Condition c;
+    c.kind = kind;
+    c.region = r.word();
+    if (domain->find_region(c.region) < 0) error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
+    c.value = r.word();
+    if (c.value.rfind("v_", 0) != 0)
+      c.current = InputReader::finite(lmp, "Fix pipedomain", in.keyword_name().c_str(), c.value.c_str());
+    conditions.push_back(c);
+  };
+  auto yes_no = [&](InputReader &r, const char *what) { return r.choice(what, {"yes", "no"}) == "yes"; };
+  const std::unordered_map<std::string, std::pair<int, std::function<void(InputReader &)>>> handlers = {
+      {"mu", {1, [&](InputReader &r) { mu = r.positive("mu"); }}},
+      {"law", {1, [&](InputReader &r) {
+         const std::string v = r.choice("law", {"flow", "incompressible", "classic"});
+         law = v == "flow" ? UpdateLaw::FLOW : v == "classic" ? UpdateLaw::CLASSIC : UpdateLaw::INCOMPRESSIBLE;
+       }}},
+      {"aperture", {3, [&](InputReader &r) {
+         aperture_law.a0 = r.positive("a0");
+         aperture_law.f0 = r.positive("F0");
+         aperture_law.lambda = r.nonnegative("lambda");
+       }}},
+      {"aperture/type", {2, [&](InputReader &r) {
+         const int t = r.bond_type("aperture/type bond type");
+         if (static_cast<int>(a0_type.size()) <= t) a0_type.resize(t + 1, -1.0);
+         a0_type[t] = r.positive("a0");
+       }}},
+      {"amax", {1, [&](InputReader &r) { aperture_law.amax = r.positive("amax"); }}},
+      {"storage", {3, [&](InputReader &r) { storage_all = storage_of(r); }}},
+      {"storage/type", {4, [&](InputReader &r) {
+         const int t = r.bond_type("storage/type bond type");
+         if (static_cast<int>(storage_type.size()) <= t) storage_type.resize(t + 1, Storage{-1, 0, 0});
+         storage_type[t] = storage_of(r);
+       }}},
+      {"contact/kn", {1, [&](InputReader &r) { contact_kn = r.nonnegative("contact/kn"); }}},
+      {"pressure", {2, [&](InputReader &r) { condition(r, BC_DOMAIN); }}},
+      {"boundary", {2, [&](InputReader &r) { condition(r, BC_VOID); }}},
+      {"inject", {2, [&](InputReader &r) { condition(r, BC_INJECT); }}},
+      {"forces", {1, [&](InputReader &r) { forces_on = yes_no(r, "forces"); }}},
+      {"every", {1, [&](InputReader &r) { every = r.integer("every", 1, INT_MAX); }}},
+      {"safety", {1, [&](InputReader &r) {
+         safety = r.real("safety", 0.0, 1.0);
+         if (safety == 0.0) error->all(FLERR, "Fix pipedomain: safety must be > 0");
+       }}},
+      {"initial", {1, [&](InputReader &r) { p_initial = r.real("initial pressure"); }}},
+      {"monitor", {2, [&](InputReader &r) {
+         const double mx = r.real("monitor x"), my = r.real("monitor y");
+         if (mx < domain->boxlo[0] || mx > domain->boxhi[0] || my < domain->boxlo[1] || my > domain->boxhi[1])
+           error->all(FLERR, "Fix pipedomain: monitor point ({}, {}) is outside the box", mx, my);
+         monitors.push_back({mx, my});
+       }}},
+      {"local", {2, [&](InputReader &r) {
+         local_pipes = r.choice("local", {"domains", "pipes"}) == "pipes";
+         local_every = r.integer("local output interval", 1, INT_MAX);
+       }}},
+      {"solver", {1, [&](InputReader &r) {
+         const std::string v = r.choice("solver", {"explicit", "implicit", "steady", "auto"});
+         solver = v == "explicit" ? EXPLICIT : v == "implicit" ? IMPLICIT : v == "steady" ? STEADY : AUTO;
+       }}},
+      {"substeps/max", {1, [&](InputReader &r) { substeps_max = r.integer("substeps/max", 1, INT_MAX); }}},
+      {"fluid/dt", {1, [&](InputReader &r) { fluid_dt = r.positive("fluid/dt"); }}},
+      {"stage", {1, [&](InputReader &r) {
+         stage_var = r.word();
+         if (stage_var.rfind("v_", 0) != 0)
+           error->all(FLERR, "Fix pipedomain stage needs v_name of an equal-style variable");
+         stage_var = stage_var.substr(2);
+       }}},
+      {"stage/max", {1, [&](InputReader &r) { stage_max = r.integer("stage/max", 1, INT_MAX); }}},
+      {"order", {1, [&](InputReader &r) { order = r.integer("order (1 backward Euler, 2 BDF2)", 1, 2); }}},
+      {"linear", {1, [&](InputReader &r) {
+         linear_name = r.word();
+         if (linear_name != "auto" && !find_linear_solver(linear_name)) {
+           std::string names = "auto";
+           for (const auto &e : linear_solvers()) names += std::string(", ") + e.name;
+           error->all(FLERR, "Fix pipedomain linear {} is unknown; choose one of: {}", linear_name, names);
+         }
+       }}},
+      {"tolerance", {1, [&](InputReader &r) {
+         solve_settings.tolerance = r.fraction("tolerance");
+       }}},
+      {"maxiter", {1, [&](InputReader &r) { solve_settings.max_iterations = r.integer("maxiter", 1, INT_MAX); }}},
+      {"nonconverged", {1, [&](InputReader &r) { nonconverged_error = r.choice("nonconverged", {"warn", "error"}) == "error"; }}},
+  };
+  while (!in.done()) {
+    const std::string kw = in.keyword();
+    const auto it = handlers.find(kw);
+    if (it == handlers.end()) {
+      in.unknown_keyword();
+      continue;
+    }
+    in.need(it->second.first);
+    it->second.second(in);
+  }
 }
 
 FixPipedomain::~FixPipedomain()
@@ -449,49 +380,70 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
     net->geometry(false);
     sync_state();
   }
-  if (fluid) {
-    if (built_for.halo != net->topology_version()) build_halo();
-    const double bound = prepare_update();
-    const double dtf = fluid_step_length();
-    const int nexp = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
-    used = choose_solver(nexp);
-    substeps = used == EXPLICIT ? nexp : 1;
-    const int nd = net->num_domains();
-    for (int d = 0; d < nd; ++d) {
-      dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
-      volume_prev[d] = net->dom_area[d];
-    }
-    // per condition its volume in; then the volume stored, the classic law's dV and the
-    // storage set by steady solves
-    const int nb = static_cast<int>(conditions.size());
-    update_sums.assign(nb + 3, 0.0);
-    if (used == EXPLICIT) {
-      check_substeps(substeps, dtf, bound);
-      for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
-      history_valid = false;    // a BDF2 step needs an implicit step before it
-    } else {
-      implicit_update(dtf, used == STEADY);
-    }
-    // one global sum per update
-    std::vector<double> all(nb + 3);
-    MPI_Allreduce(update_sums.data(), all.data(), nb + 3, MPI_DOUBLE, MPI_SUM, world);
-    for (int b = 0; b < nb; ++b) {
-      conditions[b].rate = all[b] / dtf;    // mean rate over the update
-      inflow_total += all[b];
-    }
-    stored_added += all[nb];
-    dvolume_total += all[nb + 1];
-    steady_jumps += all[nb + 2];
-    fluid_time += dtf;
-    stage_steps = static_cast<double>(update->ntimestep - last_fluid_step);
-    last_fluid_step = update->ntimestep;
-  }
+  if (fluid) fluid_update();
   // every pressure in the tables before a restart file or the end of a run (a later run or
   // rebuild reads them); other steps send only what other ranks read
   if (!tables_complete && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep))
     publish();
   if (fluid || remapped) pre_reverse_forces();
   else if (forces_on) add_fluid_forces();
+}
+
+// One fluid update over the fluid step: explicit sub-steps or implicit solves, then one global
+// sum of the volumes that crossed and were stored.
+void FixPipedomain::fluid_update()
+{
+  if (built_for.halo != net->topology_version()) build_halo();
+  const double bound = prepare_update();
+  const double dtf = fluid_step_length();
+  const int nexp = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
+  used = choose_solver(nexp);
+  substeps = used == EXPLICIT ? nexp : 1;
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d) {
+    dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
+    volume_prev[d] = net->dom_area[d];
+  }
+  // per condition its volume in; then the volume stored, the classic law's dV, the storage
+  // set by steady solves and the count of values that are not finite
+  const int nb = static_cast<int>(conditions.size());
+  update_sums.assign(nb + 4, 0.0);
+  if (used == EXPLICIT) {
+    check_substeps(substeps, dtf, bound);
+    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
+    history_valid = false;    // a BDF2 step needs an implicit step before it
+  } else {
+    implicit_update(dtf, used == STEADY);
+  }
+  // one global sum per update
+  for (int d = 0; d < nd; ++d)
+    if (!std::isfinite(pressure[d]) || !std::isfinite(net->dom_area[d])) update_sums[nb + 3] += 1.0;
+  std::vector<double> all(nb + 4);
+  MPI_Allreduce(update_sums.data(), all.data(), nb + 4, MPI_DOUBLE, MPI_SUM, world);
+  if (all[nb + 3] > 0.0) not_finite(all[nb + 3], dtf);
+  for (int b = 0; b < nb; ++b) {
+    conditions[b].rate = all[b] / dtf;    // mean rate over the update
+    inflow_total += all[b];
+  }
+  stored_added += all[nb];
+  dvolume_total += all[nb + 1];
+  steady_jumps += all[nb + 2];
+  fluid_time += dtf;
+  stage_steps = static_cast<double>(update->ntimestep - last_fluid_step);
+  last_fluid_step = update->ntimestep;
+}
+
+// A pressure or an area that is not finite ends the run with what can cause it, instead of
+// running on with NaN energies.
+void FixPipedomain::not_finite(double count, double dtf)
+{
+  double pmax = 0.0;
+  for (const auto &c : conditions) pmax = std::max(pmax, std::fabs(c.current));
+  error->all(FLERR, "Fix pipedomain: {} domain pressures or areas are not finite after the fluid update of "
+             "step {} (fluid step {:.6g} s, boundary values up to {:.6g} Pa). Particles that fly apart "
+             "(NaN positions) make NaN areas: check the boundary pressures against the bond strengths "
+             "and the timestep; an explicit update beyond its bound makes NaN pressures: use solver "
+             "implicit or auto", static_cast<bigint>(count), update->ntimestep, dtf, pmax);
 }
 
 void FixPipedomain::add_fluid_forces()

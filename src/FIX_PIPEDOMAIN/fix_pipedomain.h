@@ -193,6 +193,9 @@ class FixPipedomain : public Fix {
   int nrows;
   double **rows;
 
+  void parse_keywords(int narg, char **arg, int &local_every);
+  void fluid_update();
+  void not_finite(double count, double dtf);
   void attach();
   bool fluid_update_due();
   void check_substeps(int n, double dtf, double bound);

@@ -4,6 +4,7 @@
 
 #include "bond_load_source.h"
 #include "fix_pipedomain_polygon_state.h"
+#include "input_reader.h"
 
 #include "contact_search.h"
 
@@ -20,6 +21,7 @@
 #include "utils.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 
@@ -47,41 +49,19 @@ FixPipedomainNetwork::FixPipedomainNetwork(LAMMPS *lmp, int narg, char **arg) :
   if (domain->triclinic)
     error->all(FLERR, "Compute pipedomain/polygon does not support triclinic boxes");
 
-  int iarg = 4;
-  while (iarg < narg) {
-    const std::string kw = arg[iarg];
-    if (iarg + 1 >= narg)
-      error->all(FLERR, "Compute pipedomain/polygon keyword {} needs a value", kw);
-    const char *val = arg[iarg + 1];
-    if (kw == "void/vertices") {
-      rule.max_vertices = utils::inumeric(FLERR, val, false, lmp);
-      if (rule.max_vertices < 3)
-        error->all(FLERR, "Compute pipedomain/polygon void/vertices must be >= 3");
-    } else if (kw == "void/area") {
-      rule.max_area = utils::numeric(FLERR, val, false, lmp);
-      if (rule.max_area <= 0.0)
-        error->all(FLERR, "Compute pipedomain/polygon void/area must be > 0");
-    } else if (kw == "maxlength") {
-      maxlength = utils::numeric(FLERR, val, false, lmp);
-      if (maxlength < 1.0) error->all(FLERR, "Compute pipedomain/polygon maxlength must be >= 1");
-    } else if (kw == "contacts") {
-      if (strcmp(val, "yes") == 0)
-        contacts = 1;
-      else if (strcmp(val, "no") == 0)
-        contacts = 0;
-      else
-        error->all(FLERR, "Compute pipedomain/polygon contacts must be yes or no");
-    } else if (kw == "tol") {
-      contact_tol = utils::numeric(FLERR, val, false, lmp);
-      if (contact_tol < 0.0 || contact_tol >= 1.0)
-        error->all(FLERR, "Compute pipedomain/polygon tol must be in [0, 1)");
-    } else if (kw == "maxpipes") {
-      maxslot = utils::inumeric(FLERR, val, false, lmp);
-      if (maxslot < 3) error->all(FLERR, "Compute pipedomain/polygon maxpipes must be >= 3");
-    } else {
-      error->all(FLERR, "Unknown compute pipedomain/polygon keyword: {}", kw);
-    }
-    iarg += 2;
+  // every keyword takes one value; each checked as it is read (input_reader.h)
+  InputReader in(lmp, "Compute pipedomain/polygon", narg, arg, 4);
+  while (!in.done()) {
+    const std::string kw = in.keyword();
+    in.need(1);
+    if (kw == "void/vertices") rule.max_vertices = in.integer("void/vertices", 3, INT_MAX);
+    else if (kw == "void/area") rule.max_area = in.positive("void/area");
+    else if (kw == "maxlength") maxlength = in.real("maxlength", 1.0, 1e3);
+    else if (kw == "contacts") contacts = in.choice("contacts", {"yes", "no"}) == "yes";
+    else if (kw == "tol") contact_tol = in.real("tol", 0.0, 0.999);
+    // more pipes than this on one disk is no packing; the per-atom records grow with it
+    else if (kw == "maxpipes") maxslot = in.integer("maxpipes", 3, MAX_PIPES);
+    else in.unknown_keyword();
   }
 
   comm_forward = std::max(1 + 2 * maxslot, maxslot * static_cast<int>(State::NFIELD));

@@ -47,6 +47,7 @@ namespace LAMMPS_NS {
 class FixPipedomainNetwork : public Fix {
  public:
   static constexpr int CONTACT_PIPE = -1; // side_type of a never-bonded contact pipe
+  static constexpr int MAX_PIPES = 64;    // the largest maxpipes
   enum Output {
     DOMAINS,
     VOIDS,

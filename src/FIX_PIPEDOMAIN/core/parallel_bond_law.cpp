@@ -7,6 +7,12 @@ namespace pipedomain {
 
 std::string ParallelBondParams::validate() const
 {
+  // 1e400 reads as infinity: a finite value first, then its range
+  const double all[7] = {modulus, stiffness_ratio, radius_factor, moment_factor, tensile_strength, cohesion, friction_angle};
+  const char *names[7] = {"bond modulus", "stiffness ratio", "radius multiplier", "moment contribution factor",
+                          "tensile strength", "cohesion", "friction angle"};
+  for (int k = 0; k < 7; ++k)
+    if (!std::isfinite(all[k])) return std::string(names[k]) + " must be a finite number";
   if (!(modulus > 0.0)) return "bond modulus must be > 0";
   if (!(stiffness_ratio > 0.0)) return "normal-to-shear stiffness ratio must be > 0";
   if (!(radius_factor > 0.0)) return "radius multiplier must be > 0";
