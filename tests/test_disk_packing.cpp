@@ -111,3 +111,31 @@ TEST(DiskPacking, BadSpecIsRejected)
   s.xhi = s.xlo;
   EXPECT_THROW(pack_disks(s), std::invalid_argument);
 }
+
+// Specs that would hang, overflow or give a porosity above 1 are refused before packing.
+TEST(DiskPacking, SpecsThatCannotGiveASensiblePackingAreRefusedWithTheReason)
+{
+  auto reason = [](const pipedomain::PackingSpec &s) { return s.validate(); };
+  pipedomain::PackingSpec ok;
+  EXPECT_EQ(reason(ok), "");
+  pipedomain::PackingSpec tiny = ok;
+  tiny.rmin = 1e-6;    // gap filling down to 1e-6 m in a 1 m box: 3e11 disks
+  EXPECT_NE(reason(tiny).find("raise rmin"), std::string::npos) << reason(tiny);
+  pipedomain::PackingSpec unbounded = ok;
+  unbounded.xhi = INFINITY;
+  EXPECT_NE(reason(unbounded).find("finite"), std::string::npos);
+  pipedomain::PackingSpec outside = ok;
+  outside.holes.push_back({5.0, 5.0, 0.2});
+  EXPECT_NE(reason(outside).find("hole 1 reaches outside the box"), std::string::npos);
+  pipedomain::PackingSpec overlap = ok;
+  overlap.holes.push_back({0.5, 0.5, 0.2});
+  overlap.holes.push_back({0.6, 0.5, 0.2});
+  EXPECT_NE(reason(overlap).find("holes 1 and 2 overlap"), std::string::npos);
+  // a hole inside the box: the porosity is that of the disks in the box minus the hole
+  pipedomain::PackingSpec holed = ok;
+  holed.holes.push_back({0.5, 0.5, 0.2});
+  pipedomain::PackingStats st;
+  pack_disks(holed, &st);
+  EXPECT_GT(st.porosity, 0.0);
+  EXPECT_LT(st.porosity, 0.3);
+}

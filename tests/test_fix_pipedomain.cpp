@@ -153,6 +153,28 @@ TEST_P(FixPipedomainRestart, ContinuesTheRun)
 
 INSTANTIATE_TEST_SUITE_P(FluidEvery, FixPipedomainRestart, ::testing::Values(1, 3));
 
+namespace {
+void restart_with_maxpipes(const std::string &restart, int maxpipes)
+{
+  LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *",
+          "compute net all pipedomain/polygon maxpipes " + std::to_string(maxpipes), "run 0"});
+}
+} // namespace
+
+TEST(FixPipedomainRestartDeath, OtherMaxpipesNamesTheKeywordAndTheValueToUse)
+{
+  const std::string restart = tmp("maxpipes.restart");
+  {
+    LammpsSession s;
+    s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0", column_regions()));
+    s.cmds({"timestep 20", "run 2", "write_restart " + restart});
+  }
+  EXPECT_DEATH(restart_with_maxpipes(restart, 16),
+               "face records in the restart file have 12 slots per atom, this run 16: set maxpipes of "
+               "compute pipedomain/polygon to 12");
+}
+
 TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
 {
   // a closed column (no pressure conditions) fed at a constant rate: every injected m^2 is

@@ -19,7 +19,8 @@ int slots_or_fail(LAMMPS *lmp, int narg)
 }    // namespace
 
 FixBondParallelState::FixBondParallelState(LAMMPS *lmp, int narg, char **arg) :
-    PerAtomRecordFix(lmp, narg, arg, slots_or_fail(lmp, narg) * NFIELD, "Bond parallel state"),
+    PerAtomRecordFix(lmp, narg, arg, slots_or_fail(lmp, narg), NFIELD, "Bond parallel states",
+                     "the bonds per atom (extra/bond/per/atom of read_restart or read_data)"),
     nslot(atom->bond_per_atom)
 {
 }

@@ -5,7 +5,8 @@
 using namespace LAMMPS_NS;
 
 FixPipedomainPressure::FixPipedomainPressure(LAMMPS *lmp, int narg, char **arg) :
-    PerAtomRecordFix(lmp, narg, arg, 2 * slots_argument(lmp, narg, arg), "Pipe-domain pressures"),
+    PerAtomRecordFix(lmp, narg, arg, slots_argument(lmp, narg, arg), 2, "Pipe-domain pressures",
+                     "maxpipes of compute pipedomain/polygon"),
     nslot(width() / 2)
 {
 }

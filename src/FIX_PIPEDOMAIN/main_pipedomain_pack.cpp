@@ -31,8 +31,17 @@ static double num(char **argv, int &i, int argc)
   if (++i >= argc) throw std::invalid_argument(std::string("missing value after ") + argv[i - 1]);
   char *end = nullptr;
   const double v = std::strtod(argv[i], &end);
-  if (*end) throw std::invalid_argument(std::string("not a number: ") + argv[i]);
+  if (*end || end == argv[i]) throw std::invalid_argument(std::string("not a number: ") + argv[i]);
+  if (!std::isfinite(v)) throw std::invalid_argument(std::string("not a finite number: ") + argv[i]);
   return v;
+}
+
+static long whole(char **argv, int &i, int argc, long lo)
+{
+  const double v = num(argv, i, argc);
+  if (v != std::floor(v) || v < lo || v > 2147483647.0)
+    throw std::invalid_argument(std::string("not a whole number >= ") + std::to_string(lo) + ": " + argv[i]);
+  return static_cast<long>(v);
 }
 
 int main(int argc, char **argv)
@@ -59,11 +68,12 @@ int main(int argc, char **argv)
         spec.rmin = num(argv, i, argc);
         spec.rmax = num(argv, i, argc);
       } else if (a == "--seed") {
-        spec.seed = static_cast<std::uint64_t>(num(argv, i, argc));
+        spec.seed = static_cast<std::uint64_t>(whole(argv, i, argc, 0));
       } else if (a == "--density") {
         density = num(argv, i, argc);
+        if (!(density > 0.0)) throw std::invalid_argument("density must be > 0");
       } else if (a == "--type") {
-        spec.base_type = static_cast<int>(num(argv, i, argc));
+        spec.base_type = static_cast<int>(whole(argv, i, argc, 1));
       } else if (a == "--hole") {
         CircularHole h;
         h.x = num(argv, i, argc);
@@ -72,14 +82,14 @@ int main(int argc, char **argv)
         spec.holes.push_back(h);
       } else if (a == "--polygon") {
         Zone z;
-        z.type = static_cast<int>(num(argv, i, argc));
+        z.type = static_cast<int>(whole(argv, i, argc, 1));
         while (i + 1 < argc && std::string(argv[i + 1]) != ";") z.polygon.push_back(num(argv, i, argc));
         if (i + 1 < argc) ++i;    // the closing ';'
         if (z.polygon.size() < 6) throw std::invalid_argument("--polygon needs 3 or more vertices");
         spec.zones.push_back(z);
       } else if (a == "--ring") {
         Zone z;
-        z.type = static_cast<int>(num(argv, i, argc));
+        z.type = static_cast<int>(whole(argv, i, argc, 1));
         z.cx = num(argv, i, argc);
         z.cy = num(argv, i, argc);
         z.r_in = num(argv, i, argc);
@@ -99,6 +109,12 @@ int main(int argc, char **argv)
     }
     if (out.empty()) throw std::invalid_argument("no output file (-o FILE)");
 
+    const std::string bad = spec.validate();
+    if (!bad.empty()) throw std::invalid_argument(bad);
+    // a large packing takes a while: say what is coming
+    if (spec.disk_bound() > 1e6)
+      std::printf("pipedomain_pack: packing %g x %g with radii %g-%g (up to %.3g disks)...\n", spec.xhi - spec.xlo,
+                  spec.yhi - spec.ylo, spec.rmin, spec.rmax, spec.disk_bound());
     PackingStats st;
     const auto disks = pack_disks(spec, &st);
     std::ostringstream note;

@@ -9,9 +9,10 @@
 
 using namespace LAMMPS_NS;
 
-PerAtomRecordFix::PerAtomRecordFix(LAMMPS *lmp, int narg, char **arg, int width,
-                                   const char *name) :
-    Fix(lmp, narg, arg), nwidth(width), data(nullptr), what(name)
+PerAtomRecordFix::PerAtomRecordFix(LAMMPS *lmp, int narg, char **arg, int slots, int fields,
+                                   const char *name, const char *slots_by) :
+    Fix(lmp, narg, arg), nwidth(slots * fields), nfields(fields), data(nullptr), what(name),
+    slot_name(slots_by)
 {
   restart_peratom = 1;
   create_attribute = 1;
@@ -78,7 +79,8 @@ void PerAtomRecordFix::unpack_restart(int nlocal, int nth)
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   const int n = static_cast<int>(extra[nlocal][m]) - 1;
   if (n != nwidth)
-    error->one(FLERR, "{} in restart file has {} values per atom, expected {}", what, n, nwidth);
+    error->one(FLERR, "{} in the restart file have {} slots per atom, this run {}: set {} to {}, as in the "
+               "run that wrote it", what, n / nfields, nwidth / nfields, slot_name, n / nfields);
   memcpy(data[nlocal], &extra[nlocal][m + 1], sizeof(double) * n);
 }
 

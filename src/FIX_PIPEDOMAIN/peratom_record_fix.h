@@ -15,8 +15,9 @@ namespace LAMMPS_NS {
 
 class PerAtomRecordFix : public Fix {
  public:
-  // width: doubles per atom; what: name used in messages
-  PerAtomRecordFix(class LAMMPS *, int, char **, int width, const char *what);
+  // slots per atom of fields doubles each; what: the records' name in messages; slot_name:
+  // what sets the number of slots (a restart file must have been written with the same)
+  PerAtomRecordFix(class LAMMPS *, int, char **, int slots, int fields, const char *what, const char *slot_name);
   ~PerAtomRecordFix() override;
   int setmask() override { return 0; }
 
@@ -37,9 +38,9 @@ class PerAtomRecordFix : public Fix {
   double memory_usage() override;
 
  protected:
-  int nwidth;
+  int nwidth, nfields;
   double **data;    // [nmax][nwidth]
-  const char *what;
+  const char *what, *slot_name;
 };
 
 }    // namespace LAMMPS_NS

@@ -102,13 +102,34 @@ bool Zone::contains(double x, double y) const
   return inside;
 }
 
+double PackingSpec::disk_bound() const
+{
+  return (xhi - xlo) * (yhi - ylo) / (M_PI * rmin * rmin);
+}
+
 std::string PackingSpec::validate() const
 {
+  for (double v : {xlo, xhi, ylo, yhi}) if (!std::isfinite(v)) return "box bounds must be finite numbers";
+  if (!std::isfinite(rmin) || !std::isfinite(rmax)) return "radii must be finite numbers";
   if (!(xhi > xlo) || !(yhi > ylo)) return "box must have xhi > xlo and yhi > ylo";
   if (!(rmin > 0.0) || !(rmax >= rmin)) return "radii must satisfy 0 < rmin <= rmax";
   if (2.0 * rmax > std::min(xhi - xlo, yhi - ylo)) return "box is narrower than one disk";
-  for (const auto &h : holes)
+  // gap filling goes down to rmin: the box could take up to this many disks
+  if (disk_bound() > MAX_DISKS)
+    return "the box holds up to " + std::to_string(static_cast<long long>(disk_bound())) +
+           " disks of radius rmin, more than " + std::to_string(static_cast<long long>(MAX_DISKS)) +
+           ": raise rmin or pack a smaller box";
+  for (std::size_t k = 0; k < holes.size(); ++k) {
+    const auto &h = holes[k];
+    if (!std::isfinite(h.x) || !std::isfinite(h.y) || !std::isfinite(h.r)) return "hole values must be finite numbers";
     if (!(h.r > 0.0)) return "hole radius must be > 0";
+    // the porosity counts the box minus the holes: a hole must lie in the box, apart from the others
+    if (h.x - h.r < xlo || h.x + h.r > xhi || h.y - h.r < ylo || h.y + h.r > yhi)
+      return "hole " + std::to_string(k + 1) + " reaches outside the box";
+    for (std::size_t q = 0; q < k; ++q)
+      if (std::hypot(h.x - holes[q].x, h.y - holes[q].y) < h.r + holes[q].r)
+        return "holes " + std::to_string(q + 1) + " and " + std::to_string(k + 1) + " overlap";
+  }
   for (const auto &z : zones) {
     if (z.type < 1) return "zone type must be >= 1";
     if (z.polygon.empty() && !(z.r_out > z.r_in)) return "ring zone needs r_out > r_in";

@@ -42,7 +42,11 @@ struct PackingSpec {
   // Fill gaps the drawn radius misses with the largest radius in [rmin, r) that fits: denser
   // near walls and holes, at the price of extra small disks (reported by PackingStats).
   bool fill_gaps = true;
+  static constexpr double MAX_DISKS = 5e7;    // ~10 GiB of data file: beyond a laptop's run
+  // an error message, or empty
   std::string validate() const;
+  // the most disks of radius rmin the box could take (area / (pi rmin^2))
+  double disk_bound() const;
 };
 
 struct PackingStats {
