@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstdio>
 #include <string>
 #include <unistd.h>
 
@@ -54,6 +55,17 @@ inline std::vector<DomainPressure> all_pressures(LammpsSession &s, MPI_Comm comm
 
 // ---- the serial flow scenes of the fix tests ----
 namespace flow_scene {
+
+inline std::string file_text(const std::string &path)
+{
+  std::string text;
+  if (std::FILE *f = std::fopen(path.c_str(), "r")) {
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), f)) > 0;) text.append(buf, n);
+    std::fclose(f);
+  }
+  return text;
+}
 
 inline std::string tmp(const std::string &name)
 {

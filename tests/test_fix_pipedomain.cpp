@@ -296,3 +296,29 @@ TEST(FixPipedomain, CavityPressurePushesItsRimOutwards)
   EXPECT_NEAR(fx, 0.0, 1e-12 * gross);
   EXPECT_NEAR(fy, 0.0, 1e-12 * gross);
 }
+
+// The set-up report counts what each condition holds: the domains whose centroid lies in its
+// region, counted here from the network's own centroids, and every void side impermeable.
+TEST(FixPipedomain, SetupReportCountsTheDomainsOfEachCondition)
+{
+  const std::string log = tmp("report.log");
+  int top = 0, bottom = 0, domains = 0;
+  {
+    LammpsSession s;
+    s.cmd("log " + log);
+    s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0", column_regions()));
+    s.cmd("run 0");
+    for (const auto &d : all_domains(network(s), MPI_COMM_WORLD)) {
+      top += d.cy >= 0.57;
+      bottom += d.cy <= 0.03;
+      ++domains;
+    }
+  }
+  const std::string text = file_text(log);
+  EXPECT_NE(text.find("Fix pipedomain flow: " + std::to_string(domains) + " domains"), std::string::npos) << text;
+  EXPECT_NE(text.find("pressure top 1e6: " + std::to_string(top) + " domains"), std::string::npos);
+  EXPECT_NE(text.find("pressure bot 0: " + std::to_string(bottom) + " domains"), std::string::npos);
+  EXPECT_NE(text.find("where regions overlap the first listed wins"), std::string::npos);
+  EXPECT_GT(top, 0);
+  EXPECT_GT(bottom, 0);
+}

@@ -22,16 +22,6 @@ const std::string STORED = "f_flow[1]", INFLOW = "f_flow[3]", BALANCE = "f_flow[
                   RATE2 = "f_flow[20]";
 
 // what a LAMMPS log file holds ("" if it cannot be read)
-std::string file_text(const std::string &path)
-{
-  std::string text;
-  if (std::FILE *f = std::fopen(path.c_str(), "r")) {
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), f)) > 0;) text.append(buf, n);
-    std::fclose(f);
-  }
-  return text;
-}
 
 std::vector<DomainPressure> pressures_of(LammpsSession &s)
 {

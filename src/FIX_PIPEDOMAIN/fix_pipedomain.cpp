@@ -270,6 +270,7 @@ void FixPipedomain::post_constructor()
 void FixPipedomain::init()
 {
   attach();
+  report_due = true;
   table = dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(table_id)]);
   if (!force->newton_pair) error->all(FLERR, "Fix pipedomain requires newton on");
   for (auto &c : conditions) {
@@ -626,18 +627,42 @@ void FixPipedomain::classify_sides()
     corner_bc[2 * cn] = void_condition(a, m);
     corner_bc[2 * cn + 1] = void_condition(m, b);
   }
-  // a condition whose region holds no domain (or no void side) acts on nothing: say so
-  std::vector<double> hits(conditions.size(), 0.0), all_hits(conditions.size(), 0.0);
+  report_conditions();
+}
+
+// What each condition holds, once per run (at its first network) and as a warning whenever
+// one holds nothing: a region that catches 2 of 257 boundary domains is then seen at once.
+void FixPipedomain::report_conditions()
+{
+  const int nd = net->num_domains(), nb = static_cast<int>(conditions.size());
+  // per condition its domains or void sides; then all void sides and the impermeable ones
+  std::vector<double> hits(nb + 2, 0.0), all_hits(nb + 2, 0.0);
   for (int d = 0; d < nd; ++d) {
     if (fixed_by[d] >= 0) hits[fixed_by[d]] += 1.0;
     if (inject_by[d] >= 0) hits[inject_by[d]] += 1.0;
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      if (!net->side_void[k]) continue;
+      hits[nb] += 1.0;
       if (void_bc[k] >= 0) hits[void_bc[k]] += 1.0;
+      else hits[nb + 1] += 1.0;
+    }
   }
-  MPI_Allreduce(hits.data(), all_hits.data(), static_cast<int>(hits.size()), MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(hits.data(), all_hits.data(), nb + 2, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me != 0) return;
   static const char *kinds[] = {"pressure", "boundary", "inject"};
-  for (std::size_t b = 0; b < conditions.size(); ++b)
-    if (all_hits[b] == 0.0 && comm->me == 0)
+  if (report_due) {
+    std::string msg = fmt::format("Fix pipedomain {}: {} domains, {} void sides; conditions (where regions overlap "
+                                  "the first listed wins):\n", id, static_cast<bigint>(net->global[FixPipedomainNetwork::DOMAINS]),
+                                  static_cast<bigint>(all_hits[nb]));
+    for (int b = 0; b < nb; ++b)
+      msg += fmt::format("  {} {} {}: {} {}\n", kinds[conditions[b].kind], conditions[b].region, conditions[b].value,
+                         static_cast<bigint>(all_hits[b]), conditions[b].kind == BC_VOID ? "void sides" : "domains");
+    msg += fmt::format("  impermeable (no boundary condition): {} void sides\n", static_cast<bigint>(all_hits[nb + 1]));
+    utils::logmesg(lmp, msg);
+    report_due = false;
+  }
+  for (int b = 0; b < nb; ++b)
+    if (all_hits[b] == 0.0)
       error->warning(FLERR, "Fix pipedomain: {} region {} matches no {}", kinds[conditions[b].kind],
                      conditions[b].region, conditions[b].kind == BC_VOID ? "void pipe" : "domain");
 }

@@ -202,6 +202,8 @@ class FixPipedomain : public Fix {
   double fluid_step_length() const;
   void sync_state();
   void classify_sides();
+  void report_conditions();
+  bool report_due = true;    // the conditions' report of this run is still to come
   void fill_loads();
   void update_conductances();
   void publish();
