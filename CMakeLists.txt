@@ -50,6 +50,10 @@ target_include_directories(pipedomain_styles PUBLIC src/FIX_PIPEDOMAIN)
 # The source-package headers come after Debian's installed ones; they only fill the gaps.
 target_include_directories(pipedomain_styles SYSTEM PUBLIC ${PIPEDOMAIN_LAMMPS_HEADERS})
 target_link_libraries(pipedomain_styles PUBLIC pipedomain_core LAMMPS::lammps MPI::MPI_CXX)
+# material files are also found in the package's potentials folder (PIPEDOMAIN_POTENTIALS
+# overrides it at configure time, e.g. for an installed copy)
+set(PIPEDOMAIN_POTENTIALS "${PROJECT_SOURCE_DIR}/potentials" CACHE PATH "folder of the package's material files")
+target_compile_definitions(pipedomain_styles PRIVATE PIPEDOMAIN_POTENTIALS="${PIPEDOMAIN_POTENTIALS}")
 set_target_properties(pipedomain_styles PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(lmp_pipedomain src/FIX_PIPEDOMAIN/main_lmp_pipedomain.cpp)

@@ -38,3 +38,7 @@ add_mpi_tests(mpi test_mpi)
 # The launcher itself: -h lists the package's styles
 add_test(NAME launcher_help COMMAND lmp_pipedomain -h)
 set_tests_properties(launcher_help PROPERTIES PASS_REGULAR_EXPRESSION "bond +parallel.*damping/local")
+# the styles print the paper's citation reminder (citeme)
+add_test(NAME launcher_citation COMMAND lmp_pipedomain -in ${CMAKE_CURRENT_SOURCE_DIR}/in.citation -log none)
+set_tests_properties(launcher_citation PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Shi, Zhang, Chen, Wang, Frontiers in Physics \\(2022\\)")

@@ -3,10 +3,13 @@
 #include "lammps_session.h"
 
 #include "atom.h"
+#include "bond_parallel.h"
+#include "force.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace {
 constexpr double R = 0.0125;    // both disks
@@ -179,4 +182,24 @@ TEST(BondParallel, HexagonalLatticeElasticConstants)
   EXPECT_NEAR(nu / nu_exact, 1.0, 0.01);
   RecordProperty("E_GPa", std::to_string(e / 1e9));
   RecordProperty("nu", std::to_string(nu));
+}
+
+// A material file by name: from $LAMMPS_POTENTIALS (Debian's library does not read it), and
+// otherwise from the package's own potentials folder. The rock's modulus comes back.
+TEST(BondParallel, MaterialFilesAreFoundInLammpsPotentialsAndInThePackage)
+{
+  const std::string dir = ::testing::TempDir() + "pipedomain_potentials";
+  const std::string copy = dir + "/copied.parallel";
+  ASSERT_EQ(std::system(("mkdir -p " + dir + " && cp " PIPEDOMAIN_POTENTIALS_DIR "/sun2022.parallel " + copy).c_str()), 0);
+  auto modulus_of = [](const std::string &file) {
+    LammpsSession s;
+    s.cmds({"units si", "dimension 2", "atom_style hybrid sphere bond", "region box block 0 1 0 1 -0.5 0.5",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 4", "bond_style parallel",
+            "bond_coeff 1 file " + file + " rock"});
+    return dynamic_cast<LAMMPS_NS::BondParallel *>(s.lmp->force->bond)->params(1).modulus;
+  };
+  setenv("LAMMPS_POTENTIALS", dir.c_str(), 1);
+  EXPECT_EQ(modulus_of("copied.parallel"), 20e9);
+  unsetenv("LAMMPS_POTENTIALS");
+  EXPECT_EQ(modulus_of("sun2022.parallel"), 20e9);
 }

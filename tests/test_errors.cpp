@@ -59,6 +59,8 @@ const ErrorCase cases[] = {
     {"BondCoeffZeroStrength", BONDED, "bond_coeff 1 20e9 2.5 1 1 0 1e8 80", "tensile strength must be > 0"},
     {"BondCoeffMissingMaterial", BONDED, "bond_coeff 1 file " + material_file + " granite",
      "material 'granite' not found"},
+    {"BondCoeffMissingFile", BONDED, "bond_coeff 1 file nope.parallel rock",
+     "cannot open material file nope.parallel \\(tried nope.parallel, .*potentials/nope.parallel\\)"},
     {"BondStyleUnknownKeyword", PLAIN, "bond_style parallel smooth yes",
      "Bond style parallel: unknown keyword 'smooth'"},
     {"BondStyleNeedsRadius", NO_RADIUS, "run 0",

@@ -1,4 +1,5 @@
 #include "bond_parallel.h"
+#include "pipedomain_citation.h"
 #include "fix_bond_parallel_state.h"
 
 #include "atom.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -29,6 +31,7 @@ static const char *const STATE_FIX_ID = "BOND_PARALLEL_STATE";
 BondParallel::BondParallel(LAMMPS *lmp) :
     Bond(lmp), breakflag(1), max_radius(0.0), fix_state(nullptr)
 {
+  cite_pipedomain_paper(lmp);
   writedata = 1;
 }
 
@@ -63,6 +66,25 @@ void BondParallel::settings(int narg, char **arg)
   }
 }
 
+// The file as given (a path, or where LAMMPS looks for potential files), then in
+// $LAMMPS_POTENTIALS, which Debian's LAMMPS library does not read itself, then in the
+// package's own potentials folder.
+FILE *BondParallel::open_material_file(const char *file)
+{
+  if (FILE *fp = utils::open_potential(file, lmp, nullptr)) return fp;
+  std::string tried = file;
+  const std::string base = utils::path_basename(file);
+  const char *dirs[] = {std::getenv("LAMMPS_POTENTIALS"), PIPEDOMAIN_POTENTIALS};
+  for (const char *dir : dirs) {
+    if (!dir || !*dir) continue;
+    const std::string path = utils::path_join(dir, base);
+    if (FILE *fp = std::fopen(path.c_str(), "r")) return fp;
+    tried += ", " + path;
+  }
+  error->one(FLERR, "Bond style parallel: cannot open material file {} (tried {})", file, tried);
+  return nullptr;
+}
+
 ParallelBondParams BondParallel::read_material(const char *file, const char *name)
 {
   // Format (potentials/*.parallel): '#' comments; one material per line:
@@ -70,8 +92,7 @@ ParallelBondParams BondParallel::read_material(const char *file, const char *nam
   double v[7] = {0};
   int found = 0;
   if (comm->me == 0) {
-    FILE *fp = utils::open_potential(file, lmp, nullptr);
-    if (!fp) error->one(FLERR, "Bond style parallel: cannot open material file {}", file);
+    FILE *fp = open_material_file(file);
     char line[1024];
     while (!found && fgets(line, sizeof(line), fp)) {
       char *hash = strchr(line, '#');

@@ -18,6 +18,7 @@ BondStyle(parallel,BondParallel);
 #include "bond_load_source.h"
 #include "parallel_bond_law.h"
 
+#include <cstdio>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -43,6 +44,8 @@ class BondParallel : public Bond, public BondLoadSource {
   // present on this rank or the slot holds no state yet.
   bool evaluate_slot(int i, int m, pipedomain::ParallelBondResult &result);
   class FixBondParallelState *state_fix() const { return fix_state; }
+  // the parameters of a bond type as bond_coeff set them
+  const pipedomain::ParallelBondParams &params(int type) const { return coeffs[type]; }
   // BondLoadSource: read from the per-bond state record of the slot
   double compressive_force(int i, int m) const override;
   int original_type(int i, int m) const override;
@@ -56,6 +59,7 @@ class BondParallel : public Bond, public BondLoadSource {
 
   void allocate();
   int find_slot(int i, tagint partner, int type) const;
+  FILE *open_material_file(const char *file);
   pipedomain::ParallelBondParams read_material(const char *file, const char *name);
   void tally(int i, int j, int nlocal, double energy, double dx, double dy, double fx, double fy);
 };

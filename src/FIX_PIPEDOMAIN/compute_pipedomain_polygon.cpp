@@ -1,4 +1,5 @@
 #include "compute_pipedomain_polygon.h"
+#include "pipedomain_citation.h"
 
 #include "comm.h"
 #include "domain.h"
@@ -16,6 +17,7 @@ using Network = FixPipedomainNetwork;
 ComputePipedomainPolygon::ComputePipedomainPolygon(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), net(nullptr), maxrows_local(0), local_rows(nullptr)
 {
+  cite_pipedomain_paper(lmp);
   // the keywords are the network's: passed on as given
   network_id = std::string(id) + "_NETWORK";
   std::string cmd =

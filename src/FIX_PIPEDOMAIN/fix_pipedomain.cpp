@@ -1,4 +1,5 @@
 #include "fix_pipedomain.h"
+#include "pipedomain_citation.h"
 
 #include "bond_load_source.h"
 #include "compute_pipedomain_polygon.h"
@@ -49,6 +50,7 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
     nslot(0), nmax_loads(0), loads(nullptr), nmax_out(0), out(nullptr), out_atom(nullptr),
     nrows(0), rows(nullptr)
 {
+  cite_pipedomain_paper(lmp);
   if (narg < 4) error->all(FLERR, "Illegal fix pipedomain command: fix ID group pipedomain compute-ID ...");
   if (domain->dimension != 2) error->all(FLERR, "Fix pipedomain requires a 2d simulation");
   compute_id = utils::strdup(arg[3]);
