@@ -9,11 +9,17 @@ in black. Needs numpy and matplotlib (Debian: python3-matplotlib)."""
 import argparse
 
 import matplotlib
+import matplotlib.colors
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.collections import LineCollection, PolyCollection
+
+
+# colour-bar labels with units of the fields write_pipedomain writes
+LABELS = {"area": "domain area (m^2)", "vertices": "vertices per domain", "pressure": "pore pressure (Pa)",
+          "id": "domain id", "class": "face class"}
 
 
 def read_vtk(path):
@@ -61,8 +67,18 @@ def main():
     if args.field != "none":
         if args.field not in fields:
             raise SystemExit(f"no field {args.field} in {args.vtk}; have {sorted(fields)}")
-        pc = PolyCollection(shapes, array=fields[args.field][1], cmap="viridis", edgecolors="0.45", linewidths=0.3)
-        fig.colorbar(pc, ax=ax, shrink=0.8, label=args.field)
+        values = fields[args.field][1]
+        label = LABELS.get(args.field, args.field)
+        if len(values) and np.all(values == np.round(values)) and values.max() - values.min() <= 30:
+            # integer counts: one colour per value, ticks on the values
+            lo, hi = int(values.min()), int(values.max())
+            cmap = plt.get_cmap("viridis", hi - lo + 1)
+            norm = matplotlib.colors.BoundaryNorm(np.arange(lo - 0.5, hi + 1.5), cmap.N)
+            pc = PolyCollection(shapes, array=values, cmap=cmap, norm=norm, edgecolors="0.45", linewidths=0.3)
+            fig.colorbar(pc, ax=ax, shrink=0.8, label=label, ticks=np.arange(lo, hi + 1, max(1, (hi - lo) // 10)))
+        else:
+            pc = PolyCollection(shapes, array=values, cmap="viridis", edgecolors="0.45", linewidths=0.3)
+            fig.colorbar(pc, ax=ax, shrink=0.8, label=label)
     else:
         pc = PolyCollection(shapes, facecolors="none", edgecolors="0.45", linewidths=0.3)
     ax.add_collection(pc)
@@ -78,7 +94,7 @@ def main():
     ax.set_ylabel("y (m)")
     ax.set_title(args.title or f"{len(polys)} domains, {len(lines)} voids")
     fig.tight_layout()
-    fig.savefig(args.png)
+    fig.savefig(args.png, metadata={"Software": None})    # no version stamp: reruns give the same file
 
 
 if __name__ == "__main__":

@@ -58,4 +58,4 @@ for a, lab, letter in ((ax[0], "wall time (s), one core", "(a)"), (ax[1], "fluid
     a.grid(True, which="major", alpha=0.3)
 ax[1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
 fig.suptitle("Seepage column 1 m x 2 m, 3207 domains: error against a converged reference at 1e4, 3e4, 6e4, 1.2e5 s")
-fig.savefig(out, dpi=130)
+fig.savefig(out, dpi=130, metadata={"Software": None})

@@ -7,6 +7,7 @@ import math
 import sys
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -40,6 +41,12 @@ def domains(vtk):
         cx[i] = ((x + x1) * c).sum() / (6 * a)
         cy[i] = ((y + y1) * c).sum() / (6 * a)
     return shapes, area, cx, cy, fields["pressure"][1]
+
+
+def save(fig, name):
+    """PNG without the matplotlib version in its metadata: reruns give the same file"""
+    fig.savefig(name, metadata={"Software": None})
+    plt.close(fig)
 
 
 def analytic(z, t, H, D, P0, terms=400):
@@ -93,10 +100,11 @@ def main():
         ax.plot(t, ana / 1e6, color=f"C{j}", ls="--", lw=0.8)
     ax.set_xlabel("fluid time (s)")
     ax.set_ylabel("pressure (MPa)")
-    ax.set_title("points A-G: simulation (solid) and 1D series solution (dashed)")
-    ax.legend(fontsize=7, ncol=2)
+    ax.set_title("points A-G: simulation (solid) and 1D series solution (dashed)", fontsize=10)
+    ax.ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)    # outside the data
     fig.tight_layout()
-    fig.savefig("fig3b_points.png")
+    save(fig, "fig3b_points.png")
 
     # cost to steady state: mid-height within 1 %
     pd = base["P"][:, 3]
@@ -118,8 +126,8 @@ def main():
           f"{0.54 * 3 * (H / 0.0125) ** 2:.3e}")
     print(f"mass balance: largest |error| in the log {balance:.2e} m^2, inflow at the end {base['qin'][-1]:.3e} m^2/s")
 
-    # Fig. 2C-F: maps at four times
-    fig, axs = plt.subplots(1, 4, figsize=(12, 6), dpi=110)
+    # Fig. 2C-F: maps at four times, one shared y axis, panel letters as in the paper
+    fig, axs = plt.subplots(1, 4, figsize=(12, 6), dpi=110, sharey=True, constrained_layout=True)
     times = [2e4, 8e4, 2e5, 5e5]
     for k, ax in enumerate(axs):
         sh, _, _, _, p = domains(f"map.base.{k + 1}.vtk")
@@ -129,10 +137,12 @@ def main():
         ax.set_aspect("equal")
         ax.set_xlim(0, 1)
         ax.set_ylim(0, 2)
-        ax.set_title(f"t = {times[k]:.0e} s", fontsize=9)
-        ax.set_xticks([0, 1])
-    fig.colorbar(pc, ax=axs, shrink=0.7, label="pressure (MPa)")
-    fig.savefig("fig2_maps.png")
+        ax.set_title(f"({'CDEF'[k]}) t = {times[k]:.0e} s", fontsize=10)
+        ax.set_xticks([0, 0.5, 1])
+        ax.set_xlabel("x (m)")
+    axs[0].set_ylabel("y (m)")
+    fig.colorbar(pc, ax=axs, shrink=0.7, label="pore pressure (MPa)")
+    save(fig, "fig2_maps.png")
 
     # Fig. 3C: steady pressure against the applied pressure
     fig, ax = plt.subplots(figsize=(6, 4.5), dpi=120)
@@ -144,34 +154,45 @@ def main():
         worst = max(worst, np.max(np.abs(steady[:, j] / np.array(applied) - steady[0, j])) / max(steady[0, j], 1.0))
     ax.set_xlabel("applied pressure at the top (MPa)")
     ax.set_ylabel("steady pressure (MPa)")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left", title="point", title_fontsize=7)    # the lines rise to the right
     fig.tight_layout()
-    fig.savefig("fig3c_applied.png")
+    save(fig, "fig3c_applied.png")
     print(f"\nsteady pressure / applied pressure, 1-5 MPa: the same at every point to {worst:.1e} (relative)")
 
     # Fig. 3D-E: porosity and viscosity, pressure at D
     print("\ntime for point D to reach half its steady pressure, relative to the base case")
     print("case        t50 ratio  Eq. 8 predicts")
     t50 = t_reach(t, pd, 0.5 * pd[-1])
-    fig, axs = plt.subplots(1, 2, figsize=(10, 4), dpi=120)
-    for tag, n, mu, ax in [("n0.10", 0.10, 0.8333, 0), ("base", 0.18, 0.8333, 0), ("n0.28", 0.28, 0.8333, 0),
-                           ("mu0.41665", 0.18, 0.41665, 1), ("base", 0.18, 0.8333, 1), ("mu1.6666", 0.18, 1.6666, 1)]:
+    # top row: pressure at D; bottom row: the paper's ratio y = x / x0 (this run's pressure over
+    # the base run's at the same time)
+    fig, axs = plt.subplots(2, 2, figsize=(10, 7), dpi=120, sharex=True)
+    for tag, n, mu, col in [("n0.10", 0.10, 0.8333, 0), ("base", 0.18, 0.8333, 0), ("n0.28", 0.28, 0.8333, 0),
+                            ("mu0.41665", 0.18, 0.41665, 1), ("base", 0.18, 0.8333, 1), ("mu1.6666", 0.18, 1.6666, 1)]:
         r = points(tag)
         p = r["P"][:, 3]
-        label = f"n = {n}" if ax == 0 else f"mu = {mu}"
-        axs[ax].plot(r["t"], p / 1e6, label=label)
+        label = f"n = {n}" if col == 0 else f"mu = {mu:.4g} Pa s"
+        printed = f"n = {n}" if col == 0 else f"mu = {mu}"    # results.txt keeps its format
+        axs[0, col].plot(r["t"], p / 1e6, label=label)
+        ok = pd > 1e-6 * P0
+        axs[1, col].plot(r["t"][ok], p[ok] / pd[ok], label=label)
         if tag != "base":
             ratio = t_reach(r["t"], p, 0.5 * p[-1]) / t50
             pred = ((1 / KS + n / KF) / S) * (mu / 0.8333)
-            print(f"{label:11s} {ratio:9.3f}  {pred:9.3f}")
-    for a, title in zip(axs, ["porosity (Fig. 3D)", "viscosity (Fig. 3E)"]):
-        a.set_xlabel("fluid time (s)")
-        a.set_ylabel("pressure at D (MPa)")
-        a.set_title(title)
-        a.legend()
-        a.set_xlim(0, 2e5)
+            print(f"{printed:11s} {ratio:9.3f}  {pred:9.3f}")
+    titles = ["(D) porosity n of Eq. 8", "(E) viscosity mu"]
+    for col in range(2):
+        axs[0, col].set_title(titles[col], fontsize=10)
+        axs[0, col].set_ylabel("pressure at D (MPa)")
+        axs[1, col].set_ylabel("y = x / x0 at D (x0: base run)")
+        axs[1, col].set_xlabel("fluid time (s)")
+        axs[1, col].set_ylim(0, 3)
+        for row in range(2):
+            axs[row, col].set_xlim(0, 2e5)
+            axs[row, col].xaxis.set_major_locator(matplotlib.ticker.MultipleLocator(5e4))
+            axs[row, col].ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
+            axs[row, col].legend(fontsize=8, loc="lower right" if row == 0 else "upper right")
     fig.tight_layout()
-    fig.savefig("fig3de_sensitivity.png")
+    save(fig, "fig3de_sensitivity.png")
 
     # apertures of all pipes at the end
     with open("pipes.base.dump") as f:

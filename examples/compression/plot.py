@@ -28,7 +28,7 @@ lines2 = ax2.get_legend_handles_labels()
 ax.legend(lines[0] + lines2[0], lines[1] + lines2[1], loc="upper left", fontsize=8)
 ax.set_title(f"Uniaxial compression, paper's rock bonds: E = {modulus/1e9:.1f} GPa")
 fig.tight_layout()
-fig.savefig("stress_strain.png", dpi=120)
+fig.savefig("stress_strain.png", dpi=120, metadata={"Software": None})
 
 # crack map from the last dump local snapshot: break_x break_y status break_step
 rows = []
@@ -53,7 +53,7 @@ ax.set_ylabel("y (m)")
 ax.legend(fontsize=8, loc="upper right")
 ax.set_title("broken bonds at the end")
 fig.tight_layout()
-fig.savefig("cracks.png", dpi=120)
+fig.savefig("cracks.png", dpi=120, metadata={"Software": None})
 
 with open("results.txt", "w") as f:
     f.write(f"peak_stress_MPa {stress[peak]/1e6:.2f}\n")

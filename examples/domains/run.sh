@@ -8,6 +8,6 @@ cd "$(dirname "$0")"
 /usr/bin/python3 ../../tools/plot_domains.py column.vtk network.png --field vertices \
     --title "column 1 m x 2 m: domains coloured by vertex count"
 /usr/bin/python3 ../../tools/plot_domains.py column.vtk network_zoom.png --field area \
-    --zoom 0.4 0.6 0.9 1.1 --title "detail 0.2 m x 0.2 m: domain areas (m^2)"
+    --zoom 0.4 0.6 0.9 1.1 --title "detail 0.2 m x 0.2 m: domain areas"
 /usr/bin/python3 histogram.py domains.dump vertex_counts.png > results.txt
 cat results.txt

@@ -297,7 +297,8 @@ void write_lammps_data(const std::string &path, const PackingSpec &s,
   if (!fp) throw std::runtime_error("cannot open " + path + " for writing");
   int ntypes = s.base_type;
   for (const auto &d : disks) ntypes = std::max(ntypes, d.type);
-  std::fprintf(fp, "LAMMPS data file: %s\n\n", note.c_str());
+  std::fprintf(fp, "LAMMPS data file: %s (read_data FILE extra/bond/types NTYPES extra/bond/per/atom 10 "
+                  "extra/special/per/atom 40)\n\n", note.c_str());
   std::fprintf(fp, "%zu atoms\n%d atom types\n\n", disks.size(), ntypes);
   std::fprintf(fp, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\n", s.xlo,
                s.xhi, s.ylo, s.yhi);
