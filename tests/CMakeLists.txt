@@ -42,3 +42,10 @@ set_tests_properties(launcher_help PROPERTIES PASS_REGULAR_EXPRESSION "bond +par
 add_test(NAME launcher_citation COMMAND lmp_pipedomain -in ${CMAKE_CURRENT_SOURCE_DIR}/in.citation -log none)
 set_tests_properties(launcher_citation PROPERTIES PASS_REGULAR_EXPRESSION
                      "Shi, Zhang, Chen, Wang, Frontiers in Physics \\(2022\\)")
+# pipedomain_pack refuses what would hang or give a porosity above 1 (output regex; exit 2)
+add_test(NAME pack_refuses_tiny_radius COMMAND pipedomain_pack -o pack_refused.data --radius 1e-6 0.015)
+set_tests_properties(pack_refuses_tiny_radius PROPERTIES PASS_REGULAR_EXPRESSION "raise rmin")
+add_test(NAME pack_refuses_hole_outside COMMAND pipedomain_pack -o pack_refused.data --hole 5 5 0.2)
+set_tests_properties(pack_refuses_hole_outside PROPERTIES PASS_REGULAR_EXPRESSION "hole 1 reaches outside the box")
+add_test(NAME pack_refuses_bad_numbers COMMAND pipedomain_pack -o pack_refused.data --box 0 1e400 0 1 --density 0)
+set_tests_properties(pack_refuses_bad_numbers PROPERTIES PASS_REGULAR_EXPRESSION "not a finite number: 1e400")
