@@ -162,6 +162,10 @@ const ErrorCase cases[] = {
     {"ZeroLengthBondInARun", PLAIN,
      "bond_style parallel\nbond_coeff 1 20e9 2.5 1 1 2e8 1e8 80\ncreate_atoms 1 single 0 0 0\n"
      "set atom 3 diameter 0.02\ncreate_bonds single/bond 1 1 3\nrun 0", "bond 1-3 has zero length"},
+    {"BondLongerThanTheGhostCutoff", PLAIN,
+     "bond_style parallel\nbond_coeff 1 20e9 2.5 1 1 2e8 1e8 80\ncreate_atoms 1 single 0.9 0 0\n"
+     "set atom 3 diameter 0.02\ncreate_bonds single/bond 1 1 3\nrun 0",
+     "bond 1-3 is 0.9 long, more than the ghost cutoff .*Check the data file"},
     {"BondStyleParallelInHybrid", PLAIN, "bond_style hybrid parallel harmonic\nbond_coeff 1 parallel 20e9 2.5 1 1 2e8 1e8 80\n"
      "create_bonds single/bond 1 1 2\nrun 0", "cannot be a sub-style of bond_style hybrid"},
     {"BondStyleParallelWithBondBreak", BONDED, "fix bb all bond/break 1 1 0.05\nrun 0",

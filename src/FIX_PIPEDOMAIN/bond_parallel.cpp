@@ -182,10 +182,39 @@ void BondParallel::init_style()
   if (!fix_state) error->all(FLERR, "Bond style parallel: fix {} has the wrong style", STATE_FIX_ID);
 
   types.assign(coeffs.begin(), coeffs.end());
+  check_bond_reach();
 
   double rmax = 0.0;
   for (int i = 0; i < atom->nlocal; i++) rmax = std::max(rmax, atom->radius[i]);
   MPI_Allreduce(&rmax, &max_radius, 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+// A bond longer than the ghost cutoff ends in LAMMPS's "Bond atoms missing" at the first
+// re-neighbouring. Most often the data file is at fault (atoms far from their partners,
+// image flags lost): say which bond and how long, where both atoms are on one rank.
+void BondParallel::check_bond_reach()
+{
+  double longest = 0.0;
+  tagint a = 0, b = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int m = 0; m < atom->num_bond[i]; ++m) {
+      const int j = atom->map(atom->bond_atom[i][m]);
+      if (j < 0 || j >= atom->nlocal || atom->bond_type[i][m] <= 0) continue;
+      double d[3] = {atom->x[j][0] - atom->x[i][0], atom->x[j][1] - atom->x[i][1], 0.0};
+      domain->minimum_image(d);
+      const double r = std::sqrt(d[0] * d[0] + d[1] * d[1]);
+      if (r > longest) longest = r, a = atom->tag[i], b = atom->bond_atom[i][m];
+    }
+  struct {
+    double r;
+    int rank;
+  } here{longest, comm->me}, all{0.0, 0};
+  MPI_Allreduce(&here, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  const double cut = comm->get_comm_cutoff();
+  if (all.r > cut && comm->me == all.rank)
+    error->one(FLERR, "Bond style parallel: bond {}-{} is {:.6g} long, more than the ghost cutoff {:.6g}: "
+               "its atoms will not find each other (Bond atoms missing). Check the data file (atoms far "
+               "from their partners, lost image flags) or raise comm_modify cutoff", a, b, all.r, cut);
 }
 
 double BondParallel::equilibrium_distance(int /*type*/)

@@ -60,6 +60,7 @@ class BondParallel : public Bond, public BondLoadSource {
   void allocate();
   int find_slot(int i, tagint partner, int type) const;
   FILE *open_material_file(const char *file);
+  void check_bond_reach();
   pipedomain::ParallelBondParams read_material(const char *file, const char *name);
   void tally(int i, int j, int nlocal, double energy, double dx, double dy, double fx, double fy);
 };
