@@ -10,6 +10,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "tokenizer.h"
 #include "update.h"
 #include "utils.h"
@@ -210,7 +211,9 @@ void BondParallel::check_bond_reach()
     int rank;
   } here{longest, comm->me}, all{0.0, 0};
   MPI_Allreduce(&here, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  const double cut = comm->get_comm_cutoff();
+  // the ghost cutoff this run will have: the neighbour lists are set up after the bond
+  // style, so Comm cannot tell yet; the pair style's cutoff is known (Force::init order)
+  const double cut = std::max(comm->cutghostuser, (force->pair ? force->pair->cutforce : 0.0) + neighbor->skin);
   if (all.r > cut && comm->me == all.rank)
     error->one(FLERR, "Bond style parallel: bond {}-{} is {:.6g} long, more than the ghost cutoff {:.6g}: "
                "its atoms will not find each other (Bond atoms missing). Check the data file (atoms far "
