@@ -424,6 +424,32 @@ TEST(ImplicitSolve, ContrastsToOneMillionStayInRangeAndConserve)
                                                         std::to_string(iterations[2]));
 }
 
+// A crack opening in one step: the fault band's apertures jump 100x (conductances 1e6x)
+// between two implicit steps of 1e3 x the bound. Backward Euler stays in the range of the
+// boundary values (its matrix is an M-matrix: no new extrema), finite, and conservative.
+TEST(ImplicitSolve, ApertureJumpOfOneHundredInOneStepStaysInRangeAndConserves)
+{
+  Problem pb = faulted_column(1.0);
+  const double dt = 1e3 * stable_dt(pb.net.set());
+  std::vector<double> p(pb.size(), 0.0);
+  for (int n = 0; n < 3; ++n) ASSERT_TRUE(advance(pb, p, dt, "hypre", MPI_COMM_WORLD).converged);
+  Problem opened = faulted_column(1e6);    // the same network, the band 1e6 times more conductive
+  double in = 0.0, v0 = stored(opened, p), allowed = 0.0;
+  for (int n = 0; n < 3; ++n) {
+    double most = 0.0;
+    ASSERT_TRUE(advance(opened, p, dt, "hypre", MPI_COMM_WORLD, SolveSettings(), &most).converged);
+    allowed += most;
+    in += dt * boundary_inflow(opened, p);
+    for (double v : p) {
+      ASSERT_TRUE(std::isfinite(v));
+      ASSERT_GE(v, -1e-9 * P0);
+      ASSERT_LE(v, P0 * (1 + 1e-9));
+    }
+  }
+  const double added = stored(opened, p) - v0;
+  EXPECT_NEAR(added, in, allowed + 1e-12 * std::fabs(added));
+}
+
 TEST(ImplicitSolve, HypreOnAllRanksAgreesWithSerialEigen)
 {
   for (double contrast : {1.0, 1e6}) {
