@@ -145,7 +145,12 @@ void FixPipedomain::parse_keywords(int narg, char **arg, int &local_every)
          solver = v == "explicit" ? EXPLICIT : v == "implicit" ? IMPLICIT : v == "steady" ? STEADY : AUTO;
        }}},
       {"substeps/max", {1, [&](InputReader &r) { substeps_max = r.integer("substeps/max", 1, INT_MAX); }}},
-      {"fluid/dt", {1, [&](InputReader &r) { fluid_dt = r.positive("fluid/dt"); }}},
+      {"fluid/dt", {1, [&](InputReader &r) {
+         const std::string v = r.word();
+         if (v.rfind("v_", 0) == 0) fluid_dt_var = v.substr(2);    // evaluated at each update
+         else fluid_dt = InputReader::finite(lmp, "Fix pipedomain", "fluid/dt", v.c_str());
+         if (fluid_dt_var.empty() && !(fluid_dt > 0.0)) error->all(FLERR, "Fix pipedomain: fluid/dt must be > 0, not {}", v);
+       }}},
       {"stage", {1, [&](InputReader &r) {
          stage_var = r.word();
          if (stage_var.rfind("v_", 0) != 0)
@@ -239,6 +244,13 @@ void FixPipedomain::check_substeps(int n, double dtf, double bound)
 // the fluid time one update advances
 double FixPipedomain::fluid_step_length() const
 {
+  if (!fluid_dt_var.empty()) {
+    const double v = input->variable->compute_equal(input->variable->find(fluid_dt_var.c_str()));
+    if (!(v > 0.0) || !std::isfinite(v))
+      error->all(FLERR, "Fix pipedomain: fluid/dt variable {} is {} at step {}; it must be a finite number > 0",
+                 fluid_dt_var, v, update->ntimestep);
+    return v;
+  }
   if (fluid_dt > 0.0) return fluid_dt;
   if (!stage_var.empty()) return (update->ntimestep - last_fluid_step) * update->dt;
   return every * update->dt;
@@ -283,6 +295,12 @@ void FixPipedomain::init()
       if (!input->variable->equalstyle(ivar))
         error->all(FLERR, "Fix pipedomain: variable {} is not equal-style", c.value.substr(2));
     }
+  }
+  if (!fluid_dt_var.empty()) {
+    const int ivar = input->variable->find(fluid_dt_var.c_str());
+    if (ivar < 0) error->all(FLERR, "Fix pipedomain: fluid/dt variable {} does not exist", fluid_dt_var);
+    if (!input->variable->equalstyle(ivar))
+      error->all(FLERR, "Fix pipedomain: fluid/dt variable {} is not equal-style", fluid_dt_var);
   }
   if (!stage_var.empty()) {
     const int ivar = input->variable->find(stage_var.c_str());

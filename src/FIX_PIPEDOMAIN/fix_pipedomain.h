@@ -107,6 +107,7 @@ class FixPipedomain : public Fix {
   int substeps_max = 0;                          // > 0: more explicit sub-steps is an error
   bool substeps_warned = false;
   double fluid_dt = 0.0;
+  std::string fluid_dt_var;                      // fluid/dt v_name: an equal-style variable, per update
   std::string stage_var;
   int stage_max = 0;
   bool stage_ready = false;
