@@ -342,6 +342,35 @@ TEST(FixPipedomainSolvers, StagingAdvancesPhysicalFluidTimeOnceSettled)
   }
 }
 
+// fluid/dt v_name: the variable is evaluated at each fluid update (here it grows with the
+// step), and a value that is not a positive finite number ends the run naming it
+TEST(FixPipedomainSolvers, FluidStepFromAVariableIsEvaluatedAtEachUpdate)
+{
+  LammpsSession s;
+  s.cmd("variable dtf equal 100*step");
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no solver implicit fluid/dt v_dtf every 2",
+                    column_regions()));
+  s.cmds({"timestep 1e-6", "run 10"});
+  // updates at steps 2, 4, ..., 10: 100 x (2 + 4 + 6 + 8 + 10) s
+  EXPECT_EQ(s.eval("f_flow[10]"), 100.0 * 30);
+}
+
+namespace {
+void run_with_a_fluid_step_of_zero()
+{
+  LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
+  s.cmd("variable dtf equal 0*step");
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no solver implicit fluid/dt v_dtf",
+                    column_regions()));
+  s.cmds({"timestep 1e-6", "run 2"});
+}
+} // namespace
+
+TEST(FixPipedomainSolvers, FluidStepVariableOfZeroIsAnError)
+{
+  EXPECT_DEATH(run_with_a_fluid_step_of_zero(), "fluid/dt variable dtf is 0 at step 1; it must be a finite number > 0");
+}
+
 namespace {
 std::string run_far_above_the_bound(const std::string &extra, const std::string &log)
 {
