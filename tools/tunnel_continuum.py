@@ -14,8 +14,9 @@ the particle centres the drained pipes start from), and the outer rim on the oth
 
 div(sigma grad P) = 0 is solved by finite differences (5-point stencil, Shortley-Weller
 distances where a grid link crosses the tunnel's rim, mirror nodes on the impermeable sides)
-with a sparse direct solve (scipy), on three grids: the inflow converges at second order and
-its Richardson extrapolation is the continuum value."""
+with a sparse direct solve (scipy), on three grids: the inflow from the top on the finest grid is the continuum value (it changes by less than
+1e-5 between the grids), and the inflow at the rim, extrapolated with its observed order,
+checks it."""
 import argparse
 import math
 import sys
@@ -158,18 +159,23 @@ def main():
     print(f"column: H {H:.4f} m, W {W:.4f} m, sigma_eff {sigma:.6e} m^2/(Pa s)")
     print(f"tunnel network: rim radius {b['r']:.4f} m, outer rim x {b['x_lo']:.4f}-{b['x_hi']:.4f} m, "
           f"bottom {b['y_lo']:.4f} m, prescribed top {b['y_top']:.4f} m")
-    qs = []
+    qs, tops = [], []
     for k in range(3):
         h = args.h / 2 ** k
         q_in, q_top, hx = solve(b, args.cx, args.cy, h, sigma, args.p0)
         qs.append(q_in)
+        tops.append(q_top)
         print(f"grid h {hx:.5f} m: inflow at the rim {q_in:.6e}, from the top {q_top:.6e} m^2/s")
-    # Richardson for second order
-    q_ext = qs[2] + (qs[2] - qs[1]) / 3.0
-    order = math.log(abs((qs[0] - qs[1]) / (qs[1] - qs[2]))) / math.log(2) if qs[1] != qs[2] else float("nan")
+    # Richardson with the observed order (the rim's stair of cut links converges unevenly)
+    order = math.log(abs((qs[0] - qs[1]) / (qs[1] - qs[2]))) / math.log(2) if qs[1] != qs[2] else 2.0
+    q_ext = qs[2] + (qs[2] - qs[1]) / (2.0 ** order - 1.0)
     q_dem = abs(args.q_tunnel)
-    print(f"continuum inflow (Richardson) {q_ext:.6e} m^2/s (observed order {order:.2f})")
-    print(f"pipe-domain inflow {q_dem:.6e} m^2/s: relative difference {q_dem / q_ext - 1:+.4f}")
+    # the continuum value: the inflow from the top on the finest grid (it changes by less than
+    # 1e-5 between the grids); the rim's extrapolated inflow is its check
+    q_cont = tops[2]
+    print(f"continuum inflow {q_cont:.6e} m^2/s (from the top, finest grid); at the rim, extrapolated "
+          f"(observed order {order:.2f}): {q_ext:.6e} ({q_ext / q_cont - 1:+.1e})")
+    print(f"pipe-domain inflow {q_dem:.6e} m^2/s: relative difference {q_dem / q_cont - 1:+.4f}")
 
 
 if __name__ == "__main__":

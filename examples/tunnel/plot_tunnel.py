@@ -121,9 +121,10 @@ def main():
     t = s["t"]
     ok = t > 0
     fig, axs = plt.subplots(1, 3, figsize=(15, 4.2), constrained_layout=True)
-    axs[0].plot(t[ok], s["inflow"][ok], "k")
+    pos = ok & (s["inflow"] > 0)
+    axs[0].plot(t[pos], s["inflow"][pos], "k")
     axs[0].set_xscale("log")
-    axs[0].set_yscale("symlog", linthresh=1e-7)
+    axs[0].set_yscale("log")
     axs[0].set_xlabel("fluid time (s)")
     axs[0].set_ylabel("inflow into the tunnel (m^2/s per m)")
     axs[0].set_title("(a) inflow", loc="left", fontsize=10)
@@ -133,7 +134,7 @@ def main():
     axs[1].set_xlabel("fluid time (s)")
     axs[1].set_ylabel("pore pressure (MPa)")
     axs[1].set_title("(b) monitoring points 0.3-0.4 m outside the liner", loc="left", fontsize=10)
-    axs[1].legend(fontsize=7, loc="upper left")
+    axs[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(0.0, 0.9))    # below the top line
     order = np.argsort(t_break)
     for typ in markers:
         for status, ls, mode in ((1, "-", "tensile"), (2, "--", "shear")):
@@ -148,6 +149,9 @@ def main():
     axs[2].set_title("(c) cracks by material and mode", loc="left", fontsize=10)
     if len(cracks):
         axs[2].legend(fontsize=7, loc="upper left")
+    else:
+        axs[2].set_xlim(t[ok].min(), t[-1])
+        axs[2].text(0.5, 0.5, "no broken bonds", transform=axs[2].transAxes, ha="center")
     save(fig, f"fig_series.{tag}.png")
 
     # ---- numbers ----

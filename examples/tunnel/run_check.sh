@@ -17,6 +17,7 @@ for s in $seeds; do
   qt=$(grep '^check tunnel' log.check.tunnel.$s | sed 's/.*second condition \([^ ]*\) .*/\1/')
   qc=$(grep '^check column' log.check.column.$s | sed 's/.*inflow top \([^ ]*\) .*/\1/')
   echo "--- seed $s" | tee -a check.txt
-  /usr/bin/python3 ../../tools/tunnel_continuum.py check.column.$s.vtk "$qc" check.tunnel.$s.vtk "$qt" | tee -a check.txt
+  # rates into the sample are negative where water leaves it: magnitudes
+  /usr/bin/python3 ../../tools/tunnel_continuum.py check.column.$s.vtk "${qc#-}" check.tunnel.$s.vtk "${qt#-}" | tee -a check.txt
 done
 rm -f rock.*.data column.*.data
