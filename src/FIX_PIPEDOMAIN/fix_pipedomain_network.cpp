@@ -54,14 +54,21 @@ FixPipedomainNetwork::FixPipedomainNetwork(LAMMPS *lmp, int narg, char **arg) :
   while (!in.done()) {
     const std::string kw = in.keyword();
     in.need(1);
-    if (kw == "void/vertices") rule.max_vertices = in.integer("void/vertices", 3, INT_MAX);
-    else if (kw == "void/area") rule.max_area = in.positive("void/area");
-    else if (kw == "maxlength") maxlength = in.real("maxlength", 1.0, 1e3);
-    else if (kw == "contacts") contacts = in.choice("contacts", {"yes", "no"}) == "yes";
-    else if (kw == "tol") contact_tol = in.real("tol", 0.0, 0.999);
+    if (kw == "void/vertices")
+      rule.max_vertices = in.integer("void/vertices", 3, INT_MAX);
+    else if (kw == "void/area")
+      rule.max_area = in.positive("void/area");
+    else if (kw == "maxlength")
+      maxlength = in.real("maxlength", 1.0, 1e3);
+    else if (kw == "contacts")
+      contacts = in.choice("contacts", {"yes", "no"}) == "yes";
+    else if (kw == "tol")
+      contact_tol = in.real("tol", 0.0, 0.999);
     // more pipes than this on one disk is no packing; the per-atom records grow with it
-    else if (kw == "maxpipes") maxslot = in.integer("maxpipes", 3, MAX_PIPES);
-    else in.unknown_keyword();
+    else if (kw == "maxpipes")
+      maxslot = in.integer("maxpipes", 3, MAX_PIPES);
+    else
+      in.unknown_keyword();
   }
 
   comm_forward = std::max(1 + 2 * maxslot, maxslot * static_cast<int>(State::NFIELD));

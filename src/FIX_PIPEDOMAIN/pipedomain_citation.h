@@ -15,7 +15,8 @@ namespace LAMMPS_NS {
 inline void cite_pipedomain_paper(LAMMPS *lmp)
 {
   static const char text[] =
-      "Shi, Zhang, Chen, Wang, Frontiers in Physics (2022): the pipe-domain seepage model of the FIX_PIPEDOMAIN package\n\n"
+      "Shi, Zhang, Chen, Wang, Frontiers in Physics (2022): the pipe-domain seepage model of the "
+      "FIX_PIPEDOMAIN package\n\n"
       "@Article{Shi2022,\n"
       " author = {Chong Shi and Wenhao Zhang and Xiao Chen and Lerong Wang},\n"
       " title = {Seepage Deformation and Failure of Rock Mass Under High Water Pressure With "
@@ -26,6 +27,6 @@ inline void cite_pipedomain_paper(LAMMPS *lmp)
   if (lmp->citeme) lmp->citeme->add(text);
 }
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
