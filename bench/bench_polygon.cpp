@@ -29,7 +29,7 @@ double median(std::vector<double> v)
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
-}    // namespace
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -49,7 +49,9 @@ int main(int argc, char **argv)
   const char *args[] = {"lmp", "-log", "none", "-screen", "none", "-nocite"};
   auto *lmp = new LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
   pipedomain::register_styles(lmp);
-  auto cmd = [&](const std::string &c) { lmp->input->one(c); };
+  auto cmd = [&](const std::string &c) {
+    lmp->input->one(c);
+  };
   for (const char *c :
        {"units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond", "newton on",
         "comm_modify vel yes cutoff 0.15"})
@@ -59,8 +61,8 @@ int main(int argc, char **argv)
        {"mass * 1.0", "set type * density/disc 2500", "pair_style granular",
         "pair_coeff * * hooke 2.0e10 0.0 tangential linear_history 8.0e9 0.0 0.5",
         "bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80",
-        "create_bonds/contact all btype 1 tol 1e-6", "special_bonds lj/coul 1 1 1",
-        "timestep 2e-7", "fix integrate all nve/sphere disc", "fix damp all damping/local 0.7",
+        "create_bonds/contact all btype 1 tol 1e-6", "special_bonds lj/coul 1 1 1", "timestep 2e-7",
+        "fix integrate all nve/sphere disc", "fix damp all damping/local 0.7",
         "fix plane all enforce2d", "velocity all set 0.0 -1e-3 0.0", "thermo 0",
         "compute net all pipedomain/polygon", "run 0"})
     cmd(c);
@@ -68,13 +70,15 @@ int main(int argc, char **argv)
   const int nsteps = 100;
   auto timed_run = [&](const std::string &extra) {
     if (!extra.empty()) cmd(extra);
-    cmd("run 20");    // warm-up
+    cmd("run 20"); // warm-up
     MPI_Barrier(MPI_COMM_WORLD);
     const double t0 = MPI_Wtime();
     cmd("run " + std::to_string(nsteps));
     return (MPI_Wtime() - t0) / nsteps;
   };
-  auto *net = dynamic_cast<ComputePipedomainPolygon *>(lmp->modify->compute[lmp->modify->find_compute("net")])->network();
+  auto *net = dynamic_cast<ComputePipedomainPolygon *>(
+                  lmp->modify->compute[lmp->modify->find_compute("net")])
+                  ->network();
   // rounds of (mechanical steps, rebuild, geometry updates): the machine's speed drifts, so
   // each ratio is taken within a round and the median over rounds is reported
   std::vector<double> steps, rebuild, geometry;
@@ -105,7 +109,8 @@ int main(int argc, char **argv)
   cmd("region bot block INF INF INF 0.03 INF INF units box");
   std::vector<double> flow_ratio, flow10_ratio;
   double nsub = 0.0;
-  const std::string flow = "fix flow all pipedomain net mu 1e-3 aperture 1e-5 1e6 0.1 pressure top 1e6 pressure bot 0";
+  const std::string flow =
+      "fix flow all pipedomain net mu 1e-3 aperture 1e-5 1e6 0.1 pressure top 1e6 pressure bot 0";
   for (int round = 0; round < 3; ++round) {
     const double off = timed_run("");
     const double on = timed_run(flow);
@@ -121,19 +126,26 @@ int main(int argc, char **argv)
     int np;
     MPI_Comm_size(MPI_COMM_WORLD, &np);
     std::printf("disks %lld  bonds %lld  ranks %d  domains %.0f  voids %.0f  pipes %.0f\n",
-                static_cast<long long>(lmp->atom->natoms), static_cast<long long>(lmp->atom->nbonds), np,
-                net->global[FixPipedomainNetwork::DOMAINS], net->global[FixPipedomainNetwork::VOIDS],
-                net->global[FixPipedomainNetwork::PIPES]);
+                static_cast<long long>(lmp->atom->natoms),
+                static_cast<long long>(lmp->atom->nbonds), np,
+                net->global[FixPipedomainNetwork::DOMAINS],
+                net->global[FixPipedomainNetwork::VOIDS], net->global[FixPipedomainNetwork::PIPES]);
     std::printf("%-44s %12s %10s\n", "what", "seconds", "x step");
     std::printf("%-44s %12.4e %10.3f\n", "mechanical step (median of 5 runs of 100)", step, 1.0);
-    std::printf("%-44s %12.4e %10.3f\n", "network rebuild (median ratio of 5)", median(rebuild) * step, median(rebuild));
-    std::printf("%-44s %12.4e %10.4f\n", "area update (median ratio of 5 x 20)", median(geometry) * step, median(geometry));
-    std::printf("%-44s %12.4e %10.4f\n", "step with the network followed every step", step_with, step_with / step);
-    std::printf("%-44s %12.4e %10.4f\n", "mechanical step again, network off", step_again, step_again / step);
+    std::printf("%-44s %12.4e %10.3f\n", "network rebuild (median ratio of 5)",
+                median(rebuild) * step, median(rebuild));
+    std::printf("%-44s %12.4e %10.4f\n", "area update (median ratio of 5 x 20)",
+                median(geometry) * step, median(geometry));
+    std::printf("%-44s %12.4e %10.4f\n", "step with the network followed every step", step_with,
+                step_with / step);
+    std::printf("%-44s %12.4e %10.4f\n", "mechanical step again, network off", step_again,
+                step_again / step);
     std::printf("%-44s %12.4e %10.4f  (median of 3 on/off pairs; %.0f fluid sub-step per step)\n",
-                "step with fix pipedomain, forces on", median(flow_ratio) * step, median(flow_ratio), nsub);
+                "step with fix pipedomain, forces on", median(flow_ratio) * step,
+                median(flow_ratio), nsub);
     std::printf("%-44s %12.4e %10.4f  (fluid updated every 10 steps, forces every step)\n",
-                "step with fix pipedomain every 10", median(flow10_ratio) * step, median(flow10_ratio));
+                "step with fix pipedomain every 10", median(flow10_ratio) * step,
+                median(flow10_ratio));
   }
   if (me == 0) std::printf("rebuilds in all: %.0f\n", net->global[FixPipedomainNetwork::REBUILDS]);
   delete lmp;

@@ -80,7 +80,8 @@ class Session {
   std::map<long long, double> pressures()
   {
     auto *m = lmp->modify;
-    auto *net = dynamic_cast<ComputePipedomainPolygon *>(m->compute[m->find_compute("net")])->network();
+    auto *net =
+        dynamic_cast<ComputePipedomainPolygon *>(m->compute[m->find_compute("net")])->network();
     auto *fix = dynamic_cast<FixPipedomain *>(m->fix[m->find_fix("flow")]);
     std::map<long long, double> p;
     for (int d = 0; d < net->num_domains(); ++d) p[net->dom_id[d]] = fix->domain_pressures()[d];

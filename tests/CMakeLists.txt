@@ -49,3 +49,8 @@ add_test(NAME pack_refuses_hole_outside COMMAND pipedomain_pack -o pack_refused.
 set_tests_properties(pack_refuses_hole_outside PROPERTIES PASS_REGULAR_EXPRESSION "hole 1 reaches outside the box")
 add_test(NAME pack_refuses_bad_numbers COMMAND pipedomain_pack -o pack_refused.data --box 0 1e400 0 1 --density 0)
 set_tests_properties(pack_refuses_bad_numbers PROPERTIES PASS_REGULAR_EXPRESSION "not a finite number: 1e400")
+# the sources follow .clang-format (clang-format is installed by tools/setup-debian.sh)
+find_program(CLANG_FORMAT clang-format REQUIRED)
+file(GLOB_RECURSE PIPEDOMAIN_FORMATTED CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
+     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${PIPEDOMAIN_FORMATTED})

@@ -16,15 +16,24 @@
 // The model part every scene shares: parallel bonds on touching disks, no contact forces.
 inline std::vector<std::string> bonded_model(double tol = 1e-6)
 {
-  return {"mass * 1.0", "set type * density/disc 2500", "pair_style zero 0.03", "pair_coeff * *",
-          "bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80",
-          "create_bonds/contact all btype 1 tol " + std::to_string(tol), "special_bonds lj/coul 1 1 1",
+  return {"mass * 1.0",
+          "set type * density/disc 2500",
+          "pair_style zero 0.03",
+          "pair_coeff * *",
+          "bond_style parallel",
+          "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80",
+          "create_bonds/contact all btype 1 tol " + std::to_string(tol),
+          "special_bonds lj/coul 1 1 1",
           "compute bp all bond/parallel"};
 }
 
 inline std::vector<std::string> header(const std::string &boundary, double cutoff)
 {
-  return {"units si", "dimension 2", "boundary " + boundary, "atom_style hybrid sphere bond", "newton on",
+  return {"units si",
+          "dimension 2",
+          "boundary " + boundary,
+          "atom_style hybrid sphere bond",
+          "newton on",
           "comm_modify vel yes cutoff " + std::to_string(cutoff)};
 }
 
@@ -34,41 +43,48 @@ inline std::vector<std::string> hex_scene(int nx, int ny, const std::string &bou
                                           double cutoff = 0.1)
 {
   auto s = header(boundary, cutoff);
-  s.insert(s.end(), {"lattice hex 0.02",
-                     "region box block 0 " + std::to_string(nx) + " 0 " + std::to_string(ny) + " -0.5 0.5",
-                     "create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 40",
-                     "create_atoms 1 region box", "set type 1 diameter 0.02"});
+  s.insert(s.end(),
+           {"lattice hex 0.02",
+            "region box block 0 " + std::to_string(nx) + " 0 " + std::to_string(ny) + " -0.5 0.5",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 40",
+            "create_atoms 1 region box", "set type 1 diameter 0.02"});
   return s;
 }
 
-inline std::vector<std::string> data_scene(const std::string &data, const std::string &boundary = "f f p",
-                                           double cutoff = 0.15)
+inline std::vector<std::string>
+data_scene(const std::string &data, const std::string &boundary = "f f p", double cutoff = 0.15)
 {
   auto s = header(boundary, cutoff);
-  s.push_back("read_data " + data + " extra/bond/types 1 extra/bond/per/atom 10 extra/special/per/atom 40");
+  s.push_back("read_data " + data +
+              " extra/bond/types 1 extra/bond/per/atom 10 extra/special/per/atom 40");
   return s;
 }
 
 // Delete the bonds inside a box: the faces there merge (a topology change).
 inline std::vector<std::string> cut_bonds(double x0, double x1, double y0, double y1)
 {
-  return {"region cut block " + std::to_string(x0) + " " + std::to_string(x1) + " " + std::to_string(y0) +
-              " " + std::to_string(y1) + " INF INF units box",
+  return {"region cut block " + std::to_string(x0) + " " + std::to_string(x1) + " " +
+              std::to_string(y0) + " " + std::to_string(y1) + " INF INF units box",
           "group cut region cut", "delete_bonds cut multi remove", "run 0"};
 }
 
 // A session continued from a restart file, with the network compute defined again.
 inline std::vector<std::string> restarted_scene(const std::string &restart)
 {
-  return {"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
-          "pair_coeff * *", "compute net all pipedomain/polygon", "thermo_style custom step c_net[1]",
+  return {"comm_modify vel yes cutoff 0.15",
+          "read_restart " + restart,
+          "pair_style zero 0.03",
+          "pair_coeff * *",
+          "compute net all pipedomain/polygon",
+          "thermo_style custom step c_net[1]",
           "run 0"};
 }
 
 inline LAMMPS_NS::FixPipedomainNetwork *network(LammpsSession &s, const std::string &id = "net")
 {
   auto *m = s.lmp->modify;
-  return dynamic_cast<LAMMPS_NS::ComputePipedomainPolygon *>(m->compute[m->find_compute(id)])->network();
+  return dynamic_cast<LAMMPS_NS::ComputePipedomainPolygon *>(m->compute[m->find_compute(id)])
+      ->network();
 }
 
 struct DomainRow {
@@ -85,7 +101,8 @@ inline std::vector<double> gather_rows(const std::vector<double> &mine, MPI_Comm
   MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
   for (int p = 1; p < np; ++p) displs[p] = displs[p - 1] + counts[p - 1];
   std::vector<double> all(displs.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm);
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+                 comm);
   return all;
 }
 
@@ -95,11 +112,13 @@ inline std::vector<DomainRow> all_domains(LAMMPS_NS::FixPipedomainNetwork *net, 
   net->geometry(true);
   std::vector<double> mine;
   for (int d = 0; d < net->num_domains(); ++d)
-    mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), net->dom_area[d], net->dom_cx[d],
-                             net->dom_cy[d], static_cast<double>(net->dom_first[d + 1] - net->dom_first[d])});
+    mine.insert(mine.end(),
+                {static_cast<double>(net->dom_id[d]), net->dom_area[d], net->dom_cx[d],
+                 net->dom_cy[d], static_cast<double>(net->dom_first[d + 1] - net->dom_first[d])});
   const std::vector<double> all = gather_rows(mine, comm);
   std::vector<DomainRow> rows;
-  for (std::size_t k = 0; k < all.size(); k += 5) rows.push_back({all[k], all[k + 1], all[k + 2], all[k + 3], all[k + 4]});
+  for (std::size_t k = 0; k < all.size(); k += 5)
+    rows.push_back({all[k], all[k + 1], all[k + 2], all[k + 3], all[k + 4]});
   std::sort(rows.begin(), rows.end());
   return rows;
 }

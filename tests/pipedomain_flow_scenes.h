@@ -8,8 +8,8 @@
 #include "disk_packing.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <unistd.h>
 
@@ -19,7 +19,8 @@ inline void write_hex_columns(const std::string &path, int ncol, int nrow, doubl
 {
   std::vector<pipedomain::Disk> disks;
   for (int i = 0; i < ncol; ++i)
-    for (int j = 0; j < nrow; ++j) disks.push_back({std::sqrt(3.0) * R * i, 2 * R * j + (i % 2) * R, R, 1});
+    for (int j = 0; j < nrow; ++j)
+      disks.push_back({std::sqrt(3.0) * R * i, 2 * R * j + (i % 2) * R, R, 1});
   pipedomain::PackingSpec spec;
   spec.xlo = -2 * R;
   spec.xhi = std::sqrt(3.0) * R * (ncol - 1) + 2 * R;
@@ -45,7 +46,8 @@ inline std::vector<DomainPressure> all_pressures(LammpsSession &s, MPI_Comm comm
   auto *net = network(s);
   const auto &p = flow_fix(s)->domain_pressures();
   std::vector<double> mine;
-  for (int d = 0; d < net->num_domains(); ++d) mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), p[d]});
+  for (int d = 0; d < net->num_domains(); ++d)
+    mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), p[d]});
   const std::vector<double> all = gather_rows(mine, comm);
   std::vector<DomainPressure> rows;
   for (std::size_t k = 0; k < all.size(); k += 2) rows.push_back({all[k], all[k + 1]});
@@ -77,17 +79,18 @@ inline std::string tmp(const std::string &name)
   return dir + "/" + name;
 }
 
-constexpr double R = 0.0125, A0 = 1e-5, MU = 0.8, P0 = 1e6;    // MU prints exactly
+constexpr double R = 0.0125, A0 = 1e-5, MU = 0.8, P0 = 1e6; // MU prints exactly
 
 inline std::vector<std::string> flow_model(const std::string &data, const std::string &fix_args,
-                                    const std::vector<std::string> &regions)
+                                           const std::vector<std::string> &regions)
 {
   auto s = data_scene(data, "f f p", 0.15);
   s.insert(s.end(), regions.begin(), regions.end());
   auto m = bonded_model();
   s.insert(s.end(), m.begin(), m.end());
   s.push_back("compute net all pipedomain/polygon");
-  s.push_back("fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + fix_args);
+  s.push_back("fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " +
+              fix_args);
   s.push_back("thermo_style custom step f_flow[*]");
   s.push_back("thermo 100");
   return s;
@@ -110,6 +113,6 @@ inline std::string random_column()
   return path;
 }
 
-}    // namespace flow_scene
+} // namespace flow_scene
 
 #endif

@@ -12,15 +12,14 @@
 #include <cstdlib>
 
 namespace {
-constexpr double R = 0.0125;    // both disks
+constexpr double R = 0.0125; // both disks
 constexpr double EB = 20e9, KAPPA = 2.5, SIGC = 0.2e9, COH = 0.1e9;
 
 // Two touching disks of radius R along x, bonded, no integrator (positions are set by hand).
 void two_disks(LammpsSession &s, double phi)
 {
-  s.cmds({"units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond",
-          "newton on", "comm_modify vel yes",
-          "region box block -1 1 -1 1 -0.5 0.5",
+  s.cmds({"units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond", "newton on",
+          "comm_modify vel yes", "region box block -1 1 -1 1 -0.5 0.5",
           "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8",
           "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.025 0 0",
           "set atom * diameter 0.025", "set atom * density/disc 2500", "mass * 1.0"});
@@ -32,8 +31,11 @@ void two_disks(LammpsSession &s, double phi)
           "thermo_style custom step ebond c_bp[1] c_bp[2] c_bp[3]", "timestep 1e-7", "run 0"});
 }
 
-double kn() { return EB / (2 * R); }
-}    // namespace
+double kn()
+{
+  return EB / (2 * R);
+}
+} // namespace
 
 TEST(BondParallel, BondsTouchingPairOnce)
 {
@@ -48,7 +50,7 @@ TEST(BondParallel, TensileBreakAtStrengthTimesArea)
   for (double f : {1.0 - 1e-6, 1.0 + 1e-6}) {
     LammpsSession s;
     two_disks(s, 0.0);
-    const double delta = f * SIGC / kn();    // Fn = kn A delta = f sigma_c A
+    const double delta = f * SIGC / kn(); // Fn = kn A delta = f sigma_c A
     char buf[64];
     snprintf(buf, sizeof(buf), "set atom 2 x %.17g", 0.025 + delta);
     s.cmd(buf);
@@ -71,7 +73,7 @@ TEST(BondParallel, ShearBreakAtMohrCoulombLimit)
     char buf[128];
     snprintf(buf, sizeof(buf), "set atom 2 x %.17g", 0.025 + sigma_n / kn());
     s.cmd(buf);
-    s.cmd("run 0");    // compressed, not yet sheared
+    s.cmd("run 0"); // compressed, not yet sheared
     snprintf(buf, sizeof(buf), "set atom * omega 0 0 %.17g", -omega);
     s.cmd(buf);
     s.cmd("run 199");
@@ -106,11 +108,11 @@ TEST(BondParallel, RigidRotationAndTranslationGiveNoForce)
   two_disks(s, 80.0);
   // a quarter turn about (0.1, 0.05) in 2000 steps (the last value of move rotate is its
   // period), then a translation with the spins stopped (move linear leaves omega alone)
-  s.cmds({"fix spin all move rotate 0.1 0.05 0 0 0 1 8e-4", "thermo_style custom step ebond c_bp[1]",
-          "run 2000", "unfix spin", "set atom * omega 0 0 0",
-          "fix slide all move linear 3 -2 0", "run 500"});
+  s.cmds({"fix spin all move rotate 0.1 0.05 0 0 0 1 8e-4",
+          "thermo_style custom step ebond c_bp[1]", "run 2000", "unfix spin",
+          "set atom * omega 0 0 0", "fix slide all move linear 3 -2 0", "run 500"});
   auto *a = s.lmp->atom;
-  const double fscale = kn() * 2 * R * 1e-9 * 2 * R;    // force of a 1e-9 strain
+  const double fscale = kn() * 2 * R * 1e-9 * 2 * R; // force of a 1e-9 strain
   for (int i = 0; i < a->nlocal; i++) {
     EXPECT_LT(std::hypot(a->f[i][0], a->f[i][1]), fscale);
     EXPECT_LT(std::fabs(a->torque[i][2]), fscale * R);
@@ -123,9 +125,9 @@ TEST(BondParallel, UndampedPairConservesEnergyAndAngularMomentum)
 {
   LammpsSession s;
   two_disks(s, 0.0);
-  s.cmds({"set atom 1 vx 0.2", "set atom 1 vy -0.3", "set atom 2 vy 0.5",
-          "set atom 1 omega 0 0 40", "set atom 2 omega 0 0 -25",
-          "fix nve all nve/sphere disc", "fix 2d all enforce2d", "run 0"});
+  s.cmds({"set atom 1 vx 0.2", "set atom 1 vy -0.3", "set atom 2 vy 0.5", "set atom 1 omega 0 0 40",
+          "set atom 2 omega 0 0 -25", "fix nve all nve/sphere disc", "fix 2d all enforce2d",
+          "run 0"});
   auto *atom = s.lmp->atom;
   auto totals = [&](double &energy, double &lz) {
     energy = s.eval("ebond");
@@ -133,7 +135,8 @@ TEST(BondParallel, UndampedPairConservesEnergyAndAngularMomentum)
     for (int i = 0; i < atom->nlocal; i++) {
       const double m = atom->rmass[i], r = atom->radius[i];
       const double *v = atom->v[i], *x = atom->x[i];
-      energy += 0.5 * m * (v[0] * v[0] + v[1] * v[1]) + 0.25 * m * r * r * atom->omega[i][2] * atom->omega[i][2];
+      energy += 0.5 * m * (v[0] * v[0] + v[1] * v[1]) +
+                0.25 * m * r * r * atom->omega[i][2] * atom->omega[i][2];
       lz += m * (x[0] * v[1] - x[1] * v[0]) + 0.5 * m * r * r * atom->omega[i][2];
     }
   };
@@ -160,20 +163,33 @@ TEST(BondParallel, HexagonalLatticeElasticConstants)
 {
   // bond-only perfect lattice, periodic; affine strain exx = 1e-6, stresses from the virial
   LammpsSession s;
-  s.cmds({"units si", "dimension 2", "boundary p p p", "atom_style hybrid sphere bond",
-          "newton on", "comm_modify vel yes", "lattice hex 0.025",
+  s.cmds({"units si",
+          "dimension 2",
+          "boundary p p p",
+          "atom_style hybrid sphere bond",
+          "newton on",
+          "comm_modify vel yes",
+          "lattice hex 0.025",
           "region box block 0 12 0 7 -0.5 0.5",
           "create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 20",
-          "create_atoms 1 box", "set atom * diameter 0.025", "set atom * density/disc 2500",
-          "mass * 1.0", "pair_style zero 0.04", "pair_coeff * *", "bond_style parallel",
-          "bond_coeff 1 20e9 2.5 1 1 1e12 1e12 0", "create_bonds/contact all btype 1 tol 1e-6",
-          "compute bp all bond/parallel", "thermo_style custom step pxx pyy c_bp[1]", "run 0"});
+          "create_atoms 1 box",
+          "set atom * diameter 0.025",
+          "set atom * density/disc 2500",
+          "mass * 1.0",
+          "pair_style zero 0.04",
+          "pair_coeff * *",
+          "bond_style parallel",
+          "bond_coeff 1 20e9 2.5 1 1 1e12 1e12 0",
+          "create_bonds/contact all btype 1 tol 1e-6",
+          "compute bp all bond/parallel",
+          "thermo_style custom step pxx pyy c_bp[1]",
+          "run 0"});
   const double natoms = static_cast<double>(s.lmp->atom->natoms);
-  EXPECT_EQ(s.eval("c_bp[1]"), 3.0 * natoms);    // six neighbours each, all bonded
+  EXPECT_EQ(s.eval("c_bp[1]"), 3.0 * natoms); // six neighbours each, all bonded
   const double eps = 1e-6;
   s.cmds({"change_box all x scale 1.000001 remap", "run 0"});
   const double c11 = -s.eval("pxx") / eps, c12 = -s.eval("pyy") / eps;
-  const double kn = 20e9, ks = kn / 2.5;    // per-contact stiffness, N/m at unit thickness
+  const double kn = 20e9, ks = kn / 2.5; // per-contact stiffness, N/m at unit thickness
   const double e_exact = 2 * std::sqrt(3.0) * kn * (kn + ks) / (3 * kn + ks);
   const double nu_exact = (kn - ks) / (3 * kn + ks);
   EXPECT_NEAR(e_exact, 28.53e9, 0.01e9);
@@ -190,10 +206,14 @@ TEST(BondParallel, MaterialFilesAreFoundInLammpsPotentialsAndInThePackage)
 {
   const std::string dir = ::testing::TempDir() + "pipedomain_potentials";
   const std::string copy = dir + "/copied.parallel";
-  ASSERT_EQ(std::system(("mkdir -p " + dir + " && cp " PIPEDOMAIN_POTENTIALS_DIR "/sun2022.parallel " + copy).c_str()), 0);
+  ASSERT_EQ(std::system(("mkdir -p " + dir +
+                         " && cp " PIPEDOMAIN_POTENTIALS_DIR "/sun2022.parallel " + copy)
+                            .c_str()),
+            0);
   auto modulus_of = [](const std::string &file) {
     LammpsSession s;
-    s.cmds({"units si", "dimension 2", "atom_style hybrid sphere bond", "region box block 0 1 0 1 -0.5 0.5",
+    s.cmds({"units si", "dimension 2", "atom_style hybrid sphere bond",
+            "region box block 0 1 0 1 -0.5 0.5",
             "create_box 1 box bond/types 1 extra/bond/per/atom 4", "bond_style parallel",
             "bond_coeff 1 file " + file + " rock"});
     return dynamic_cast<LAMMPS_NS::BondParallel *>(s.lmp->force->bond)->params(1).modulus;

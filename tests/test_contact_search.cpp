@@ -13,7 +13,7 @@ TEST(ContactSearch, MatchesBruteForce)
   std::vector<double> x(n), y(n), r(n);
   for (int i = 0; i < n; ++i) {
     x[i] = u(rng);
-    y[i] = u(rng) * 0.5 - 3.0;    // negative coordinates too
+    y[i] = u(rng) * 0.5 - 3.0; // negative coordinates too
     r[i] = ur(rng);
   }
   const double tol = 0.05;

@@ -19,20 +19,22 @@ void expect_valid(const PackingSpec &s, const std::vector<Disk> &d)
     ASSERT_LE(k.x + k.r, s.xhi + 1e-9 * k.r);
     ASSERT_GE(k.y - k.r, s.ylo - 1e-9 * k.r);
     ASSERT_LE(k.y + k.r, s.yhi + 1e-9 * k.r);
-    for (const auto &h : s.holes) ASSERT_GE(std::hypot(k.x - h.x, k.y - h.y), (h.r + k.r) * (1 - 1e-9));
+    for (const auto &h : s.holes)
+      ASSERT_GE(std::hypot(k.x - h.x, k.y - h.y), (h.r + k.r) * (1 - 1e-9));
     x.push_back(k.x);
     y.push_back(k.y);
     r.push_back(k.r);
   }
   // no overlap beyond round-off: every pair closer than (1 - 1e-9)(ri + rj) is an error
-  for (auto [i, j] : find_close_pairs(static_cast<int>(d.size()), x.data(), y.data(), r.data(), 0.0))
+  for (auto [i, j] :
+       find_close_pairs(static_cast<int>(d.size()), x.data(), y.data(), r.data(), 0.0))
     ASSERT_GE(std::hypot(x[j] - x[i], y[j] - y[i]), (r[i] + r[j]) * (1 - 1e-9)) << i << " " << j;
 }
-}    // namespace
+} // namespace
 
 TEST(DiskPacking, PaperColumnReachesPorosity018)
 {
-  PackingSpec s;    // 1 m x 2 m, radii 0.01-0.015 m
+  PackingSpec s; // 1 m x 2 m, radii 0.01-0.015 m
   s.xhi = 1;
   s.yhi = 2;
   for (std::uint64_t seed : {1, 2, 3}) {
@@ -41,7 +43,7 @@ TEST(DiskPacking, PaperColumnReachesPorosity018)
     const auto d = pack_disks(s, &st);
     expect_valid(s, d);
     EXPECT_NEAR(st.porosity, 0.18, 0.01) << "seed " << seed;
-    EXPECT_GT(st.mean_coordination, 3.5);    // each disk placed touching two others
+    EXPECT_GT(st.mean_coordination, 3.5); // each disk placed touching two others
     EXPECT_LT(st.seconds, 120.0);
     // radii stay close to uniform: mean within 2 % of (rmin + rmax) / 2
     double mean = 0;
@@ -115,11 +117,13 @@ TEST(DiskPacking, BadSpecIsRejected)
 // Specs that would hang, overflow or give a porosity above 1 are refused before packing.
 TEST(DiskPacking, SpecsThatCannotGiveASensiblePackingAreRefusedWithTheReason)
 {
-  auto reason = [](const pipedomain::PackingSpec &s) { return s.validate(); };
+  auto reason = [](const pipedomain::PackingSpec &s) {
+    return s.validate();
+  };
   pipedomain::PackingSpec ok;
   EXPECT_EQ(reason(ok), "");
   pipedomain::PackingSpec tiny = ok;
-  tiny.rmin = 1e-6;    // gap filling down to 1e-6 m in a 1 m box: 3e11 disks
+  tiny.rmin = 1e-6; // gap filling down to 1e-6 m in a 1 m box: 3e11 disks
   EXPECT_NE(reason(tiny).find("raise rmin"), std::string::npos) << reason(tiny);
   pipedomain::PackingSpec unbounded = ok;
   unbounded.xhi = INFINITY;

@@ -21,19 +21,23 @@ std::vector<std::string> scene(Scene kind)
   const bool disks = kind != NO_RADIUS;
   std::vector<std::string> s = {"units si"};
   if (kind != THREE_D) s.push_back("dimension 2");
-  s.push_back(kind == THREE_D ? "boundary f f f" : kind == PERIODIC_BONDED ? "boundary p p p" : "boundary f f p");
+  s.push_back(kind == THREE_D           ? "boundary f f f"
+              : kind == PERIODIC_BONDED ? "boundary p p p"
+                                        : "boundary f f p");
   s.push_back(disks ? "atom_style hybrid sphere bond" : "atom_style bond");
   s.push_back("newton on");
   s.push_back(kind == NO_GHOST_VELOCITY ? "comm_modify vel no" : "comm_modify vel yes");
-  s.push_back(kind == THREE_D ? "region box block -1 1 -1 1 -1 1" : "region box block -1 1 -1 1 -0.5 0.5");
+  s.push_back(kind == THREE_D ? "region box block -1 1 -1 1 -1 1"
+                              : "region box block -1 1 -1 1 -0.5 0.5");
   s.push_back("create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8");
   s.push_back("create_atoms 1 single 0 0 0");
   s.push_back("create_atoms 1 single 0.02 0 0");
   if (disks) s.push_back("set atom * diameter 0.02");
   if (kind != NO_RADIUS && kind != THREE_D) s.push_back("set atom * density/disc 2500");
   // the periodic scene keeps the default ghost cutoff (pair cutoff + skin) small
-  s.insert(s.end(), {"mass * 1.0", kind == PERIODIC_BONDED ? "pair_style zero 0.03" : "pair_style zero 0.1",
-                     "pair_coeff * *"});
+  s.insert(s.end(),
+           {"mass * 1.0", kind == PERIODIC_BONDED ? "pair_style zero 0.03" : "pair_style zero 0.1",
+            "pair_coeff * *"});
   if (kind != PLAIN) {
     s.insert(s.end(), {"bond_style parallel", "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80"});
     // create_bonds/contact needs radii and 2D: those scenes bond the pair by hand
@@ -46,21 +50,24 @@ std::vector<std::string> scene(Scene kind)
 struct ErrorCase {
   const char *name;
   Scene setup;
-  std::string bad;       // the command that must fail
-  const char *message;   // regular expression the LAMMPS error must match
+  std::string bad;     // the command that must fail
+  const char *message; // regular expression the LAMMPS error must match
 };
 
 const std::string material_file = std::string(PIPEDOMAIN_POTENTIALS_DIR) + "/sun2022.parallel";
 
 const ErrorCase cases[] = {
-    {"BondCoeffArgumentCount", BONDED, "bond_coeff 1 20e9 2.5 1", "Bond_coeff for bond style parallel takes"},
+    {"BondCoeffArgumentCount", BONDED, "bond_coeff 1 20e9 2.5 1",
+     "Bond_coeff for bond style parallel takes"},
     {"BondCoeffNonPositiveModulus", BONDED, "bond_coeff 1 -20e9 2.5 1 1 2e8 1e8 80",
      "bond style parallel: bond modulus must be > 0"},
-    {"BondCoeffZeroStrength", BONDED, "bond_coeff 1 20e9 2.5 1 1 0 1e8 80", "tensile strength must be > 0"},
+    {"BondCoeffZeroStrength", BONDED, "bond_coeff 1 20e9 2.5 1 1 0 1e8 80",
+     "tensile strength must be > 0"},
     {"BondCoeffMissingMaterial", BONDED, "bond_coeff 1 file " + material_file + " granite",
      "material 'granite' not found"},
     {"BondCoeffMissingFile", BONDED, "bond_coeff 1 file nope.parallel rock",
-     "cannot open material file nope.parallel \\(tried nope.parallel, .*potentials/nope.parallel\\)"},
+     "cannot open material file nope.parallel \\(tried nope.parallel, "
+     ".*potentials/nope.parallel\\)"},
     {"BondStyleUnknownKeyword", PLAIN, "bond_style parallel smooth yes",
      "Bond style parallel: unknown keyword 'smooth'"},
     {"BondStyleNeedsRadius", NO_RADIUS, "run 0",
@@ -88,86 +95,114 @@ const ErrorCase cases[] = {
     {"PolygonKeywordWithoutValue", BONDED, "compute n all pipedomain/polygon contacts",
      "keyword contacts needs 1 value\\(s\\), 0 given"},
     {"PolygonIs2DOnly", THREE_D, "compute n all pipedomain/polygon", "requires a 2d simulation"},
-    {"PolygonNeedsRadius", NO_RADIUS, "compute n all pipedomain/polygon", "requires atom attribute radius"},
+    {"PolygonNeedsRadius", NO_RADIUS, "compute n all pipedomain/polygon",
+     "requires atom attribute radius"},
     {"PolygonGroupWithoutBonds", PLAIN,
-     "compute n all pipedomain/polygon\nthermo_style custom step c_n[1]\nrun 0", "group all has no bonds"},
+     "compute n all pipedomain/polygon\nthermo_style custom step c_n[1]\nrun 0",
+     "group all has no bonds"},
     {"PolygonGhostCutoffTooSmall", PERIODIC_BONDED,
      "compute n all pipedomain/polygon\nthermo_style custom step c_n[1]\nrun 0",
      "ghost cutoff .* is too small for pipes up to .* use comm_modify cutoff"},
-    {"FlowUnknownKeyword", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n viscosity 1",
+    {"FlowUnknownKeyword", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n viscosity 1",
      "Unknown fix pipedomain keyword: viscosity"},
-    {"FlowZeroViscosity", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n mu 0", "mu must be > 0"},
-    {"FlowNegativeKs", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n storage -6e9 0.18 2e9",
+    {"FlowZeroViscosity", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n mu 0",
+     "mu must be > 0"},
+    {"FlowNegativeKs", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n storage -6e9 0.18 2e9",
      "Ks must be > 0"},
-    {"FlowZeroKf", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n storage 6e9 0.18 0",
+    {"FlowZeroKf", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n storage 6e9 0.18 0",
      "Kf must be > 0"},
-    {"FlowPorosityOutOfRange", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n storage 6e9 1.2 2e9",
+    {"FlowPorosityOutOfRange", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n storage 6e9 1.2 2e9",
      "porosity must be in \\(0, 1\\)"},
     {"FlowMissingCompute", BONDED, "fix f all pipedomain nope", "no compute with ID nope"},
     {"FlowWrongCompute", BONDED, "compute c all bond/parallel\nfix f all pipedomain c",
      "compute c is not a pipedomain/polygon compute"},
-    {"FlowUnknownRegion", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n pressure top 1e6",
+    {"FlowUnknownRegion", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n pressure top 1e6",
      "region top does not exist"},
     {"FlowBadLaw", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n law darcy",
      "law must be one of flow, incompressible, classic, not darcy"},
-    {"FlowBadSolver", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n solver newton",
+    {"FlowBadSolver", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n solver newton",
      "solver must be one of explicit, implicit, steady, auto, not newton"},
-    {"FlowUnknownLinearSolver", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n linear petsc",
+    {"FlowUnknownLinearSolver", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n linear petsc",
      "linear petsc is unknown; choose one of: auto, eigen, eigen/cg, hypre"},
-    {"FlowBadTolerance", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n tolerance 0",
+    {"FlowBadTolerance", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n tolerance 0",
      "tolerance must be in \\(0, 1\\)"},
     {"FlowBadMaxiter", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n maxiter 0",
      "maxiter must be in 1-2147483647, not 0"},
-    {"FlowBadNonconverged", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n nonconverged stop",
+    {"FlowBadNonconverged", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n nonconverged stop",
      "nonconverged must be one of warn, error, not stop"},
     {"FlowBadOrder", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n order 3",
      "order \\(1 backward Euler, 2 BDF2\\) must be in 1-2, not 3"},
-    {"FlowZeroFluidStep", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n fluid/dt 0",
-     "fluid/dt must be > 0"},
-    {"FlowStageNotAVariable", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n stage settled",
+    {"FlowZeroFluidStep", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n fluid/dt 0", "fluid/dt must be > 0"},
+    {"FlowStageNotAVariable", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n stage settled",
      "stage needs v_name of an equal-style variable"},
     {"FlowStageVariableMissing", BONDED,
-     "compute n all pipedomain/polygon\nfix f all pipedomain n stage v_nope\nrun 0", "stage variable nope does not exist"},
-    {"FlowBadStageMax", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n stage/max 0",
+     "compute n all pipedomain/polygon\nfix f all pipedomain n stage v_nope\nrun 0",
+     "stage variable nope does not exist"},
+    {"FlowBadStageMax", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n stage/max 0",
      "stage/max must be in 1-2147483647, not 0"},
-    {"FlowBadSubstepsMax", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n substeps/max 0",
+    {"FlowBadSubstepsMax", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n substeps/max 0",
      "substeps/max must be in 1-2147483647, not 0"},
     {"WriteNeedsPolygonCompute", BONDED, "compute c all bond/parallel\nwrite_pipedomain c x.vtk",
      "compute c is not a pipedomain/polygon compute"},
     // numbers that overflow, values in the wrong place, things that do not exist
-    {"FlowInfiniteViscosity", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n mu 1e400",
+    {"FlowInfiniteViscosity", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n mu 1e400",
      "mu must be a finite number, not 1e400"},
     {"FlowInfinitePressure", BONDED,
-     "region r block INF INF INF INF INF INF\ncompute n all pipedomain/polygon\nfix f all pipedomain n pressure r 1e400",
+     "region r block INF INF INF INF INF INF\ncompute n all pipedomain/polygon\nfix f all "
+     "pipedomain n pressure r 1e400",
      "pressure must be a finite number, not 1e400"},
-    {"FlowInfiniteStorageModulus", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n storage 1e400 0.18 2e9",
+    {"FlowInfiniteStorageModulus", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n storage 1e400 0.18 2e9",
      "Ks must be a finite number, not 1e400"},
     {"FlowValueWhereKeywordExpected", BONDED,
      "compute n all pipedomain/polygon\nfix f all pipedomain n aperture 1e-5 1e6 0.1 1e-6",
      "'1e-6' stands where a keyword is expected; is it one value too many for keyword aperture\\?"},
-    {"FlowBondTypeThatDoesNotExist", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n aperture/type 3 1e-4",
+    {"FlowBondTypeThatDoesNotExist", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n aperture/type 3 1e-4",
      "aperture/type bond type 3 does not exist \\(bond types are 1-1\\)"},
     {"FlowStorageBondTypeThatDoesNotExist", BONDED,
      "compute n all pipedomain/polygon\nfix f all pipedomain n storage/type 2 6e9 0.18 2e9",
      "storage/type bond type 2 does not exist"},
-    {"FlowMonitorOutsideBox", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n monitor 5 0",
+    {"FlowMonitorOutsideBox", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n monitor 5 0",
      "monitor point \\(5, 0\\) is outside the box"},
-    {"FlowIntegerOverflow", BONDED, "compute n all pipedomain/polygon\nfix f all pipedomain n every 99999999999",
+    {"FlowIntegerOverflow", BONDED,
+     "compute n all pipedomain/polygon\nfix f all pipedomain n every 99999999999",
      "every must be in 1-2147483647, not 99999999999"},
-    {"BondCoeffInfiniteModulus", BONDED, "bond_coeff 1 1e400 2.5 1 1 2e8 1e8 80", "bond modulus must be a finite number"},
+    {"BondCoeffInfiniteModulus", BONDED, "bond_coeff 1 1e400 2.5 1 1 2e8 1e8 80",
+     "bond modulus must be a finite number"},
     {"PolygonMaxpipesTooLarge", BONDED, "compute n all pipedomain/polygon maxpipes 2000000000",
      "maxpipes must be in 3-64, not 2000000000"},
-    {"CoincidentAtomsAreNotBonded", PLAIN, "create_atoms 1 single 0 0 0\nset atom 3 diameter 0.02\n"
-     "create_bonds/contact all btype 1", "atoms 1 and 3 coincide"},
+    {"CoincidentAtomsAreNotBonded", PLAIN,
+     "create_atoms 1 single 0 0 0\nset atom 3 diameter 0.02\n"
+     "create_bonds/contact all btype 1",
+     "atoms 1 and 3 coincide"},
     {"ZeroLengthBondInARun", PLAIN,
      "bond_style parallel\nbond_coeff 1 20e9 2.5 1 1 2e8 1e8 80\ncreate_atoms 1 single 0 0 0\n"
-     "set atom 3 diameter 0.02\ncreate_bonds single/bond 1 1 3\nrun 0", "bond 1-3 has zero length"},
+     "set atom 3 diameter 0.02\ncreate_bonds single/bond 1 1 3\nrun 0",
+     "bond 1-3 has zero length"},
     {"BondLongerThanTheGhostCutoff", PLAIN,
      "bond_style parallel\nbond_coeff 1 20e9 2.5 1 1 2e8 1e8 80\ncreate_atoms 1 single 0.9 0 0\n"
      "set atom 3 diameter 0.02\ncreate_bonds single/bond 1 1 3\nrun 0",
      "bond 1-3 is 0.9 long, more than the ghost cutoff .*Check the data file"},
-    {"BondStyleParallelInHybrid", PLAIN, "bond_style hybrid parallel harmonic\nbond_coeff 1 parallel 20e9 2.5 1 1 2e8 1e8 80\n"
-     "create_bonds single/bond 1 1 2\nrun 0", "cannot be a sub-style of bond_style hybrid"},
+    {"BondStyleParallelInHybrid", PLAIN,
+     "bond_style hybrid parallel harmonic\nbond_coeff 1 parallel 20e9 2.5 1 1 2e8 1e8 80\n"
+     "create_bonds single/bond 1 1 2\nrun 0",
+     "cannot be a sub-style of bond_style hybrid"},
     {"BondStyleParallelWithBondBreak", BONDED, "fix bb all bond/break 1 1 0.05\nrun 0",
      "fix bb \\(bond/break\\) cannot be used with it"},
     {"PolygonInfiniteVoidArea", BONDED, "compute n all pipedomain/polygon void/area 1e400",
@@ -186,7 +221,7 @@ void run_until_error(const ErrorCase &c)
   }
   s.cmd(c.bad.substr(start));
 }
-}    // namespace
+} // namespace
 
 class Errors : public ::testing::TestWithParam<ErrorCase> {};
 
@@ -198,4 +233,6 @@ TEST_P(Errors, EndInANamedLammpsError)
 }
 
 INSTANTIATE_TEST_SUITE_P(BadInput, Errors, ::testing::ValuesIn(cases),
-                         [](const ::testing::TestParamInfo<ErrorCase> &info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<ErrorCase> &info) {
+                           return info.param.name;
+                         });

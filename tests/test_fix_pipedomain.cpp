@@ -20,9 +20,10 @@ TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
   write_hex_columns(data, ncol, nrow, R);
   const double ytop = 2 * R * (nrow - 1) - 2.5 * R, ybot = 2.5 * R;
   LammpsSession s;
-  s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no",
-                    {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
-                     "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
+  s.cmds(
+      flow_model(data, "pressure top 1e6 pressure bot 0 forces no",
+                 {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
+                  "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
   s.cmd("timestep 1000");
   s.cmd("run 300");
   // the innermost fixed levels: the domain centroids nearest to the bands' edges
@@ -34,15 +35,16 @@ TEST(FixPipedomain, HexColumnSteadyFluxIsExact)
   const double sigma = A0 * A0 * A0 / (24.0 * std::sqrt(3.0) * MU * R);
   const double width = std::sqrt(3.0) * R * (ncol - 1);
   const double exact = sigma * P0 / (lo - hi) * width;
-  EXPECT_NEAR(s.eval("f_flow[19]"), exact, 1e-9 * exact);     // in at the top
-  EXPECT_NEAR(s.eval("f_flow[20]"), -exact, 1e-9 * exact);    // out at the bottom
+  EXPECT_NEAR(s.eval("f_flow[19]"), exact, 1e-9 * exact);  // in at the top
+  EXPECT_NEAR(s.eval("f_flow[20]"), -exact, 1e-9 * exact); // out at the bottom
   EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
 
   // a0 by bond type: twice the aperture, 8 times the flux (cubic law)
   LammpsSession t;
-  t.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no aperture/type 1 2e-5",
-                    {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
-                     "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
+  t.cmds(
+      flow_model(data, "pressure top 1e6 pressure bot 0 forces no aperture/type 1 2e-5",
+                 {"region top block INF INF " + std::to_string(ytop) + " INF INF INF units box",
+                  "region bot block INF INF INF " + std::to_string(ybot) + " INF INF units box"}));
   t.cmds({"timestep 1000", "run 300"});
   EXPECT_NEAR(t.eval("f_flow[19]"), 8 * exact, 1e-9 * 8 * exact);
 }
@@ -53,7 +55,8 @@ TEST(FixPipedomain, UniformPressureGivesNoNetForceInside)
   const std::string data = tmp("hexu.data");
   write_hex_columns(data, ncol, nrow, R);
   LammpsSession s;
-  s.cmds(flow_model(data, "pressure everywhere 1e6", {"region everywhere block INF INF INF INF INF INF"}));
+  s.cmds(flow_model(data, "pressure everywhere 1e6",
+                    {"region everywhere block INF INF INF INF INF INF"}));
   s.cmd("run 0");
   auto *fix = flow_fix(s);
   double **x = s.lmp->atom->x;
@@ -61,13 +64,13 @@ TEST(FixPipedomain, UniformPressureGivesNoNetForceInside)
   int inside = 0, rim = 0;
   for (int i = 0; i < s.lmp->atom->nlocal; ++i) {
     const double *f = fix->array_atom[i];
-    EXPECT_NEAR(f[0], P0, 1e-9 * P0);    // pore pressure: the mean of its domains
+    EXPECT_NEAR(f[0], P0, 1e-9 * P0); // pore pressure: the mean of its domains
     if (x[i][0] > 0.5 * R && x[i][0] < w - 0.5 * R && x[i][1] > 1.5 * R && x[i][1] < h - 1.5 * R) {
       ++inside;
       EXPECT_NEAR(f[1], 0.0, 1e-12 * P0 * R);
       EXPECT_NEAR(f[2], 0.0, 1e-12 * P0 * R);
     } else if (std::hypot(f[1], f[2]) > 0.1 * P0 * R) {
-      ++rim;    // pushed outwards: nothing balances the pore pressure there
+      ++rim; // pushed outwards: nothing balances the pore pressure there
     }
   }
   EXPECT_GT(inside, 50);
@@ -77,7 +80,8 @@ TEST(FixPipedomain, UniformPressureGivesNoNetForceInside)
 TEST(FixPipedomain, SubcyclesTenTimesOverTheBoundAndBalancesMass)
 {
   LammpsSession s;
-  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no", column_regions()));
+  s.cmds(
+      flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no", column_regions()));
   s.cmd("run 0");
   const double bound = s.eval("f_flow[8]");
   ASSERT_GT(bound, 0.0);
@@ -94,18 +98,20 @@ TEST(FixPipedomain, SubcyclesTenTimesOverTheBoundAndBalancesMass)
   // static geometry: stored and inflow are the same sums in another order (measured 0);
   // 1e-12 allows the round-off of ~6000 sub-steps
   EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));
-  RecordProperty("rel_stored_vs_inflow", sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
+  RecordProperty("rel_stored_vs_inflow",
+                 sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
 }
 
 TEST(FixPipedomain, JustBelowTheBoundIsStableWithoutSubcycling)
 {
   LammpsSession s;
-  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no safety 1", column_regions()));
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no safety 1",
+                    column_regions()));
   s.cmd("run 0");
   s.cmd("timestep " + std::to_string(0.98 * s.eval("f_flow[8]")));
   s.cmd("run 2000");
   EXPECT_EQ(s.eval("f_flow[9]"), 1);
-  EXPECT_GE(s.eval("f_flow[5]"), -1e-9 * P0);    // monotone: no under- or overshoot
+  EXPECT_GE(s.eval("f_flow[5]"), -1e-9 * P0); // monotone: no under- or overshoot
   EXPECT_LE(s.eval("f_flow[6]"), P0 * (1 + 1e-12));
   EXPECT_GT(s.eval("f_flow[7]"), 0.1 * P0);
 }
@@ -130,16 +136,15 @@ TEST_P(FixPipedomainRestart, ContinuesTheRun)
   {
     LammpsSession s;
     s.cmds(flow_model(data, args, regions));
-    s.cmds({"timestep 20", "run 100",
-            "write_restart " + restart});
+    s.cmds({"timestep 20", "run 100", "write_restart " + restart});
   }
   LammpsSession s;
-  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *"});
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
+          "pair_coeff * *"});
   s.cmds(regions);
   s.cmds({"compute net all pipedomain/polygon",
           "fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + args,
-          "thermo_style custom step f_flow[*]",
-          "run 100"});
+          "thermo_style custom step f_flow[*]", "run 100"});
   const auto after = all_pressures(s, MPI_COMM_WORLD);
   ASSERT_EQ(after.size(), cont.size());
   double pmax = 0.0;
@@ -157,7 +162,8 @@ namespace {
 void restart_with_maxpipes(const std::string &restart, int maxpipes)
 {
   LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
-  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03", "pair_coeff * *",
+  s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
+          "pair_coeff * *",
           "compute net all pipedomain/polygon maxpipes " + std::to_string(maxpipes), "run 0"});
 }
 } // namespace
@@ -170,9 +176,10 @@ TEST(FixPipedomainRestartDeath, OtherMaxpipesNamesTheKeywordAndTheValueToUse)
     s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0", column_regions()));
     s.cmds({"timestep 20", "run 2", "write_restart " + restart});
   }
-  EXPECT_DEATH(restart_with_maxpipes(restart, 16),
-               "face records in the restart file have 12 slots per atom, this run 16: set maxpipes of "
-               "compute pipedomain/polygon to 12");
+  EXPECT_DEATH(
+      restart_with_maxpipes(restart, 16),
+      "face records in the restart file have 12 slots per atom, this run 16: set maxpipes of "
+      "compute pipedomain/polygon to 12");
 }
 
 TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
@@ -181,17 +188,20 @@ TEST(FixPipedomain, InjectionIsStoredExactlyAndVariablesRamp)
   // stored; the rate is an equal-style variable switched on at step 10
   LammpsSession s;
   s.cmds(flow_model(random_column(), "inject mid v_q forces no",
-                    {"region mid block INF INF 0.25 0.35 INF INF units box", "variable q equal (step>=10)*1e-9"}));
+                    {"region mid block INF INF 0.25 0.35 INF INF units box",
+                     "variable q equal (step>=10)*1e-9"}));
   s.cmd("run 0");
   s.cmd("timestep " + std::to_string(0.5 * s.eval("f_flow[8]")));
   s.cmd("run 9");
   EXPECT_EQ(s.eval("f_flow[3]"), 0.0);
   s.cmd("run 400");
   const double dt = s.lmp->update->dt;
-  EXPECT_NEAR(s.eval("f_flow[19]"), 1e-9, 1e-21);                  // the condition's rate
+  EXPECT_NEAR(s.eval("f_flow[19]"), 1e-9, 1e-21); // the condition's rate
   EXPECT_NEAR(s.eval("f_flow[3]"), 1e-9 * 400 * dt, 1e-12 * 1e-9 * 400 * dt);
-  EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));    // measured 5.6e-15
-  RecordProperty("rel_stored_vs_injected", sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
+  EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"),
+              1e-12 * s.eval("f_flow[3]")); // measured 5.6e-15
+  RecordProperty("rel_stored_vs_injected",
+                 sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
   EXPECT_GT(s.eval("f_flow[6]"), 0.0);
   EXPECT_GE(s.eval("f_flow[5]"), 0.0);
 }
@@ -201,13 +211,14 @@ TEST(FixPipedomain, BoundaryPipesCarryTheReservoirPressure)
   // the reservoir behind the top face and the drain below the bottom reach the sample
   // through the boundary pipes of the outer void only
   LammpsSession s;
-  s.cmds(flow_model(random_column(), "boundary top 1e6 boundary bot 0 forces no", column_regions()));
+  s.cmds(
+      flow_model(random_column(), "boundary top 1e6 boundary bot 0 forces no", column_regions()));
   s.cmd("run 0");
   s.cmd("timestep " + std::to_string(20 * s.eval("f_flow[8]")));
   s.cmd("run 3000");
   const double in = s.eval("f_flow[19]"), out = s.eval("f_flow[20]");
   EXPECT_GT(in, 0.0);
-  EXPECT_NEAR(in, -out, 1e-6 * in);    // steady: what enters at the top leaves at the bottom
+  EXPECT_NEAR(in, -out, 1e-6 * in); // steady: what enters at the top leaves at the bottom
   EXPECT_GT(s.eval("f_flow[5]"), 0.0);
   EXPECT_LT(s.eval("f_flow[6]"), P0);
   EXPECT_NEAR(s.eval("f_flow[7]"), 0.5 * P0, 0.1 * P0);
@@ -217,10 +228,11 @@ TEST(FixPipedomain, BoundaryPipesCarryTheReservoirPressure)
 TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
 {
   LammpsSession s;
-  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no", column_regions()));
+  s.cmds(
+      flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no", column_regions()));
   s.cmds({"timestep 50", "run 300"});
   const auto before = all_pressures(s, MPI_COMM_WORLD);
-  s.cmds(cut_bonds(0.08, 0.12, 0.28, 0.32));    // the faces there merge: a rebuild
+  s.cmds(cut_bonds(0.08, 0.12, 0.28, 0.32)); // the faces there merge: a rebuild
   EXPECT_EQ(network(s)->global[LAMMPS_NS::FixPipedomainNetwork::REBUILDS], 2);
   const auto after = all_pressures(s, MPI_COMM_WORLD);
   int kept = 0;
@@ -263,7 +275,8 @@ TEST(FixPipedomain, CavityPressurePushesItsRimOutwards)
   const std::string c = std::to_string(xc) + " " + std::to_string(yc);
   LammpsSession s;
   auto scene = data_scene(data, "f f p", 0.15);
-  scene.insert(scene.end(), {"region hole cylinder z " + c + " 0.12 INF INF units box", "delete_atoms region hole",
+  scene.insert(scene.end(), {"region hole cylinder z " + c + " 0.12 INF INF units box",
+                             "delete_atoms region hole",
                              "region rim cylinder z " + c + " 0.16 INF INF units box"});
   auto m = bonded_model();
   scene.insert(scene.end(), m.begin(), m.end());
@@ -272,7 +285,7 @@ TEST(FixPipedomain, CavityPressurePushesItsRimOutwards)
                              "fix flow all pipedomain net mu 0.8 boundary rim 1e6",
                              "thermo_style custom step f_flow[*] c_net[2] c_net[11]", "run 0"});
   s.cmds(scene);
-  ASSERT_EQ(s.eval("c_net[2]"), 2);    // the outer boundary and the cavity
+  ASSERT_EQ(s.eval("c_net[2]"), 2); // the outer boundary and the cavity
   auto *fix = flow_fix(s);
   double **x = s.lmp->atom->x;
   double fx = 0.0, fy = 0.0, gross = 0.0;
@@ -289,7 +302,7 @@ TEST(FixPipedomain, CavityPressurePushesItsRimOutwards)
       // outwards: normal to the local rim segment, which on a hexagonal lattice leans at
       // most 60 deg from the radius (cos > 0.5); 0.45 leaves room for the lattice's jags
       EXPECT_GT(f[1] * rx + f[2] * ry, 0.45 * mag * std::hypot(rx, ry));
-      EXPECT_LT(std::hypot(rx, ry), 0.16);                                      // on the rim
+      EXPECT_LT(std::hypot(rx, ry), 0.16); // on the rim
     }
   }
   EXPECT_GT(pushed, 20);
@@ -315,7 +328,9 @@ TEST(FixPipedomain, SetupReportCountsTheDomainsOfEachCondition)
     }
   }
   const std::string text = file_text(log);
-  EXPECT_NE(text.find("Fix pipedomain flow: " + std::to_string(domains) + " domains"), std::string::npos) << text;
+  EXPECT_NE(text.find("Fix pipedomain flow: " + std::to_string(domains) + " domains"),
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("pressure top 1e6: " + std::to_string(top) + " domains"), std::string::npos);
   EXPECT_NE(text.find("pressure bot 0: " + std::to_string(bottom) + " domains"), std::string::npos);
   EXPECT_NE(text.find("where regions overlap the first listed wins"), std::string::npos);

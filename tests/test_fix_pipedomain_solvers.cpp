@@ -348,8 +348,10 @@ TEST(FixPipedomainSolvers, FluidStepFromAVariableIsEvaluatedAtEachUpdate)
 {
   LammpsSession s;
   s.cmd("variable dtf equal 100*step");
-  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no solver implicit fluid/dt v_dtf every 2",
-                    column_regions()));
+  s.cmds(
+      flow_model(random_column(),
+                 "pressure top 1e6 pressure bot 0 forces no solver implicit fluid/dt v_dtf every 2",
+                 column_regions()));
   s.cmds({"timestep 1e-6", "run 10"});
   // updates at steps 2, 4, ..., 10: 100 x (2 + 4 + 6 + 8 + 10) s
   EXPECT_EQ(s.eval("f_flow[10]"), 100.0 * 30);
@@ -360,7 +362,8 @@ void run_with_a_fluid_step_of_zero()
 {
   LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
   s.cmd("variable dtf equal 0*step");
-  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no solver implicit fluid/dt v_dtf",
+  s.cmds(flow_model(random_column(),
+                    "pressure top 1e6 pressure bot 0 forces no solver implicit fluid/dt v_dtf",
                     column_regions()));
   s.cmds({"timestep 1e-6", "run 2"});
 }
@@ -368,7 +371,8 @@ void run_with_a_fluid_step_of_zero()
 
 TEST(FixPipedomainSolvers, FluidStepVariableOfZeroIsAnError)
 {
-  EXPECT_DEATH(run_with_a_fluid_step_of_zero(), "fluid/dt variable dtf is 0 at step 1; it must be a finite number > 0");
+  EXPECT_DEATH(run_with_a_fluid_step_of_zero(),
+               "fluid/dt variable dtf is 0 at step 1; it must be a finite number > 0");
 }
 
 namespace {
@@ -406,13 +410,15 @@ void run_with_a_pressure_no_rock_holds()
   LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
   s.cmds(flow_model(random_column(), "pressure top 1e30 pressure bot 0 forces yes solver implicit",
                     column_regions()));
-  s.cmds({"fix integrate all nve/sphere disc", "fix plane all enforce2d", "timestep 1e-5", "run 200"});
+  s.cmds(
+      {"fix integrate all nve/sphere disc", "fix plane all enforce2d", "timestep 1e-5", "run 200"});
 }
 } // namespace
 
 TEST(FixPipedomainSolvers, PressuresOrAreasThatAreNotFiniteEndTheRunWithTheCause)
 {
-  EXPECT_DEATH(run_with_a_pressure_no_rock_holds(),
-               "domain pressures or areas are not finite after the fluid update of step .* boundary "
-               "values up to 1e\\+30 Pa");
+  EXPECT_DEATH(
+      run_with_a_pressure_no_rock_holds(),
+      "domain pressures or areas are not finite after the fluid update of step .* boundary "
+      "values up to 1e\\+30 Pa");
 }

@@ -11,8 +11,9 @@ int main(int argc, char **argv)
   int me = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   // only rank 0 reports, so a parallel run prints one summary
-  if (me != 0) delete ::testing::UnitTest::GetInstance()->listeners().Release(
-      ::testing::UnitTest::GetInstance()->listeners().default_result_printer());
+  if (me != 0)
+    delete ::testing::UnitTest::GetInstance()->listeners().Release(
+        ::testing::UnitTest::GetInstance()->listeners().default_result_printer());
   const int rc = RUN_ALL_TESTS();
   int all = 0;
   MPI_Allreduce(&rc, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);

@@ -1,8 +1,8 @@
 // The same bonded specimen under compression on 1 rank and on all ranks of this run, and a
 // run restarted halfway against the continuous one: per-atom results agree to round-off.
 #include "disk_packing.h"
-#include "mpi_workdir.h"
 #include "lammps_session.h"
+#include "mpi_workdir.h"
 
 #include "library.h"
 
@@ -14,10 +14,19 @@
 #include <unistd.h>
 
 namespace {
-int rank() { return world_rank(); }
-std::string workdir() { return mpi_workdir(); }
+int rank()
+{
+  return world_rank();
+}
+std::string workdir()
+{
+  return mpi_workdir();
+}
 
-std::string specimen() { return shared_packing("specimen.data", 0.25, 0.5, 5); }
+std::string specimen()
+{
+  return shared_packing("specimen.data", 0.25, 0.5, 5);
+}
 
 // Model definition shared by the fresh and the restarted run (pair style after read_restart).
 // contacts: granular contact in parallel with the bonds, or bonds alone.
@@ -28,28 +37,35 @@ std::vector<std::string> model(bool contacts)
     pair = {"pair_style granular",
             "pair_coeff * * hooke 2.0e10 0.0 tangential linear_history 8.0e9 0.0 0.5"};
   std::vector<std::string> rest = {
-          // undamped: a velocity-dependent force sees v(n) in LAMMPS's setup but v(n-1/2) in
-          // the step, so any damping fix makes a restarted run differ at O(dt); local damping
-          // also switches with sign(v), turning round-off into O(alpha F) jumps
-          "timestep 2e-7", "fix integrate rock nve/sphere disc",
-          "fix mtop top move linear 0 -0.2 0", "fix mbot bot move linear 0 0.2 0",
-          "fix plane all enforce2d", "compute bp all bond/parallel",
-          "thermo_style custom step ebond c_bp[1] c_bp[2] c_bp[3]", "thermo 100"};
+      // undamped: a velocity-dependent force sees v(n) in LAMMPS's setup but v(n-1/2) in
+      // the step, so any damping fix makes a restarted run differ at O(dt); local damping
+      // also switches with sign(v), turning round-off into O(alpha F) jumps
+      "timestep 2e-7",
+      "fix integrate rock nve/sphere disc",
+      "fix mtop top move linear 0 -0.2 0",
+      "fix mbot bot move linear 0 0.2 0",
+      "fix plane all enforce2d",
+      "compute bp all bond/parallel",
+      "thermo_style custom step ebond c_bp[1] c_bp[2] c_bp[3]",
+      "thermo 100"};
   pair.insert(pair.end(), rest.begin(), rest.end());
   return pair;
 }
 
 void build(LammpsSession &s, const std::string &data, bool contacts)
 {
-  s.cmds({"units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond", "newton on",
-          "comm_modify vel yes",
-          "read_data " + data + " extra/bond/types 1 extra/bond/per/atom 10 extra/special/per/atom 40",
-          "mass * 1.0", "set type * density/disc 2500", "bond_style parallel",
-          "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80"});
-  s.cmds({"pair_style granular", "pair_coeff * * hooke 2.0e10 0.0 tangential linear_history 8.0e9 0.0 0.5",
+  s.cmds(
+      {"units si", "dimension 2", "boundary f f p", "atom_style hybrid sphere bond", "newton on",
+       "comm_modify vel yes",
+       "read_data " + data + " extra/bond/types 1 extra/bond/per/atom 10 extra/special/per/atom 40",
+       "mass * 1.0", "set type * density/disc 2500", "bond_style parallel",
+       "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80"});
+  s.cmds({"pair_style granular",
+          "pair_coeff * * hooke 2.0e10 0.0 tangential linear_history 8.0e9 0.0 0.5",
           "create_bonds/contact all btype 1 tol 1e-6", "special_bonds lj/coul 1 1 1",
-          "region rtop block INF INF 0.47 INF INF INF", "region rbot block INF INF INF 0.03 INF INF",
-          "group top region rtop", "group bot region rbot", "group platens union top bot",
+          "region rtop block INF INF 0.47 INF INF INF",
+          "region rbot block INF INF INF 0.03 INF INF", "group top region rtop",
+          "group bot region rbot", "group platens union top bot",
           "group rock subtract all platens"});
   s.cmds(model(contacts));
 }
@@ -101,8 +117,8 @@ void share(Snapshot &s, int n)
   MPI_Bcast(&s.broken, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
 }
 
-constexpr int kSteps = 1000;    // strain 1.6e-4: elastic, far from the first bond failure
-}    // namespace
+constexpr int kSteps = 1000; // strain 1.6e-4: elastic, far from the first bond failure
+} // namespace
 
 // Decomposition and restart change only the order of sums. Over this elastic, undamped run
 // the measured relative differences in v and omega are <= 2e-14 (bitwise 0 for a restart of

@@ -13,12 +13,21 @@
 #include <unistd.h>
 
 namespace {
-int rank() { return world_rank(); }
-std::string workdir() { return mpi_workdir(); }
+int rank()
+{
+  return world_rank();
+}
+std::string workdir()
+{
+  return mpi_workdir();
+}
 
 constexpr double W = 0.5, H = 0.4;
 
-std::string packing() { return shared_packing("pack.data", W, H, 11); }
+std::string packing()
+{
+  return shared_packing("pack.data", W, H, 11);
+}
 
 // The sample sits in a box periodic in x (its sides are not bonded across): drifting it
 // by a box length in x takes every particle through every subdomain and back to the start.
@@ -34,8 +43,8 @@ void build(LammpsSession &s, const std::string &data)
 void drift(LammpsSession &s)
 {
   // W / (1 m/s * 1e-3 s) steps: exactly one box length
-  s.cmds({"fix drift all move linear 1.0 0.0 0.0", "run " + std::to_string(static_cast<int>(W / 1e-3)),
-          "unfix drift"});
+  s.cmds({"fix drift all move linear 1.0 0.0 0.0",
+          "run " + std::to_string(static_cast<int>(W / 1e-3)), "unfix drift"});
 }
 
 std::vector<DomainRow> share(std::vector<DomainRow> rows)
@@ -60,7 +69,7 @@ void expect_same(const std::vector<DomainRow> &a, const std::vector<DomainRow> &
     EXPECT_NEAR(a[k].cy, b[k].cy, 1e-12);
   }
 }
-}    // namespace
+} // namespace
 
 TEST(MpiPolygon, SameNetworkOnOneAndManyRanksBeforeAndAfterDrift)
 {

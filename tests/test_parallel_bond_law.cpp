@@ -22,7 +22,7 @@ ParallelBondParams rock(double phi = 80.0)
   return p;
 }
 constexpr double R1 = 0.0125, R2 = 0.01;
-}    // namespace
+} // namespace
 
 TEST(ParallelBondLaw, SectionFromRadii)
 {
@@ -36,7 +36,7 @@ TEST(ParallelBondLaw, SectionFromRadii)
 
 TEST(ParallelBondLaw, TensileFailureAtStrengthTimesArea)
 {
-  const ParallelBondParams p = rock(0.0);    // phi = 0 keeps Mohr-Coulomb out of the way
+  const ParallelBondParams p = rock(0.0); // phi = 0 keeps Mohr-Coulomb out of the way
   const BondSection b = bond_section(p, R1, R2);
   const double d0 = R1 + R2, dc = p.tensile_strength / b.kn;
   for (double f : {1.0 - 1e-6, 1.0 + 1e-6}) {
@@ -70,7 +70,7 @@ TEST(ParallelBondLaw, ShearFailureFollowsMohrCoulomb)
   const ParallelBondParams p = rock(30.0);
   const BondSection b = bond_section(p, R1, R2);
   const double d0 = R1 + R2;
-  for (double sigma_n : {0.0, -20e6, -80e6, 5e6}) {    // tension positive
+  for (double sigma_n : {0.0, -20e6, -80e6, 5e6}) { // tension positive
     const double tau_c = p.cohesion - sigma_n * std::tan(30.0 * M_PI / 180.0);
     const double d = d0 + sigma_n / b.kn;
     for (double f : {1.0 - 1e-6, 1.0 + 1e-6}) {
@@ -110,14 +110,14 @@ TEST(ParallelBondLaw, BendingFailureWhenMomentStressReachesStrength)
 TEST(ParallelBondLaw, RigidMotionProducesNoForce)
 {
   const ParallelBondParams p = rock();
-  const double d0 = R1 + R2 + 1e-4;    // a gap: lever arms must still cancel exactly
+  const double d0 = R1 + R2 + 1e-4; // a gap: lever arms must still cancel exactly
   ParallelBondState s = initial_state(d0, 0.0);
-  const double step = 0.01;    // rad per step, 400 steps > a half turn
+  const double step = 0.01; // rad per step, 400 steps > a half turn
   for (int k = 1; k <= 400; ++k) {
     const double th = k * step;
     advance_state(s, d0 * std::cos(th), d0 * std::sin(th), step, step);
     const ParallelBondResult r = evaluate_bond(p, R1, R2, s, d0 * std::cos(th), d0 * std::sin(th));
-    const double scale = bond_section(p, R1, R2).kn * 2 * R2 * 1e-12 * d0;    // 1e-12 strain
+    const double scale = bond_section(p, R1, R2).kn * 2 * R2 * 1e-12 * d0; // 1e-12 strain
     ASSERT_LT(std::hypot(r.fx, r.fy), scale) << k;
     ASSERT_LT(std::fabs(r.torque_i) + std::fabs(r.torque_j), scale * d0) << k;
   }

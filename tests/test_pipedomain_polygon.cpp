@@ -49,7 +49,8 @@ struct CoreReference {
   std::vector<double> domain_areas;
 };
 
-CoreReference core_reference(LammpsSession &s, double tol, const std::vector<std::pair<int, int>> *only = nullptr)
+CoreReference core_reference(LammpsSession &s, double tol,
+                             const std::vector<std::pair<int, int>> *only = nullptr)
 {
   const int n = static_cast<int>(s.lmp->atom->natoms);
   std::vector<double> x(3 * n), r(n), px(n), py(n);
@@ -89,7 +90,8 @@ void expect_same_areas(const std::vector<double> &a, const std::vector<double> &
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-12 * b[k]);
 }
 
-void start(LammpsSession &s, const std::vector<std::string> &scene, const std::string &compute_args = "")
+void start(LammpsSession &s, const std::vector<std::string> &scene,
+           const std::string &compute_args = "")
 {
   s.cmds(scene);
   s.cmds(bonded_model());
@@ -98,7 +100,7 @@ void start(LammpsSession &s, const std::vector<std::string> &scene, const std::s
   s.cmd("run 0");
 }
 
-}    // namespace
+} // namespace
 
 TEST(PipedomainPolygon, HexLatticeExact)
 {
@@ -147,8 +149,8 @@ TEST(PipedomainPolygon, HoleIsOneCavityWithBoundaryPipes)
   scene.push_back("delete_atoms region hole");
   start(s, scene);
   EXPECT_EQ(s.eval("c_net[2]"), 2);
-  EXPECT_GT(s.eval("c_net[11]"), 60);    // the cavity's vertex count: well above void/vertices
-  EXPECT_EQ(s.eval("c_net[10]"), 3);     // and every domain a triangle
+  EXPECT_GT(s.eval("c_net[11]"), 60); // the cavity's vertex count: well above void/vertices
+  EXPECT_EQ(s.eval("c_net[10]"), 3);  // and every domain a triangle
   EXPECT_NEAR(s.eval("c_net[6]") / (std::sqrt(3.0) * R * R), s.eval("c_net[1]"), 1e-9);
   EXPECT_NEAR(s.eval("c_net[6]+c_net[7]"), s.eval("c_net[8]"), 1e-12 * s.eval("c_net[8]"));
   EXPECT_GT(s.eval("c_net[7]"), M_PI * 0.25 * 0.25);
@@ -189,7 +191,7 @@ TEST(PipedomainPolygon, RebuildsOnlyWhenPipesChange)
   EXPECT_EQ(s.eval("c_net[9]"), 2);
   const auto after = all_domains(net, MPI_COMM_WORLD);
   EXPECT_LT(after.size(), before.size());
-  EXPECT_GT(s.eval("c_net[10]"), 12);    // the cut region is one large domain now
+  EXPECT_GT(s.eval("c_net[10]"), 12); // the cut region is one large domain now
   EXPECT_NEAR(s.eval("c_net[6]+c_net[7]"), s.eval("c_net[8]"), 1e-12 * s.eval("c_net[8]"));
   int kept = 0;
   for (const auto &a : after) kept += std::binary_search(before.begin(), before.end(), a);
@@ -207,7 +209,6 @@ TEST(PipedomainPolygon, RebuildsOnlyWhenPipesChange)
   auto *fresh = network(s, "net2");
   EXPECT_EQ(fresh->num_domains(), net->num_domains());
   for (int t : fresh->side_type) EXPECT_EQ(t, 1);
-
 }
 
 TEST(PipedomainPolygon, RestartKeepsIds)
@@ -277,8 +278,9 @@ TEST(PipedomainPolygon, ContactsKeywordMakesTouchingPairsPipes)
   const auto ref = all_domains(network(bonded), MPI_COMM_WORLD);
   LammpsSession touching;
   touching.cmds(data_scene(data));
-  touching.cmds({"mass * 1.0", "set type * density/disc 2500", "pair_style zero 0.03", "pair_coeff * *",
-                 "bond_style zero", "bond_coeff *", "compute net all pipedomain/polygon contacts yes tol 1e-6",
+  touching.cmds({"mass * 1.0", "set type * density/disc 2500", "pair_style zero 0.03",
+                 "pair_coeff * *", "bond_style zero", "bond_coeff *",
+                 "compute net all pipedomain/polygon contacts yes tol 1e-6",
                  "thermo_style custom step c_net[*]", "run 0"});
   const auto got = all_domains(network(touching), MPI_COMM_WORLD);
   ASSERT_EQ(got.size(), ref.size());

@@ -48,7 +48,8 @@ Graph hex_lattice(int nx, int ny, double R, double x0 = 0.0, double y0 = 0.0)
 {
   Graph g;
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) g.add_vertex(x0 + 2 * R * i + (j % 2) * R, y0 + std::sqrt(3.0) * R * j, R);
+    for (int i = 0; i < nx; ++i)
+      g.add_vertex(x0 + 2 * R * i + (j % 2) * R, y0 + std::sqrt(3.0) * R * j, R);
   g.bond_touching(1e-9);
   return g;
 }
@@ -70,11 +71,12 @@ void expect_euler(const Graph &g, const DomainNetwork &n)
   EXPECT_EQ(V - E + (bounded + 1), 1 + n.components);
 }
 
-}    // namespace
+} // namespace
 
 TEST(PolygonGeometry, SquareFarFromOriginKeepsDigits)
 {
-  const double x[] = {1e3, 1e3 + 1e-2, 1e3 + 1e-2, 1e3}, y[] = {-5e2, -5e2, -5e2 + 1e-2, -5e2 + 1e-2};
+  const double x[] = {1e3, 1e3 + 1e-2, 1e3 + 1e-2, 1e3},
+               y[] = {-5e2, -5e2, -5e2 + 1e-2, -5e2 + 1e-2};
   const auto g = polygon_geometry(4, x, y);
   // exact area of the rectangle the rounded inputs describe (differences of nearby doubles
   // are exact); a shoelace sum about the origin would be off by ~1e3 * 5e2 * eps = 1e-10
@@ -98,7 +100,7 @@ TEST(DomainNetwork, HexLatticeTrianglesExact)
   EXPECT_EQ(n.cavities, 0);
   EXPECT_EQ(n.outer, 1);
   for (int f = 0; f < n.faces.num_faces(); ++f)
-    if (n.face_class[f] == DOMAIN) {  
+    if (n.face_class[f] == DOMAIN) {
       EXPECT_EQ(n.faces.size(f), 3);
       EXPECT_NEAR(n.geometry[f].area, std::sqrt(3.0) * R * R, 1e-12 * R * R);
     }
@@ -139,9 +141,7 @@ TEST(DomainNetwork, LatticeWithHoleHasOneCavity)
   ASSERT_EQ(n.cavities, 1);
   int cavity = -1;
   for (int f = 0; f < n.faces.num_faces(); ++f) {
-    if (n.face_class[f] == DOMAIN) {
-      EXPECT_NEAR(n.geometry[f].area, std::sqrt(3.0), 1e-12);
-    }
+    if (n.face_class[f] == DOMAIN) { EXPECT_NEAR(n.geometry[f].area, std::sqrt(3.0), 1e-12); }
     if (n.face_class[f] == CAVITY) cavity = f;
   }
   // the hole is a polygon through the rim centres: between the circle of the removed
@@ -155,7 +155,8 @@ TEST(DomainNetwork, LatticeWithHoleHasOneCavity)
               1e-12 * sum_area(n, DOMAIN));
   // the cavity's rim: each of its edges is a boundary pipe, like the outer rim
   int rim = 0;
-  for (std::size_t k = 0; k < n.edges.size(); ++k) rim += (n.left[k] == cavity) + (n.right[k] == cavity);
+  for (std::size_t k = 0; k < n.edges.size(); ++k)
+    rim += (n.left[k] == cavity) + (n.right[k] == cavity);
   EXPECT_EQ(rim, n.faces.size(cavity));
   EXPECT_EQ(n.boundary_pipes, rim + 2 * (nx - 1) + 2 * (ny - 1));
 }
@@ -223,7 +224,7 @@ TEST(DomainNetwork, DegenerateGraphs)
   EXPECT_EQ(n.planarity.duplicates, 1);
   EXPECT_EQ(n.planarity.degenerate, 1);
   EXPECT_EQ(n.planarity.conflicts, 0);
-  EXPECT_EQ(n.domains, 3);    // square (with the dangling edge inside), triangle, 5-7-8-9
+  EXPECT_EQ(n.domains, 3); // square (with the dangling edge inside), triangle, 5-7-8-9
   EXPECT_EQ(n.components, 2);
   expect_euler(g, n);
   // the dangling edge lies inside the square's domain; the bridge lies in the outer face
@@ -248,7 +249,7 @@ TEST(DomainNetwork, CrossingEdgesDropTheWorseRanked)
   for (int k = 0; k < 4; ++k) g.add_edge(k, (k + 1) % 4);
   g.add_edge(0, 2);
   g.add_edge(1, 3);
-  g.rank[5].priority = g.rank[4].priority - 1e-3;    // 1-3 is the closer contact
+  g.rank[5].priority = g.rank[4].priority - 1e-3; // 1-3 is the closer contact
   const auto n = g.network();
   EXPECT_EQ(n.planarity.conflicts, 1);
   EXPECT_FALSE(n.planarity.kept[4]);
@@ -262,8 +263,8 @@ TEST(DomainNetwork, CrossingEdgesDropTheWorseRanked)
   t.add_vertex(1, 0);
   t.add_vertex(1, 1);
   t.add_edge(0, 1);
-  t.add_edge(2, 3);    // touches 0-1 at its midpoint
-  t.add_edge(0, 2);    // overlaps 0-1 from vertex 0
+  t.add_edge(2, 3); // touches 0-1 at its midpoint
+  t.add_edge(0, 2); // overlaps 0-1 from vertex 0
   t.rank[0].priority = 2.0;
   const auto m = t.network();
   EXPECT_EQ(m.planarity.conflicts, 1);
@@ -313,7 +314,8 @@ TEST(FaceStitching, OuterFaceFromScatteredPiecesAndBrokenChains)
   rec.erase(rec.begin() + 5);
   for (const auto &f : stitch_faces(rec)) EXPECT_FALSE(f.closed);
   // a cycle whose edge vectors do not sum to zero wraps around a periodic box
-  std::vector<OpenHalfEdge> band = {{1, 2, 3, 0, 0, 1, 0}, {2, 3, 1, 1, 0, 1, 0}, {3, 1, 2, 2, 0, 1, 0}};
+  std::vector<OpenHalfEdge> band = {
+      {1, 2, 3, 0, 0, 1, 0}, {2, 3, 1, 1, 0, 1, 0}, {3, 1, 2, 2, 0, 1, 0}};
   auto w = stitch_faces(band);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_TRUE(w[0].closed);
@@ -330,8 +332,9 @@ TEST(FaceIdentity, IdsKeptForUnchangedCyclesAndFreshOnesIndependentOfHistory)
   // the face at 20 changed its cycle (new hash) and an old record holds slot 1 for another
   // target: kept ids stay, the changed face gets a free slot
   const std::vector<FaceRecord> old = {{11, 0xa, 84}, {35, 0xc, 85}};
-  const auto next = assign_face_ids(7, 12, old, {{11, 0xa, -1}, {20, 0xd, -1}, {35, 0xc, -1}}, partners);
+  const auto next =
+      assign_face_ids(7, 12, old, {{11, 0xa, -1}, {20, 0xd, -1}, {35, 0xc, -1}}, partners);
   EXPECT_EQ(next[0], 84);
   EXPECT_EQ(next[2], 85);
-  EXPECT_EQ(next[1], 86);    // slot 1 is taken by the kept face at 35
+  EXPECT_EQ(next[1], 86); // slot 1 is taken by the kept face at 35
 }

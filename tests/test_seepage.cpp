@@ -17,7 +17,6 @@
 using namespace pipedomain;
 using namespace seepage_lattice;
 
-
 TEST(ApertureLaw, BranchesMeetAtTouchAndHalveAtF0)
 {
   ApertureLaw law;
@@ -32,7 +31,7 @@ TEST(ApertureLaw, BranchesMeetAtTouchAndHalveAtF0)
   EXPECT_DOUBLE_EQ(law.aperture(-1.0, 1e-3), 1.5e-5);
   EXPECT_NEAR(conductance(1e-5, 1.0 / 1.2, 0.025), 1e-15 / (12 / 1.2 * 0.025), 1e-30);
   Storage s;
-  EXPECT_NEAR(s.coefficient(UpdateLaw::FLOW), 2.5667e-10, 1e-14);    // doc/theory.md: 2.567e-10
+  EXPECT_NEAR(s.coefficient(UpdateLaw::FLOW), 2.5667e-10, 1e-14); // doc/theory.md: 2.567e-10
 }
 
 TEST(PressureUpdate, SingleDomainAgainstReservoirIsExact)
@@ -88,7 +87,8 @@ TEST(PressureUpdate, ClassicLawRespondsToVolumeChange)
   // an undrained domain squeezed by dV: dP = -Kf dV / V (the term Eq. 8 does not have)
   const double V = 1e-3, kf = 2e9;
   const std::vector<int> first = {0, 0};
-  const std::vector<double> vol = {V}, sto = {Storage{6e9, 0.18, kf}.coefficient(UpdateLaw::CLASSIC)};
+  const std::vector<double> vol = {V},
+                            sto = {Storage{6e9, 0.18, kf}.coefficient(UpdateLaw::CLASSIC)};
   DomainSet s;
   s.n = 1;
   s.first = first.data();
@@ -185,14 +185,12 @@ TEST(PressureUpdate, HexLatticeSteadyFluxIsExact)
       const int o = n.other[k];
       if (o >= 0 && n.cy[d] > ymid && n.cy[o] < ymid) flux += n.cond[k] * (p[d] - p[o]);
     }
-  const double width = std::sqrt(3.0) * R * 8;    // between the straight side columns
+  const double width = std::sqrt(3.0) * R * 8; // between the straight side columns
   const double sigma = a * a * a / (24.0 * std::sqrt(3.0) * mu * R);
   EXPECT_NEAR(flux, sigma * P0 / (lo - hi) * width, 1e-9 * flux);
   // and the field is linear in between
   for (int d = 0; d < nd; ++d)
-    if (!n.fixed[d]) {
-      EXPECT_NEAR(p[d], P0 * (n.cy[d] - hi) / (lo - hi), 1e-6 * P0);
-    }
+    if (!n.fixed[d]) { EXPECT_NEAR(p[d], P0 * (n.cy[d] - hi) / (lo - hi), 1e-6 * P0); }
 }
 
 TEST(PressureUpdate, BoundIsSharpOnTheHexLattice)

@@ -433,7 +433,7 @@ TEST(ImplicitSolve, ApertureJumpOfOneHundredInOneStepStaysInRangeAndConserves)
   const double dt = 1e3 * stable_dt(pb.net.set());
   std::vector<double> p(pb.size(), 0.0);
   for (int n = 0; n < 3; ++n) ASSERT_TRUE(advance(pb, p, dt, "hypre", MPI_COMM_WORLD).converged);
-  Problem opened = faulted_column(1e6);    // the same network, the band 1e6 times more conductive
+  Problem opened = faulted_column(1e6); // the same network, the band 1e6 times more conductive
   double in = 0.0, v0 = stored(opened, p), allowed = 0.0;
   for (int n = 0; n < 3; ++n) {
     double most = 0.0;

@@ -1,6 +1,6 @@
 #include "bond_parallel.h"
-#include "pipedomain_citation.h"
 #include "fix_bond_parallel_state.h"
+#include "pipedomain_citation.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -57,9 +57,12 @@ void BondParallel::settings(int narg, char **arg)
   while (iarg < narg) {
     if (strcmp(arg[iarg], "break") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Bond style parallel: keyword break needs yes or no");
-      if (strcmp(arg[iarg + 1], "yes") == 0) breakflag = 1;
-      else if (strcmp(arg[iarg + 1], "no") == 0) breakflag = 0;
-      else error->all(FLERR, "Bond style parallel: break must be yes or no, not '{}'", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        breakflag = 1;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        breakflag = 0;
+      else
+        error->all(FLERR, "Bond style parallel: break must be yes or no, not '{}'", arg[iarg + 1]);
       iarg += 2;
     } else {
       error->all(FLERR, "Bond style parallel: unknown keyword '{}' (expected: break)", arg[iarg]);
@@ -139,7 +142,8 @@ void BondParallel::coeff(int narg, char **arg)
   } else {
     error->all(FLERR,
                "Bond_coeff for bond style parallel takes 'N Eb kappa lambda beta sigma_c c phi' "
-               "or 'N file FILE MATERIAL' ({} arguments given)", narg);
+               "or 'N file FILE MATERIAL' ({} arguments given)",
+               narg);
   }
   const std::string bad = p.validate();
   if (!bad.empty()) error->all(FLERR, "Bond_coeff for bond style parallel: {}", bad);
@@ -166,13 +170,16 @@ void BondParallel::init_style()
   // its bond records are found by slot on each atom and the seepage styles read its forces
   // through force->bond: as a sub-style of hybrid neither holds
   if (force->bond != this)
-    error->all(FLERR, "Bond style parallel cannot be a sub-style of bond_style hybrid; use it alone "
-                      "(bond types of other materials take their own bond_coeff)");
+    error->all(FLERR,
+               "Bond style parallel cannot be a sub-style of bond_style hybrid; use it alone "
+               "(bond types of other materials take their own bond_coeff)");
   // it breaks its own bonds (keyword break); fix bond/break would delete them behind its records
   for (int k = 0; k < modify->nfix; ++k)
     if (utils::strmatch(modify->fix[k]->style, "^bond/break"))
-      error->all(FLERR, "Bond style parallel breaks its own bonds (bond_style parallel break yes); "
-                        "fix {} (bond/break) cannot be used with it", modify->fix[k]->id);
+      error->all(FLERR,
+                 "Bond style parallel breaks its own bonds (bond_style parallel break yes); "
+                 "fix {} (bond/break) cannot be used with it",
+                 modify->fix[k]->id);
 
   int ifix = modify->find_fix(STATE_FIX_ID);
   if (ifix < 0) {
@@ -180,7 +187,8 @@ void BondParallel::init_style()
     ifix = modify->find_fix(STATE_FIX_ID);
   }
   fix_state = dynamic_cast<FixBondParallelState *>(modify->fix[ifix]);
-  if (!fix_state) error->all(FLERR, "Bond style parallel: fix {} has the wrong style", STATE_FIX_ID);
+  if (!fix_state)
+    error->all(FLERR, "Bond style parallel: fix {} has the wrong style", STATE_FIX_ID);
 
   types.assign(coeffs.begin(), coeffs.end());
   check_bond_reach();
@@ -213,11 +221,15 @@ void BondParallel::check_bond_reach()
   MPI_Allreduce(&here, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   // the ghost cutoff this run will have: the neighbour lists are set up after the bond
   // style, so Comm cannot tell yet; the pair style's cutoff is known (Force::init order)
-  const double cut = std::max(comm->cutghostuser, (force->pair ? force->pair->cutforce : 0.0) + neighbor->skin);
+  const double cut =
+      std::max(comm->cutghostuser, (force->pair ? force->pair->cutforce : 0.0) + neighbor->skin);
   if (all.r > cut && comm->me == all.rank)
-    error->one(FLERR, "Bond style parallel: bond {}-{} is {:.6g} long, more than the ghost cutoff {:.6g}: "
-               "its atoms will not find each other (Bond atoms missing). Check the data file (atoms far "
-               "from their partners, lost image flags) or raise comm_modify cutoff", a, b, all.r, cut);
+    error->one(
+        FLERR,
+        "Bond style parallel: bond {}-{} is {:.6g} long, more than the ghost cutoff {:.6g}: "
+        "its atoms will not find each other (Bond atoms missing). Check the data file (atoms far "
+        "from their partners, lost image flags) or raise comm_modify cutoff",
+        a, b, all.r, cut);
 }
 
 double BondParallel::equilibrium_distance(int /*type*/)
@@ -291,12 +303,16 @@ void BondParallel::compute(int eflag, int vflag)
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
     const int m = find_slot(i, tag[j], type);
-    if (m < 0) error->one(FLERR, "Bond style parallel: bond {}-{} not stored on atom {}", tag[i], tag[j], tag[i]);
+    if (m < 0)
+      error->one(FLERR, "Bond style parallel: bond {}-{} not stored on atom {}", tag[i], tag[j],
+                 tag[i]);
 
     const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
     if (dx == 0.0 && dy == 0.0)
-      error->one(FLERR, "Bond style parallel: bond {}-{} has zero length (the two atoms coincide: "
-                 "duplicate atoms in the data file?)", tag[i], tag[j]);
+      error->one(FLERR,
+                 "Bond style parallel: bond {}-{} has zero length (the two atoms coincide: "
+                 "duplicate atoms in the data file?)",
+                 tag[i], tag[j]);
     bool fresh;
     double *rec = fix_state->record(i, m, fresh);
     ParallelBondState s;
@@ -309,7 +325,8 @@ void BondParallel::compute(int eflag, int vflag)
     }
     store(s, rec);
 
-    const ParallelBondResult r = pipedomain::evaluate_bond(types[type], radius[i], radius[j], s, dx, dy);
+    const ParallelBondResult r =
+        pipedomain::evaluate_bond(types[type], radius[i], radius[j], s, dx, dy);
 
     if (breakflag && moving && r.failure != BondFailure::none) {
       const double d = std::sqrt(dx * dx + dy * dy);
@@ -347,7 +364,8 @@ bool BondParallel::evaluate_slot(int i, int m, ParallelBondResult &result)
   if (j < 0) return false;
   j = domain->closest_image(i, j);
   const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
-  result = pipedomain::evaluate_bond(types[type], atom->radius[i], atom->radius[j], load(rec), dx, dy);
+  result =
+      pipedomain::evaluate_bond(types[type], atom->radius[i], atom->radius[j], load(rec), dx, dy);
   return true;
 }
 
@@ -373,8 +391,8 @@ void BondParallel::write_restart(FILE *fp)
   write_restart_settings(fp);
   for (int t = 1; t <= atom->nbondtypes; t++) {
     const ParallelBondParams &p = coeffs[t];
-    const double v[7] = {p.modulus, p.stiffness_ratio, p.radius_factor, p.moment_factor,
-                         p.tensile_strength, p.cohesion, p.friction_angle};
+    const double v[7] = {p.modulus,          p.stiffness_ratio, p.radius_factor, p.moment_factor,
+                         p.tensile_strength, p.cohesion,        p.friction_angle};
     fwrite(v, sizeof(double), 7, fp);
   }
 }
@@ -416,9 +434,8 @@ void BondParallel::write_data(FILE *fp)
 {
   for (int t = 1; t <= atom->nbondtypes; t++) {
     const ParallelBondParams &p = coeffs[t];
-    fprintf(fp, "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", t, p.modulus,
-            p.stiffness_ratio, p.radius_factor, p.moment_factor, p.tensile_strength, p.cohesion,
-            p.friction_angle);
+    fprintf(fp, "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", t, p.modulus, p.stiffness_ratio,
+            p.radius_factor, p.moment_factor, p.tensile_strength, p.cohesion, p.friction_angle);
   }
 }
 
@@ -430,7 +447,8 @@ static const double *record_of(FixBondParallelState *st, const Atom *atom, int i
 {
   if (!st) return nullptr;
   const double *rec = st->raw(i, m);
-  return static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m] ? rec : nullptr;
+  return static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m] ? rec
+                                                                                          : nullptr;
 }
 
 double BondParallel::compressive_force(int i, int m) const

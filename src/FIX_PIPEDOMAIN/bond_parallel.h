@@ -52,7 +52,7 @@ class BondParallel : public Bond, public BondLoadSource {
 
  protected:
   std::vector<pipedomain::ParallelBondParams> coeffs;
-  std::vector<pipedomain::ParallelBondType> types;    // coeffs prepared, rebuilt by init_style
+  std::vector<pipedomain::ParallelBondType> types; // coeffs prepared, rebuilt by init_style
   int breakflag;
   double max_radius;
   class FixBondParallelState *fix_state;
@@ -65,7 +65,7 @@ class BondParallel : public Bond, public BondLoadSource {
   void tally(int i, int j, int nlocal, double energy, double dx, double dy, double fx, double fy);
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -29,10 +29,24 @@ class ComputeBondParallel : public Compute {
   double memory_usage() override;
 
  private:
-  enum Value { ATOM1, ATOM2, TYPE, STATUS, FN, FS, MOMENT, SIGMA, TAU, RATIO, LENGTH,
-               BREAK_STEP, BREAK_X, BREAK_Y };
+  enum Value {
+    ATOM1,
+    ATOM2,
+    TYPE,
+    STATUS,
+    FN,
+    FS,
+    MOMENT,
+    SIGMA,
+    TAU,
+    RATIO,
+    LENGTH,
+    BREAK_STEP,
+    BREAK_X,
+    BREAK_Y
+  };
   std::vector<int> values;
-  int which;    // ALL, INTACT or BROKEN bonds in the local array
+  int which; // ALL, INTACT or BROKEN bonds in the local array
   class BondParallel *bond;
   double **alocal;
   double *vlocal;
@@ -40,7 +54,7 @@ class ComputeBondParallel : public Compute {
   double counts[5];
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -20,31 +20,36 @@ using namespace LAMMPS_NS;
 namespace {
 struct Rule {
   bool by_region;
-  int ilo, ihi, jlo, jhi;    // atom-type ranges (by_region false)
-  Region *region;            // (by_region true)
+  int ilo, ihi, jlo, jhi; // atom-type ranges (by_region false)
+  Region *region;         // (by_region true)
   int btype;
 };
-}    // namespace
+} // namespace
 
 void CreateBondsContact::command(int narg, char **arg)
 {
-  const char *usage = "create_bonds/contact group-ID btype N [tol T] [types I J N]... [region ID N]...";
+  const char *usage =
+      "create_bonds/contact group-ID btype N [tol T] [types I J N]... [region ID N]...";
   if (narg < 3) error->all(FLERR, "Illegal create_bonds/contact command: {}", usage);
   if (domain->box_exist == 0)
     error->all(FLERR, "Create_bonds/contact command before simulation box is defined");
-  if (domain->dimension != 2) error->all(FLERR, "Create_bonds/contact is 2D only (dimension 2 required)");
+  if (domain->dimension != 2)
+    error->all(FLERR, "Create_bonds/contact is 2D only (dimension 2 required)");
   if (atom->avec->bonds_allow == 0 || atom->molecular != Atom::MOLECULAR)
-    error->all(FLERR, "Create_bonds/contact requires an atom style with bonds (e.g. hybrid sphere bond)");
+    error->all(FLERR,
+               "Create_bonds/contact requires an atom style with bonds (e.g. hybrid sphere bond)");
   if (!atom->radius_flag) error->all(FLERR, "Create_bonds/contact requires per-atom radius");
 
   const int igroup = group->find(arg[0]);
   if (igroup < 0) error->all(FLERR, "Create_bonds/contact: group {} does not exist", arg[0]);
   const int groupbit = group->bitmask[igroup];
-  if (strcmp(arg[1], "btype") != 0) error->all(FLERR, "Illegal create_bonds/contact command: {}", usage);
+  if (strcmp(arg[1], "btype") != 0)
+    error->all(FLERR, "Illegal create_bonds/contact command: {}", usage);
   const int nbt = atom->nbondtypes;
   auto bond_type = [&](const char *s) {
     const int t = utils::inumeric(FLERR, s, false, lmp);
-    if (t < 1 || t > nbt) error->all(FLERR, "Create_bonds/contact: bond type {} is not in 1-{}", t, nbt);
+    if (t < 1 || t > nbt)
+      error->all(FLERR, "Create_bonds/contact: bond type {} is not in 1-{}", t, nbt);
     return t;
   };
   const int default_type = bond_type(arg[2]);
@@ -53,7 +58,8 @@ void CreateBondsContact::command(int narg, char **arg)
   for (int iarg = 3; iarg < narg;) {
     if (strcmp(arg[iarg], "tol") == 0 && iarg + 2 <= narg) {
       tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (tol < 0.0 || tol > 0.5) error->all(FLERR, "Create_bonds/contact: tol must be in [0, 0.5], got {}", tol);
+      if (tol < 0.0 || tol > 0.5)
+        error->all(FLERR, "Create_bonds/contact: tol must be in [0, 0.5], got {}", tol);
       iarg += 2;
     } else if (strcmp(arg[iarg], "types") == 0 && iarg + 4 <= narg) {
       Rule r{false, 0, 0, 0, 0, nullptr, 0};
@@ -64,11 +70,13 @@ void CreateBondsContact::command(int narg, char **arg)
       iarg += 4;
     } else if (strcmp(arg[iarg], "region") == 0 && iarg + 3 <= narg) {
       const int ireg = domain->find_region(arg[iarg + 1]);
-      if (ireg < 0) error->all(FLERR, "Create_bonds/contact: region {} does not exist", arg[iarg + 1]);
+      if (ireg < 0)
+        error->all(FLERR, "Create_bonds/contact: region {} does not exist", arg[iarg + 1]);
       rules.push_back({true, 0, 0, 0, 0, domain->regions[ireg], bond_type(arg[iarg + 2])});
       iarg += 3;
     } else {
-      error->all(FLERR, "Create_bonds/contact: unknown or incomplete keyword '{}': {}", arg[iarg], usage);
+      error->all(FLERR, "Create_bonds/contact: unknown or incomplete keyword '{}': {}", arg[iarg],
+                 usage);
     }
   }
 
@@ -88,7 +96,8 @@ void CreateBondsContact::command(int narg, char **arg)
   if (comm->nprocs > 1 || domain->xperiodic || domain->yperiodic) {
     const double cut = comm->get_comm_cutoff();
     if (cut < reach)
-      error->all(FLERR, "Create_bonds/contact: ghost cutoff {:.6g} is below the contact reach "
+      error->all(FLERR,
+                 "Create_bonds/contact: ghost cutoff {:.6g} is below the contact reach "
                  "{:.6g}; use comm_modify cutoff {:.6g} or a pair style with that cutoff",
                  cut, reach, reach * 1.01);
   }
@@ -120,8 +129,10 @@ void CreateBondsContact::command(int narg, char **arg)
     int bt = default_type;
     const double d = std::hypot(xs[j] - xs[i], ys[j] - ys[i]);
     if (d <= 1e-9 * (rs[i] + rs[j]))
-      error->one(FLERR, "Create_bonds/contact: atoms {} and {} coincide (distance {:.3g}); a bond "
-                 "between them has no direction (duplicate atoms in the data file?)", tag[i], tag[j], d);
+      error->one(FLERR,
+                 "Create_bonds/contact: atoms {} and {} coincide (distance {:.3g}); a bond "
+                 "between them has no direction (duplicate atoms in the data file?)",
+                 tag[i], tag[j], d);
     const double li = rs[i] + 0.5 * (d - rs[i] - rs[j]);
     const double cx = xs[i] + li * (xs[j] - xs[i]) / d, cy = ys[i] + li * (ys[j] - ys[i]) / d;
     for (const Rule &r : rules) {
@@ -135,8 +146,10 @@ void CreateBondsContact::command(int narg, char **arg)
       }
     }
     if (atom->num_bond[i] == atom->bond_per_atom)
-      error->one(FLERR, "Create_bonds/contact: atom {} already has {} bonds; reserve more slots "
-                 "with extra/bond/per/atom", tag[i], atom->bond_per_atom);
+      error->one(FLERR,
+                 "Create_bonds/contact: atom {} already has {} bonds; reserve more slots "
+                 "with extra/bond/per/atom",
+                 tag[i], atom->bond_per_atom);
     const int m = atom->num_bond[i]++;
     atom->bond_type[i][m] = bt;
     atom->bond_atom[i][m] = tag[j];

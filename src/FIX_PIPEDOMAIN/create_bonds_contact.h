@@ -23,7 +23,7 @@ class CreateBondsContact : public Command {
   void command(int, char **) override;
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

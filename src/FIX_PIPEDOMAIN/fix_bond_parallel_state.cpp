@@ -16,7 +16,7 @@ int slots_or_fail(LAMMPS *lmp, int narg)
     lmp->error->all(FLERR, "Fix BOND/PARALLEL/STATE requires bonds (atom style with bonds)");
   return lmp->atom->bond_per_atom;
 }
-}    // namespace
+} // namespace
 
 FixBondParallelState::FixBondParallelState(LAMMPS *lmp, int narg, char **arg) :
     PerAtomRecordFix(lmp, narg, arg, slots_or_fail(lmp, narg), NFIELD, "Bond parallel states",
@@ -50,4 +50,3 @@ double *FixBondParallelState::record(int i, int m, bool &fresh)
   fresh = true;
   return rec;
 }
-

@@ -26,8 +26,21 @@ class FixBondParallelState : public PerAtomRecordFix {
   // Fields of one record. STATUS: 0 intact, 1 broken in tension, 2 broken in shear.
   // FN: normal force of the last evaluation (tension positive, 0 once broken), which the
   // seepage fix reads for the aperture of the pipe.
-  enum Field { PARTNER, D0, NX, NY, ALPHA_I, ALPHA_J, STATUS, BREAK_STEP, BREAK_X, BREAK_Y,
-               BOND_TYPE, FN, NFIELD };
+  enum Field {
+    PARTNER,
+    D0,
+    NX,
+    NY,
+    ALPHA_I,
+    ALPHA_J,
+    STATUS,
+    BREAK_STEP,
+    BREAK_X,
+    BREAK_Y,
+    BOND_TYPE,
+    FN,
+    NFIELD
+  };
 
   FixBondParallelState(class LAMMPS *, int, char **);
 
@@ -38,10 +51,10 @@ class FixBondParallelState : public PerAtomRecordFix {
   double *raw(int i, int m) { return data[i] + m * NFIELD; }
 
  private:
-  int nslot;    // bond slots per atom (atom->bond_per_atom)
+  int nslot; // bond slots per atom (atom->bond_per_atom)
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -28,10 +28,10 @@ class FixDampingLocal : public Fix {
 
  private:
   double alpha_force, alpha_moment;
-  double dissipated;    // power removed by the damping in the last step, all ranks
+  double dissipated; // power removed by the damping in the last step, all ranks
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

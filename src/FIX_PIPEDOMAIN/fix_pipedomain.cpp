@@ -28,9 +28,9 @@
 
 #include <algorithm>
 #include <climits>
-#include <functional>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <unordered_map>
 
 using namespace LAMMPS_NS;
@@ -38,20 +38,19 @@ using namespace FixConst;
 using namespace pipedomain;
 
 namespace {
-constexpr int NOUT = 4;    // per-atom scratch: pressure sum, domain count, fx, fy
+constexpr int NOUT = 4; // per-atom scratch: pressure sum, domain count, fx, fy
 }
 
 FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), compute_id(nullptr), net(nullptr), table(nullptr), mu(1e-3),
     law(UpdateLaw::FLOW), contact_kn(0.0), forces_on(1), every(1), safety(0.9), p_initial(0.0),
-    local_pipes(0), tables_fresh(false),
- fluid_time(0.0), inflow_total(0.0),
-    stored_added(0.0), dvolume_total(0.0), dt_bound(0.0), substeps(0), comm_mode(COMM_TABLE),
-    nslot(0), nmax_loads(0), loads(nullptr), nmax_out(0), out(nullptr), out_atom(nullptr),
-    nrows(0), rows(nullptr)
+    local_pipes(0), tables_fresh(false), fluid_time(0.0), inflow_total(0.0), stored_added(0.0),
+    dvolume_total(0.0), dt_bound(0.0), substeps(0), comm_mode(COMM_TABLE), nslot(0), nmax_loads(0),
+    loads(nullptr), nmax_out(0), out(nullptr), out_atom(nullptr), nrows(0), rows(nullptr)
 {
   cite_pipedomain_paper(lmp);
-  if (narg < 4) error->all(FLERR, "Illegal fix pipedomain command: fix ID group pipedomain compute-ID ...");
+  if (narg < 4)
+    error->all(FLERR, "Illegal fix pipedomain command: fix ID group pipedomain compute-ID ...");
   if (domain->dimension != 2) error->all(FLERR, "Fix pipedomain requires a 2d simulation");
   compute_id = utils::strdup(arg[3]);
   int local_every = 0;
@@ -89,90 +88,191 @@ void FixPipedomain::parse_keywords(int narg, char **arg, int &local_every)
     Condition c;
     c.kind = kind;
     c.region = r.word();
-    if (domain->find_region(c.region) < 0) error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
+    if (domain->find_region(c.region) < 0)
+      error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
     c.value = r.word();
     if (c.value.rfind("v_", 0) != 0)
-      c.current = InputReader::finite(lmp, "Fix pipedomain", in.keyword_name().c_str(), c.value.c_str());
+      c.current =
+          InputReader::finite(lmp, "Fix pipedomain", in.keyword_name().c_str(), c.value.c_str());
     conditions.push_back(c);
   };
-  auto yes_no = [&](InputReader &r, const char *what) { return r.choice(what, {"yes", "no"}) == "yes"; };
-  const std::unordered_map<std::string, std::pair<int, std::function<void(InputReader &)>>> handlers = {
-      {"mu", {1, [&](InputReader &r) { mu = r.positive("mu"); }}},
-      {"law", {1, [&](InputReader &r) {
-         const std::string v = r.choice("law", {"flow", "incompressible", "classic"});
-         law = v == "flow" ? UpdateLaw::FLOW : v == "classic" ? UpdateLaw::CLASSIC : UpdateLaw::INCOMPRESSIBLE;
-       }}},
-      {"aperture", {3, [&](InputReader &r) {
-         aperture_law.a0 = r.positive("a0");
-         aperture_law.f0 = r.positive("F0");
-         aperture_law.lambda = r.nonnegative("lambda");
-       }}},
-      {"aperture/type", {2, [&](InputReader &r) {
-         const int t = r.bond_type("aperture/type bond type");
-         if (static_cast<int>(a0_type.size()) <= t) a0_type.resize(t + 1, -1.0);
-         a0_type[t] = r.positive("a0");
-       }}},
-      {"amax", {1, [&](InputReader &r) { aperture_law.amax = r.positive("amax"); }}},
-      {"storage", {3, [&](InputReader &r) { storage_all = storage_of(r); }}},
-      {"storage/type", {4, [&](InputReader &r) {
-         const int t = r.bond_type("storage/type bond type");
-         if (static_cast<int>(storage_type.size()) <= t) storage_type.resize(t + 1, Storage{-1, 0, 0});
-         storage_type[t] = storage_of(r);
-       }}},
-      {"contact/kn", {1, [&](InputReader &r) { contact_kn = r.nonnegative("contact/kn"); }}},
-      {"pressure", {2, [&](InputReader &r) { condition(r, BC_DOMAIN); }}},
-      {"boundary", {2, [&](InputReader &r) { condition(r, BC_VOID); }}},
-      {"inject", {2, [&](InputReader &r) { condition(r, BC_INJECT); }}},
-      {"forces", {1, [&](InputReader &r) { forces_on = yes_no(r, "forces"); }}},
-      {"every", {1, [&](InputReader &r) { every = r.integer("every", 1, INT_MAX); }}},
-      {"safety", {1, [&](InputReader &r) {
-         safety = r.real("safety", 0.0, 1.0);
-         if (safety == 0.0) error->all(FLERR, "Fix pipedomain: safety must be > 0");
-       }}},
-      {"initial", {1, [&](InputReader &r) { p_initial = r.real("initial pressure"); }}},
-      {"monitor", {2, [&](InputReader &r) {
-         const double mx = r.real("monitor x"), my = r.real("monitor y");
-         if (mx < domain->boxlo[0] || mx > domain->boxhi[0] || my < domain->boxlo[1] || my > domain->boxhi[1])
-           error->all(FLERR, "Fix pipedomain: monitor point ({}, {}) is outside the box", mx, my);
-         monitors.push_back({mx, my});
-       }}},
-      {"local", {2, [&](InputReader &r) {
-         local_pipes = r.choice("local", {"domains", "pipes"}) == "pipes";
-         local_every = r.integer("local output interval", 1, INT_MAX);
-       }}},
-      {"solver", {1, [&](InputReader &r) {
-         const std::string v = r.choice("solver", {"explicit", "implicit", "steady", "auto"});
-         solver = v == "explicit" ? EXPLICIT : v == "implicit" ? IMPLICIT : v == "steady" ? STEADY : AUTO;
-       }}},
-      {"substeps/max", {1, [&](InputReader &r) { substeps_max = r.integer("substeps/max", 1, INT_MAX); }}},
-      {"fluid/dt", {1, [&](InputReader &r) {
-         const std::string v = r.word();
-         if (v.rfind("v_", 0) == 0) fluid_dt_var = v.substr(2);    // evaluated at each update
-         else fluid_dt = InputReader::finite(lmp, "Fix pipedomain", "fluid/dt", v.c_str());
-         if (fluid_dt_var.empty() && !(fluid_dt > 0.0)) error->all(FLERR, "Fix pipedomain: fluid/dt must be > 0, not {}", v);
-       }}},
-      {"stage", {1, [&](InputReader &r) {
-         stage_var = r.word();
-         if (stage_var.rfind("v_", 0) != 0)
-           error->all(FLERR, "Fix pipedomain stage needs v_name of an equal-style variable");
-         stage_var = stage_var.substr(2);
-       }}},
-      {"stage/max", {1, [&](InputReader &r) { stage_max = r.integer("stage/max", 1, INT_MAX); }}},
-      {"order", {1, [&](InputReader &r) { order = r.integer("order (1 backward Euler, 2 BDF2)", 1, 2); }}},
-      {"linear", {1, [&](InputReader &r) {
-         linear_name = r.word();
-         if (linear_name != "auto" && !find_linear_solver(linear_name)) {
-           std::string names = "auto";
-           for (const auto &e : linear_solvers()) names += std::string(", ") + e.name;
-           error->all(FLERR, "Fix pipedomain linear {} is unknown; choose one of: {}", linear_name, names);
-         }
-       }}},
-      {"tolerance", {1, [&](InputReader &r) {
-         solve_settings.tolerance = r.fraction("tolerance");
-       }}},
-      {"maxiter", {1, [&](InputReader &r) { solve_settings.max_iterations = r.integer("maxiter", 1, INT_MAX); }}},
-      {"nonconverged", {1, [&](InputReader &r) { nonconverged_error = r.choice("nonconverged", {"warn", "error"}) == "error"; }}},
+  auto yes_no = [&](InputReader &r, const char *what) {
+    return r.choice(what, {"yes", "no"}) == "yes";
   };
+  const std::unordered_map<std::string, std::pair<int, std::function<void(InputReader &)>>>
+      handlers = {
+          {"mu",
+           {1,
+            [&](InputReader &r) {
+              mu = r.positive("mu");
+            }}},
+          {"law",
+           {1,
+            [&](InputReader &r) {
+              const std::string v = r.choice("law", {"flow", "incompressible", "classic"});
+              law = v == "flow"      ? UpdateLaw::FLOW
+                    : v == "classic" ? UpdateLaw::CLASSIC
+                                     : UpdateLaw::INCOMPRESSIBLE;
+            }}},
+          {"aperture",
+           {3,
+            [&](InputReader &r) {
+              aperture_law.a0 = r.positive("a0");
+              aperture_law.f0 = r.positive("F0");
+              aperture_law.lambda = r.nonnegative("lambda");
+            }}},
+          {"aperture/type",
+           {2,
+            [&](InputReader &r) {
+              const int t = r.bond_type("aperture/type bond type");
+              if (static_cast<int>(a0_type.size()) <= t) a0_type.resize(t + 1, -1.0);
+              a0_type[t] = r.positive("a0");
+            }}},
+          {"amax",
+           {1,
+            [&](InputReader &r) {
+              aperture_law.amax = r.positive("amax");
+            }}},
+          {"storage",
+           {3,
+            [&](InputReader &r) {
+              storage_all = storage_of(r);
+            }}},
+          {"storage/type",
+           {4,
+            [&](InputReader &r) {
+              const int t = r.bond_type("storage/type bond type");
+              if (static_cast<int>(storage_type.size()) <= t)
+                storage_type.resize(t + 1, Storage{-1, 0, 0});
+              storage_type[t] = storage_of(r);
+            }}},
+          {"contact/kn",
+           {1,
+            [&](InputReader &r) {
+              contact_kn = r.nonnegative("contact/kn");
+            }}},
+          {"pressure",
+           {2,
+            [&](InputReader &r) {
+              condition(r, BC_DOMAIN);
+            }}},
+          {"boundary",
+           {2,
+            [&](InputReader &r) {
+              condition(r, BC_VOID);
+            }}},
+          {"inject",
+           {2,
+            [&](InputReader &r) {
+              condition(r, BC_INJECT);
+            }}},
+          {"forces",
+           {1,
+            [&](InputReader &r) {
+              forces_on = yes_no(r, "forces");
+            }}},
+          {"every",
+           {1,
+            [&](InputReader &r) {
+              every = r.integer("every", 1, INT_MAX);
+            }}},
+          {"safety",
+           {1,
+            [&](InputReader &r) {
+              safety = r.real("safety", 0.0, 1.0);
+              if (safety == 0.0) error->all(FLERR, "Fix pipedomain: safety must be > 0");
+            }}},
+          {"initial",
+           {1,
+            [&](InputReader &r) {
+              p_initial = r.real("initial pressure");
+            }}},
+          {"monitor",
+           {2,
+            [&](InputReader &r) {
+              const double mx = r.real("monitor x"), my = r.real("monitor y");
+              if (mx < domain->boxlo[0] || mx > domain->boxhi[0] || my < domain->boxlo[1] ||
+                  my > domain->boxhi[1])
+                error->all(FLERR, "Fix pipedomain: monitor point ({}, {}) is outside the box", mx,
+                           my);
+              monitors.push_back({mx, my});
+            }}},
+          {"local",
+           {2,
+            [&](InputReader &r) {
+              local_pipes = r.choice("local", {"domains", "pipes"}) == "pipes";
+              local_every = r.integer("local output interval", 1, INT_MAX);
+            }}},
+          {"solver",
+           {1,
+            [&](InputReader &r) {
+              const std::string v = r.choice("solver", {"explicit", "implicit", "steady", "auto"});
+              solver = v == "explicit"   ? EXPLICIT
+                       : v == "implicit" ? IMPLICIT
+                       : v == "steady"   ? STEADY
+                                         : AUTO;
+            }}},
+          {"substeps/max",
+           {1,
+            [&](InputReader &r) {
+              substeps_max = r.integer("substeps/max", 1, INT_MAX);
+            }}},
+          {"fluid/dt",
+           {1,
+            [&](InputReader &r) {
+              const std::string v = r.word();
+              if (v.rfind("v_", 0) == 0)
+                fluid_dt_var = v.substr(2); // evaluated at each update
+              else
+                fluid_dt = InputReader::finite(lmp, "Fix pipedomain", "fluid/dt", v.c_str());
+              if (fluid_dt_var.empty() && !(fluid_dt > 0.0))
+                error->all(FLERR, "Fix pipedomain: fluid/dt must be > 0, not {}", v);
+            }}},
+          {"stage",
+           {1,
+            [&](InputReader &r) {
+              stage_var = r.word();
+              if (stage_var.rfind("v_", 0) != 0)
+                error->all(FLERR, "Fix pipedomain stage needs v_name of an equal-style variable");
+              stage_var = stage_var.substr(2);
+            }}},
+          {"stage/max",
+           {1,
+            [&](InputReader &r) {
+              stage_max = r.integer("stage/max", 1, INT_MAX);
+            }}},
+          {"order",
+           {1,
+            [&](InputReader &r) {
+              order = r.integer("order (1 backward Euler, 2 BDF2)", 1, 2);
+            }}},
+          {"linear",
+           {1,
+            [&](InputReader &r) {
+              linear_name = r.word();
+              if (linear_name != "auto" && !find_linear_solver(linear_name)) {
+                std::string names = "auto";
+                for (const auto &e : linear_solvers()) names += std::string(", ") + e.name;
+                error->all(FLERR, "Fix pipedomain linear {} is unknown; choose one of: {}",
+                           linear_name, names);
+              }
+            }}},
+          {"tolerance",
+           {1,
+            [&](InputReader &r) {
+              solve_settings.tolerance = r.fraction("tolerance");
+            }}},
+          {"maxiter",
+           {1,
+            [&](InputReader &r) {
+              solve_settings.max_iterations = r.integer("maxiter", 1, INT_MAX);
+            }}},
+          {"nonconverged",
+           {1,
+            [&](InputReader &r) {
+              nonconverged_error = r.choice("nonconverged", {"warn", "error"}) == "error";
+            }}},
+      };
   while (!in.done()) {
     const std::string kw = in.keyword();
     const auto it = handlers.find(kw);
@@ -193,7 +293,7 @@ FixPipedomain::~FixPipedomain()
   memory->destroy(out);
   memory->destroy(out_atom);
   memory->destroy(rows);
-  halo = DomainHalo();    // before its communicator goes
+  halo = DomainHalo(); // before its communicator goes
   MPI_Comm_free(&halo_comm);
 }
 
@@ -233,10 +333,12 @@ void FixPipedomain::check_substeps(int n, double dtf, double bound)
 {
   if (n <= 1000 && (substeps_max == 0 || n <= substeps_max)) return;
   const std::string msg = fmt::format(
-      "Fix pipedomain: {} explicit sub-steps in the fluid update of step {} (fluid step {:.6g} s, stable "
+      "Fix pipedomain: {} explicit sub-steps in the fluid update of step {} (fluid step {:.6g} s, "
+      "stable "
       "step {:.6g} s); use solver implicit or auto, a smaller every or timestep, or amax",
       n, update->ntimestep, dtf, bound);
-  if (substeps_max > 0 && n > substeps_max) error->all(FLERR, msg + fmt::format(" (substeps/max {})", substeps_max));
+  if (substeps_max > 0 && n > substeps_max)
+    error->all(FLERR, msg + fmt::format(" (substeps/max {})", substeps_max));
   if (!substeps_warned && comm->me == 0) error->warning(FLERR, msg);
   substeps_warned = true;
 }
@@ -247,8 +349,10 @@ double FixPipedomain::fluid_step_length() const
   if (!fluid_dt_var.empty()) {
     const double v = input->variable->compute_equal(input->variable->find(fluid_dt_var.c_str()));
     if (!(v > 0.0) || !std::isfinite(v))
-      error->all(FLERR, "Fix pipedomain: fluid/dt variable {} is {} at step {}; it must be a finite number > 0",
-                 fluid_dt_var, v, update->ntimestep);
+      error->all(
+          FLERR,
+          "Fix pipedomain: fluid/dt variable {} is {} at step {}; it must be a finite number > 0",
+          fluid_dt_var, v, update->ntimestep);
     return v;
   }
   if (fluid_dt > 0.0) return fluid_dt;
@@ -261,7 +365,8 @@ void FixPipedomain::attach()
   const int icompute = modify->find_compute(compute_id);
   if (icompute < 0) error->all(FLERR, "Fix pipedomain: no compute with ID {}", compute_id);
   auto *view = dynamic_cast<ComputePipedomainPolygon *>(modify->compute[icompute]);
-  if (!view) error->all(FLERR, "Fix pipedomain: compute {} is not a pipedomain/polygon compute", compute_id);
+  if (!view)
+    error->all(FLERR, "Fix pipedomain: compute {} is not a pipedomain/polygon compute", compute_id);
   net = view->network();
   // a compute defined anew has a network of its own, whose versions count from the start
   if (net != built_for_net) built_for = BuiltFor();
@@ -288,17 +393,20 @@ void FixPipedomain::init()
   table = dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(table_id)]);
   if (!force->newton_pair) error->all(FLERR, "Fix pipedomain requires newton on");
   for (auto &c : conditions) {
-    if (domain->find_region(c.region) < 0) error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
+    if (domain->find_region(c.region) < 0)
+      error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
     if (c.value.rfind("v_", 0) == 0) {
       const int ivar = input->variable->find(c.value.c_str() + 2);
-      if (ivar < 0) error->all(FLERR, "Fix pipedomain: variable {} does not exist", c.value.substr(2));
+      if (ivar < 0)
+        error->all(FLERR, "Fix pipedomain: variable {} does not exist", c.value.substr(2));
       if (!input->variable->equalstyle(ivar))
         error->all(FLERR, "Fix pipedomain: variable {} is not equal-style", c.value.substr(2));
     }
   }
   if (!fluid_dt_var.empty()) {
     const int ivar = input->variable->find(fluid_dt_var.c_str());
-    if (ivar < 0) error->all(FLERR, "Fix pipedomain: fluid/dt variable {} does not exist", fluid_dt_var);
+    if (ivar < 0)
+      error->all(FLERR, "Fix pipedomain: fluid/dt variable {} does not exist", fluid_dt_var);
     if (!input->variable->equalstyle(ivar))
       error->all(FLERR, "Fix pipedomain: fluid/dt variable {} is not equal-style", fluid_dt_var);
   }
@@ -314,15 +422,18 @@ void FixPipedomain::init()
     if (name == "auto") name = comm->nprocs == 1 ? "eigen" : "hypre";
     const SolverEntry *e = find_linear_solver(name);
     if (!e->distributed && comm->nprocs > 1)
-      error->all(FLERR, "Fix pipedomain linear {} runs on one rank; use linear hypre (or auto) on {} ranks",
-                 name, comm->nprocs);
+      error->all(
+          FLERR,
+          "Fix pipedomain linear {} runs on one rank; use linear hypre (or auto) on {} ranks", name,
+          comm->nprocs);
     linear = e->create(world, solve_settings);
   }
   law_type.assign(a0_type.size(), aperture_law);
   for (std::size_t t = 0; t < a0_type.size(); ++t)
     if (a0_type[t] > 0.0) law_type[t].a0 = a0_type[t];
   if (force->bond && !dynamic_cast<BondLoadSource *>(force->bond) && comm->me == 0)
-    error->warning(FLERR, "Fix pipedomain: bond style gives no bond forces (bond_style parallel does); "
+    error->warning(FLERR,
+                   "Fix pipedomain: bond style gives no bond forces (bond_style parallel does); "
                    "apertures see contact forces only");
 }
 
@@ -350,7 +461,7 @@ void FixPipedomain::pre_neighbor()
 {
   if (tables_complete) {
     comm_mode = COMM_TABLE;
-    comm->forward_comm_fix(this);    // owners' tables are current, ghosts' are not
+    comm->forward_comm_fix(this); // owners' tables are current, ghosts' are not
   } else {
     publish_by_tag();
   }
@@ -360,7 +471,8 @@ void FixPipedomain::pre_neighbor()
 // the last run stopped early
 void FixPipedomain::setup_pre_neighbor()
 {
-  if (built_for.state >= 0 && built_for.state == net->topology_version()) pre_neighbor();
+  if (built_for.state >= 0 && built_for.state == net->topology_version())
+    pre_neighbor();
   else if (tables_complete || built_for.state < 0) {
     comm_mode = COMM_TABLE;
     comm->forward_comm_fix(this);
@@ -377,8 +489,8 @@ void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
   prepare_update();
   publish();
   pre_reverse_forces();
-  (void) eflag;
-  (void) vflag;
+  (void)eflag;
+  (void)vflag;
 }
 
 // what every fluid update starts from: boundary values, bond loads, conductances, bound
@@ -404,10 +516,13 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   if (fluid) fluid_update();
   // every pressure in the tables before a restart file or the end of a run (a later run or
   // rebuild reads them); other steps send only what other ranks read
-  if (!tables_complete && (update->ntimestep == update->laststep || output->next_restart == update->ntimestep))
+  if (!tables_complete &&
+      (update->ntimestep == update->laststep || output->next_restart == update->ntimestep))
     publish();
-  if (fluid || remapped) pre_reverse_forces();
-  else if (forces_on) add_fluid_forces();
+  if (fluid || remapped)
+    pre_reverse_forces();
+  else if (forces_on)
+    add_fluid_forces();
 }
 
 // One fluid update over the fluid step: explicit sub-steps or implicit solves, then one global
@@ -417,7 +532,8 @@ void FixPipedomain::fluid_update()
   if (built_for.halo != net->topology_version()) build_halo();
   const double bound = prepare_update();
   const double dtf = fluid_step_length();
-  const int nexp = std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
+  const int nexp =
+      std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
   used = choose_solver(nexp);
   substeps = used == EXPLICIT ? nexp : 1;
   const int nd = net->num_domains();
@@ -432,7 +548,7 @@ void FixPipedomain::fluid_update()
   if (used == EXPLICIT) {
     check_substeps(substeps, dtf, bound);
     for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
-    history_valid = false;    // a BDF2 step needs an implicit step before it
+    history_valid = false; // a BDF2 step needs an implicit step before it
   } else {
     implicit_update(dtf, used == STEADY);
   }
@@ -443,7 +559,7 @@ void FixPipedomain::fluid_update()
   MPI_Allreduce(update_sums.data(), all.data(), nb + 4, MPI_DOUBLE, MPI_SUM, world);
   if (all[nb + 3] > 0.0) not_finite(all[nb + 3], dtf);
   for (int b = 0; b < nb; ++b) {
-    conditions[b].rate = all[b] / dtf;    // mean rate over the update
+    conditions[b].rate = all[b] / dtf; // mean rate over the update
     inflow_total += all[b];
   }
   stored_added += all[nb];
@@ -460,11 +576,14 @@ void FixPipedomain::not_finite(double count, double dtf)
 {
   double pmax = 0.0;
   for (const auto &c : conditions) pmax = std::max(pmax, std::fabs(c.current));
-  error->all(FLERR, "Fix pipedomain: {} domain pressures or areas are not finite after the fluid update of "
-             "step {} (fluid step {:.6g} s, boundary values up to {:.6g} Pa). Particles that fly apart "
-             "(NaN positions) make NaN areas: check the boundary pressures against the bond strengths "
-             "and the timestep; an explicit update beyond its bound makes NaN pressures: use solver "
-             "implicit or auto", static_cast<bigint>(count), update->ntimestep, dtf, pmax);
+  error->all(
+      FLERR,
+      "Fix pipedomain: {} domain pressures or areas are not finite after the fluid update of "
+      "step {} (fluid step {:.6g} s, boundary values up to {:.6g} Pa). Particles that fly apart "
+      "(NaN positions) make NaN areas: check the boundary pressures against the bond strengths "
+      "and the timestep; an explicit update beyond its bound makes NaN pressures: use solver "
+      "implicit or auto",
+      static_cast<bigint>(count), update->ntimestep, dtf, pmax);
 }
 
 void FixPipedomain::add_fluid_forces()
@@ -546,7 +665,8 @@ void FixPipedomain::sync_state()
         const int kn = k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d];
         for (int q = net->dom_first[o]; q < net->dom_first[o + 1]; ++q) {
           const int qn = q + 1 < net->dom_first[o + 1] ? q + 1 : net->dom_first[o];
-          if (net->side_tag[q] == net->side_tag[kn] && net->side_tag[qn] == net->side_tag[k]) twin_side[k] = q;
+          if (net->side_tag[q] == net->side_tag[kn] && net->side_tag[qn] == net->side_tag[k])
+            twin_side[k] = q;
         }
       }
   }
@@ -593,7 +713,7 @@ void FixPipedomain::sync_state()
 // domains by centroid, boundary conditions of void sides by pipe midpoint.
 void FixPipedomain::classify_sides()
 {
-  net->geometry(true);    // centroids
+  net->geometry(true); // centroids
   double **x = atom->x;
   const int nd = net->num_domains();
   std::vector<double> region_area(conditions.size(), 0.0);
@@ -603,8 +723,10 @@ void FixPipedomain::classify_sides()
     int n = 0;
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k, ++n) {
       const int t = net->side_type[k];
-      const Storage &st = t > 0 && t < static_cast<int>(storage_type.size()) && storage_type[t].ks > 0
-          ? storage_type[t] : storage_all;
+      const Storage &st =
+          t > 0 && t < static_cast<int>(storage_type.size()) && storage_type[t].ks > 0
+              ? storage_type[t]
+              : storage_all;
       s += st.coefficient(law);
     }
     storage[d] = s / std::max(n, 1);
@@ -622,8 +744,8 @@ void FixPipedomain::classify_sides()
     }
   }
   std::vector<double> all_area(conditions.size(), 0.0);
-  MPI_Allreduce(region_area.data(), all_area.data(), static_cast<int>(conditions.size()), MPI_DOUBLE,
-                MPI_SUM, world);
+  MPI_Allreduce(region_area.data(), all_area.data(), static_cast<int>(conditions.size()),
+                MPI_DOUBLE, MPI_SUM, world);
   for (int d = 0; d < nd; ++d)
     if (inject_by[d] >= 0) inject_share[d] = net->dom_area[d] / all_area[inject_by[d]];
   // the boundary condition of a void pipe between atoms i and j: the first region holding
@@ -631,19 +753,23 @@ void FixPipedomain::classify_sides()
   auto void_condition = [&](int i, int j) {
     const double mx = 0.5 * (x[i][0] + x[j][0]), my = 0.5 * (x[i][1] + x[j][1]);
     for (std::size_t b = 0; b < conditions.size(); ++b)
-      if (conditions[b].kind == BC_VOID && domain->regions[domain->find_region(conditions[b].region)]->match(mx, my, 0.0))
+      if (conditions[b].kind == BC_VOID &&
+          domain->regions[domain->find_region(conditions[b].region)]->match(mx, my, 0.0))
         return static_cast<int>(b);
     return -1;
   };
   for (int d = 0; d < nd; ++d)
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
       if (net->side_void[k])
-        void_bc[k] = void_condition(net->side_atom[k], net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]]);
+        void_bc[k] = void_condition(
+            net->side_atom[k],
+            net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]]);
   // void corners: the conditions of their two void pipes
   const int nc = net->num_corners();
   corner_bc.assign(2 * nc, -1);
   for (int cn = 0; cn < nc; ++cn) {
-    const int a = net->corner_atom[3 * cn], m = net->corner_atom[3 * cn + 1], b = net->corner_atom[3 * cn + 2];
+    const int a = net->corner_atom[3 * cn], m = net->corner_atom[3 * cn + 1],
+              b = net->corner_atom[3 * cn + 2];
     corner_bc[2 * cn] = void_condition(a, m);
     corner_bc[2 * cn + 1] = void_condition(m, b);
   }
@@ -663,21 +789,27 @@ void FixPipedomain::report_conditions()
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
       if (!net->side_void[k]) continue;
       hits[nb] += 1.0;
-      if (void_bc[k] >= 0) hits[void_bc[k]] += 1.0;
-      else hits[nb + 1] += 1.0;
+      if (void_bc[k] >= 0)
+        hits[void_bc[k]] += 1.0;
+      else
+        hits[nb + 1] += 1.0;
     }
   }
   MPI_Allreduce(hits.data(), all_hits.data(), nb + 2, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me != 0) return;
   static const char *kinds[] = {"pressure", "boundary", "inject"};
   if (report_due) {
-    std::string msg = fmt::format("Fix pipedomain {}: {} domains, {} void sides; conditions (where regions overlap "
-                                  "the first listed wins):\n", id, static_cast<bigint>(net->global[FixPipedomainNetwork::DOMAINS]),
-                                  static_cast<bigint>(all_hits[nb]));
+    std::string msg = fmt::format(
+        "Fix pipedomain {}: {} domains, {} void sides; conditions (where regions overlap "
+        "the first listed wins):\n",
+        id, static_cast<bigint>(net->global[FixPipedomainNetwork::DOMAINS]),
+        static_cast<bigint>(all_hits[nb]));
     for (int b = 0; b < nb; ++b)
-      msg += fmt::format("  {} {} {}: {} {}\n", kinds[conditions[b].kind], conditions[b].region, conditions[b].value,
-                         static_cast<bigint>(all_hits[b]), conditions[b].kind == BC_VOID ? "void sides" : "domains");
-    msg += fmt::format("  impermeable (no boundary condition): {} void sides\n", static_cast<bigint>(all_hits[nb + 1]));
+      msg += fmt::format("  {} {} {}: {} {}\n", kinds[conditions[b].kind], conditions[b].region,
+                         conditions[b].value, static_cast<bigint>(all_hits[b]),
+                         conditions[b].kind == BC_VOID ? "void sides" : "domains");
+    msg += fmt::format("  impermeable (no boundary condition): {} void sides\n",
+                       static_cast<bigint>(all_hits[nb + 1]));
     utils::logmesg(lmp, msg);
     report_due = false;
   }
@@ -708,7 +840,7 @@ void FixPipedomain::fill_loads()
     load_width = width;
     memory->destroy(loads);
     memory->create(loads, nmax_loads, load_width, "pipedomain:loads");
-    built_for.loads = -1;    // the pointers into it
+    built_for.loads = -1; // the pointers into it
   }
   const auto *src = dynamic_cast<const BondLoadSource *>(force->bond);
   for (int i = 0; i < nlocal; ++i) {
@@ -744,7 +876,8 @@ void FixPipedomain::update_conductances()
   if (built_for.loads != net->mapping_version()) {
     for (int d = 0; d < nd; ++d)
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
-        const int u = net->side_atom[k], v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
+        const int u = net->side_atom[k],
+                  v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
         const double *p = find_bond(u, tag[v]);
         load_ptr[k] = p ? p : find_bond(v, tag[u]);
       }
@@ -755,21 +888,22 @@ void FixPipedomain::update_conductances()
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
     for (int k = k0; k < k1; ++k) {
       if (net->side_void[k] && void_bc[k] < 0) {
-        cond[k] = aperture[k] = 0.0;    // impermeable
+        cond[k] = aperture[k] = 0.0; // impermeable
         continue;
       }
       const int tw = twin_side[k];
-      if (tw >= 0 && other_local[k] < d) {    // done from the other domain already
+      if (tw >= 0 && other_local[k] < d) { // done from the other domain already
         cond[k] = cond[tw];
         aperture[k] = aperture[tw];
         continue;
       }
       const double fb = load_ptr[k] ? *load_ptr[k] : 0.0;
       const int t = net->side_type[k];
-      const ApertureLaw &law_k = typed && t > 0 && t < static_cast<int>(law_type.size()) ? law_type[t] : aperture_law;
+      const ApertureLaw &law_k =
+          typed && t > 0 && t < static_cast<int>(law_type.size()) ? law_type[t] : aperture_law;
       double a;
       if (fb > 0.0 && contact_kn == 0.0) {
-        a = law_k.aperture(fb, 0.0);    // compressed bond (Eq. 3): no distance needed
+        a = law_k.aperture(fb, 0.0); // compressed bond (Eq. 3): no distance needed
       } else {
         const int u = net->side_atom[k], v = net->side_atom[k + 1 < k1 ? k + 1 : k0];
         const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
@@ -777,7 +911,7 @@ void FixPipedomain::update_conductances()
         a = law_k.aperture(fb + contact_kn * std::max(0.0, L - dist), dist - L);
       }
       aperture[k] = a;
-      cond[k] = a * a * a * cond_factor[k];    // Eq. 2 with L = R1 + R2
+      cond[k] = a * a * a * cond_factor[k]; // Eq. 2 with L = R1 + R2
     }
   }
 }
@@ -804,8 +938,10 @@ void FixPipedomain::publish_values(const std::vector<double> &value)
   for (int d = 0; d < nd; ++d)
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
       if (!table->put(net->side_atom[k], net->dom_id[d], value[d], own_slot[k]))
-        error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
-                   "of compute {}", atom->tag[net->side_atom[k]], table->slots(), compute_id);
+        error->one(FLERR,
+                   "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
+                   "of compute {}",
+                   atom->tag[net->side_atom[k]], table->slots(), compute_id);
   comm_mode = COMM_TABLE;
   comm->reverse_comm_fix(this);
   comm->forward_comm_fix(this);
@@ -831,7 +967,8 @@ void FixPipedomain::build_halo()
       if (it.second) {
         int hint = 0;
         wanted.push_back(net->side_other[k]);
-        owner.push_back(static_cast<int>(table_lookup(net->side_atom[k], net->side_other[k], hint)));
+        owner.push_back(
+            static_cast<int>(table_lookup(net->side_atom[k], net->side_other[k], hint)));
       }
       side_halo[k] = it.first->second;
     }
@@ -873,8 +1010,9 @@ double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
 {
   double p;
   if (!table->get(i, id, p, hint))
-    error->one(FLERR, "Fix pipedomain: no pressure of domain {} at atom {}; raise comm_modify cutoff",
-               id, atom->tag[i]);
+    error->one(FLERR,
+               "Fix pipedomain: no pressure of domain {} at atom {}; raise comm_modify cutoff", id,
+               atom->tag[i]);
   return p;
 }
 
@@ -888,9 +1026,12 @@ void FixPipedomain::measure_flows(std::vector<double> &sums)
     double q = 0.0;
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
       double po;
-      if (net->side_void[k]) po = void_bc[k] >= 0 ? conditions[void_bc[k]].current : pd;
-      else if (other_local[k] >= 0) po = pressure[other_local[k]];
-      else po = halo_pressure[side_halo[k]];
+      if (net->side_void[k])
+        po = void_bc[k] >= 0 ? conditions[void_bc[k]].current : pd;
+      else if (other_local[k] >= 0)
+        po = pressure[other_local[k]];
+      else
+        po = halo_pressure[side_halo[k]];
       p_other[k] = po;
       const double dq = cond[k] * (po - pd);
       q += dq;
@@ -901,7 +1042,7 @@ void FixPipedomain::measure_flows(std::vector<double> &sums)
       q += qi;
       sums[inject_by[d]] += qi;
     }
-    if (fixed[d]) sums[fixed_by[d]] -= q;    // what leaves a fixed domain enters the sample
+    if (fixed[d]) sums[fixed_by[d]] -= q; // what leaves a fixed domain enters the sample
     inflow[d] = q;
   }
 }
@@ -964,8 +1105,10 @@ void FixPipedomain::pre_reverse_forces()
   for (int cn = 0; cn < nc; ++cn) {
     const int b1 = corner_bc[2 * cn], b2 = corner_bc[2 * cn + 1];
     if (b1 < 0 && b2 < 0) continue;
-    const double p = 0.5 * ((b1 >= 0 ? conditions[b1].current : 0.0) + (b2 >= 0 ? conditions[b2].current : 0.0));
-    const int w = net->corner_atom[3 * cn], u = net->corner_atom[3 * cn + 1], v = net->corner_atom[3 * cn + 2];
+    const double p =
+        0.5 * ((b1 >= 0 ? conditions[b1].current : 0.0) + (b2 >= 0 ? conditions[b2].current : 0.0));
+    const int w = net->corner_atom[3 * cn], u = net->corner_atom[3 * cn + 1],
+              v = net->corner_atom[3 * cn + 2];
     double fu[2] = {0.0, 0.0};
     corner_force(p, x[w], radius[w], x[u], radius[u], x[v], radius[v], fu);
     out[u][2] += fu[0];
@@ -1037,12 +1180,18 @@ double FixPipedomain::compute_vector(int n)
     MPI_Allreduce(s, sa, 3, MPI_DOUBLE, MPI_SUM, world);
     MPI_Allreduce(mm, ma, 2, MPI_DOUBLE, MPI_MAX, world);
     switch (n) {
-      case STORED: return sa[0];
-      case PMIN: return -ma[0];
-      case PMAX: return ma[1];
-      case PMEAN: return sa[2] > 0.0 ? sa[1] / sa[2] : 0.0;
-      case NDOMAINS: return net->global[FixPipedomainNetwork::DOMAINS];
-      default: return stored_added - steady_jumps - (inflow_total - dvolume_total);
+      case STORED:
+        return sa[0];
+      case PMIN:
+        return -ma[0];
+      case PMAX:
+        return ma[1];
+      case PMEAN:
+        return sa[2] > 0.0 ? sa[1] / sa[2] : 0.0;
+      case NDOMAINS:
+        return net->global[FixPipedomainNetwork::DOMAINS];
+      default:
+        return stored_added - steady_jumps - (inflow_total - dvolume_total);
     }
   }
   switch (n) {
@@ -1051,18 +1200,30 @@ double FixPipedomain::compute_vector(int n)
       for (const auto &c : conditions) t += c.rate;
       return t;
     }
-    case INFLOW_TOTAL: return inflow_total;
-    case DT_BOUND: return dt_bound;
-    case SUBSTEPS: return substeps;
-    case FLUID_TIME: return fluid_time;
-    case SOLVER_USED: return used;
-    case ITERATIONS: return last_solve.iterations;
-    case RESIDUAL: return last_solve.residual;
-    case SETUP_TIME: return last_solve.setup_s;
-    case SOLVE_TIME: return last_solve.solve_s;
-    case STAGE_STEPS: return stage_steps;
-    case STAGES_FORCED: return stages_forced;
-    default: break;
+    case INFLOW_TOTAL:
+      return inflow_total;
+    case DT_BOUND:
+      return dt_bound;
+    case SUBSTEPS:
+      return substeps;
+    case FLUID_TIME:
+      return fluid_time;
+    case SOLVER_USED:
+      return used;
+    case ITERATIONS:
+      return last_solve.iterations;
+    case RESIDUAL:
+      return last_solve.residual;
+    case SETUP_TIME:
+      return last_solve.setup_s;
+    case SOLVE_TIME:
+      return last_solve.solve_s;
+    case STAGE_STEPS:
+      return stage_steps;
+    case STAGES_FORCED:
+      return stages_forced;
+    default:
+      break;
   }
   const int b = n - NBASE;
   if (b < static_cast<int>(conditions.size())) return conditions[b].rate;
@@ -1153,16 +1314,17 @@ void FixPipedomain::unpack_reverse_comm(int n, int *list, double *buf)
     const double *row = buf + m;
     for (int q = 0; q < table->slots() && row[2 * q] != 0.0; ++q)
       if (!table->put(list[k], static_cast<std::int64_t>(row[2 * q]) - 1, row[2 * q + 1]))
-        error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains", atom->tag[list[k]],
-                   table->slots());
+        error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains",
+                   atom->tag[list[k]], table->slots());
   }
 }
 
 void FixPipedomain::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[7] = {fluid_time, inflow_total, stored_added, dvolume_total, steady_jumps,
-                          static_cast<double>(last_fluid_step), stages_forced};
+  const double list[7] = {fluid_time,    inflow_total, stored_added,
+                          dvolume_total, steady_jumps, static_cast<double>(last_fluid_step),
+                          stages_forced};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(double), 7, fp);

@@ -39,9 +39,27 @@ namespace LAMMPS_NS {
 
 class FixPipedomain : public Fix {
  public:
-  enum Output { STORED, INFLOW_RATE, INFLOW_TOTAL, BALANCE_ERROR, PMIN, PMAX, PMEAN, DT_BOUND,
-                SUBSTEPS, FLUID_TIME, NDOMAINS, SOLVER_USED, ITERATIONS, RESIDUAL, SETUP_TIME,
-                SOLVE_TIME, STAGE_STEPS, STAGES_FORCED, NBASE };
+  enum Output {
+    STORED,
+    INFLOW_RATE,
+    INFLOW_TOTAL,
+    BALANCE_ERROR,
+    PMIN,
+    PMAX,
+    PMEAN,
+    DT_BOUND,
+    SUBSTEPS,
+    FLUID_TIME,
+    NDOMAINS,
+    SOLVER_USED,
+    ITERATIONS,
+    RESIDUAL,
+    SETUP_TIME,
+    SOLVE_TIME,
+    STAGE_STEPS,
+    STAGES_FORCED,
+    NBASE
+  };
   // how the pressures advance over one fluid update (solver keyword); AUTO picks EXPLICIT or
   // IMPLICIT at each update by estimated cost
   enum Solver { EXPLICIT, IMPLICIT, STEADY, AUTO };
@@ -74,9 +92,9 @@ class FixPipedomain : public Fix {
   struct Condition {
     BcKind kind;
     std::string region;
-    std::string value;    // number, or v_name of an equal-style variable
+    std::string value; // number, or v_name of an equal-style variable
     double current = 0.0;
-    double rate = 0.0;    // fluid volume per time into the sample (m^2/s)
+    double rate = 0.0; // fluid volume per time into the sample (m^2/s)
   };
   struct Monitor {
     double x, y;
@@ -84,14 +102,14 @@ class FixPipedomain : public Fix {
 
   char *compute_id;
   class FixPipedomainNetwork *net;    // the network of the compute (fix_pipedomain_network.h)
-  class FixPipedomainPressure *table;    // per atom: (domain id + 1, pressure) x slots
+  class FixPipedomainPressure *table; // per atom: (domain id + 1, pressure) x slots
   std::string table_id;
 
   double mu;
   pipedomain::UpdateLaw law;
   pipedomain::ApertureLaw aperture_law;
-  std::vector<double> a0_type;    // per bond type (index 0: contacts and types out of range)
-  std::vector<pipedomain::ApertureLaw> law_type;    // the aperture law of each bond type
+  std::vector<double> a0_type; // per bond type (index 0: contacts and types out of range)
+  std::vector<pipedomain::ApertureLaw> law_type; // the aperture law of each bond type
   pipedomain::Storage storage_all;
   std::vector<pipedomain::Storage> storage_type;
   double contact_kn;
@@ -104,51 +122,51 @@ class FixPipedomain : public Fix {
   // physical fluid time and quasi-static staging: each fluid update advances fluid_dt (if set)
   // and, with a stage variable, happens once the mechanics has settled (the variable is
   // nonzero, checked every `every` steps) or after stage_max steps
-  int substeps_max = 0;                          // > 0: more explicit sub-steps is an error
+  int substeps_max = 0; // > 0: more explicit sub-steps is an error
   bool substeps_warned = false;
   double fluid_dt = 0.0;
-  std::string fluid_dt_var;                      // fluid/dt v_name: an equal-style variable, per update
+  std::string fluid_dt_var; // fluid/dt v_name: an equal-style variable, per update
   std::string stage_var;
   int stage_max = 0;
   bool stage_ready = false;
-  bigint last_fluid_step = -1;                   // the step of the last fluid update
+  bigint last_fluid_step = -1; // the step of the last fluid update
   double stage_steps = 0.0, stages_forced = 0.0;
 
   // implicit and steady updates (fix_pipedomain_implicit.cpp)
   Solver solver = EXPLICIT;
-  std::string linear_name = "auto";                     // "auto": eigen on one rank, hypre on more
+  std::string linear_name = "auto"; // "auto": eigen on one rank, hypre on more
   pipedomain::SolveSettings solve_settings;
-  int nonconverged_error = 0;                    // 1: a solve that misses the tolerance is an error
+  int nonconverged_error = 0; // 1: a solve that misses the tolerance is an error
   std::unique_ptr<pipedomain::LinearSolver> linear;
   pipedomain::SolveReport last_solve;
-  int used = EXPLICIT;                                // the Solver of the last update
+  int used = EXPLICIT; // the Solver of the last update
   int nonconverged_count = 0;
-  std::vector<std::int64_t> dom_row;             // per domain: global row, or KNOWN_PRESSURE
-  std::vector<std::int64_t> side_row;            // per side: global row across, or KNOWN_PRESSURE
-  std::vector<char> anchored;                    // per domain: reaches a known pressure
-  std::vector<char> steady_row;                  // per domain: no storage term this update
-  std::vector<double> side_value;                // per side: a value of the domain across (exchange)
-  std::vector<double> side_known, side_diag;     // per side: known pressure / diagonal across
-  std::vector<double> diag, source, dom_value, p_before, p_start;    // per domain scratch of a solve
-  int order = 1;                                 // implicit: 1 backward Euler, 2 BDF2
-  std::vector<double> p_history;                 // per domain: P^(n-1) for BDF2
-  double dt_history = 0.0;                       // the step that led to P^n
-  bool history_valid = false;                    // P^(n-1) holds for this network
-  std::vector<double> substep_lengths;           // the implicit solves of one update
-  double steady_jumps = 0.0;                           // stored volume set by steady solves, not by flow
+  std::vector<std::int64_t> dom_row;         // per domain: global row, or KNOWN_PRESSURE
+  std::vector<std::int64_t> side_row;        // per side: global row across, or KNOWN_PRESSURE
+  std::vector<char> anchored;                // per domain: reaches a known pressure
+  std::vector<char> steady_row;              // per domain: no storage term this update
+  std::vector<double> side_value;            // per side: a value of the domain across (exchange)
+  std::vector<double> side_known, side_diag; // per side: known pressure / diagonal across
+  std::vector<double> diag, source, dom_value, p_before, p_start; // per domain scratch of a solve
+  int order = 1;                       // implicit: 1 backward Euler, 2 BDF2
+  std::vector<double> p_history;       // per domain: P^(n-1) for BDF2
+  double dt_history = 0.0;             // the step that led to P^n
+  bool history_valid = false;          // P^(n-1) holds for this network
+  std::vector<double> substep_lengths; // the implicit solves of one update
+  double steady_jumps = 0.0;           // stored volume set by steady solves, not by flow
 
   // The network versions (topology: rebuilds; mapping: local atom indices) that each piece
   // of derived data was made for: a piece is stale when the network's version differs. This
   // is the whole of the fix's knowledge of what changed.
   struct BuiltFor {
-    bigint state = -1;    // topology: per-domain state and per-side tables (sync_state)
-    bigint halo = -1;     // topology: the domain halo
-    bigint rows = -1;     // topology: solver rows and anchoring
-    bigint loads = -1;    // mapping: bond-load pointers and the loads width (bonds change
-                          // only where LAMMPS re-neighbours)
-    bigint forces = -1;   // mapping: the fluid forces per local atom
+    bigint state = -1;  // topology: per-domain state and per-side tables (sync_state)
+    bigint halo = -1;   // topology: the domain halo
+    bigint rows = -1;   // topology: solver rows and anchoring
+    bigint loads = -1;  // mapping: bond-load pointers and the loads width (bonds change
+                        // only where LAMMPS re-neighbours)
+    bigint forces = -1; // mapping: the fluid forces per local atom
   } built_for;
-  const FixPipedomainNetwork *built_for_net = nullptr;    // the network those versions count
+  const FixPipedomainNetwork *built_for_net = nullptr; // the network those versions count
 
   // per owned domain (aligned with the compute's arrays)
   std::vector<double> pressure, volume_prev, storage, inflow, dvolume;
@@ -157,37 +175,37 @@ class FixPipedomain : public Fix {
   std::vector<double> inject_share;
   // per side
   std::vector<double> cond, aperture, p_other;
-  std::vector<int> void_bc;    // condition index of a void side, -1 impermeable
-  std::vector<int> corner_bc;  // per void corner: conditions of its two void pipes (-1: none)
+  std::vector<int> void_bc;   // condition index of a void side, -1 impermeable
+  std::vector<int> corner_bc; // per void corner: conditions of its two void pipes (-1: none)
   // per side, from the radii (fixed): 1/(12 mu L) of its pipe, and where the vertex's contact
   // points sit on its two pipes (R_u/(R_u + R_prev), R_u/(R_u + R_next))
   std::vector<double> cond_factor, frac_prev, frac_next;
-  std::vector<int> own_slot;                // table slot last used per side (a hint)
-  std::vector<int> other_local;             // per side: the other domain if it is ours, else -1
-  std::vector<int> twin_side;               // per side: the same pipe in that domain, else -1
-  std::vector<const double *> load_ptr;     // per side: the bond's force in loads, or null
-  bool tables_complete;                     // every domain's pressure is in the tables
-  int load_width;                           // 1 + 2 x most bonds stored on one atom
-  bool tables_fresh;                        // owned tables hold exactly the current domains
+  std::vector<int> own_slot;            // table slot last used per side (a hint)
+  std::vector<int> other_local;         // per side: the other domain if it is ours, else -1
+  std::vector<int> twin_side;           // per side: the same pipe in that domain, else -1
+  std::vector<const double *> load_ptr; // per side: the bond's force in loads, or null
+  bool tables_complete;                 // every domain's pressure is in the tables
+  int load_width;                       // 1 + 2 x most bonds stored on one atom
+  bool tables_fresh;                    // owned tables hold exactly the current domains
   // the domain halo (domain_halo.h): the domains of other ranks read across pipes, built
   // at the first update after each rebuild; every solver exchanges through it
   MPI_Comm halo_comm;
   pipedomain::DomainHalo halo;
-  std::vector<int> side_halo;           // per side: halo slot of the remote domain across, or -1
-  std::vector<double> halo_pressure;    // per slot: pressure, as the last sub-step or solve read it
-  std::vector<double> halo_value;       // per slot: any other value exchanged (rows, diagonals)
+  std::vector<int> side_halo;        // per side: halo slot of the remote domain across, or -1
+  std::vector<double> halo_pressure; // per slot: pressure, as the last sub-step or solve read it
+  std::vector<double> halo_value;    // per slot: any other value exchanged (rows, diagonals)
 
   // global bookkeeping (restart_global)
   double fluid_time, inflow_total, stored_added, dvolume_total;
   double dt_bound;
   int substeps;
-  std::vector<double> update_sums;    // this rank's volumes over the sub-steps of an update
-  std::vector<double> step_sums;      // the same for one sub-step (kept: no allocation per sub-step)
+  std::vector<double> update_sums; // this rank's volumes over the sub-steps of an update
+  std::vector<double> step_sums;   // the same for one sub-step (kept: no allocation per sub-step)
 
   int comm_mode;
   int nslot;
   int nmax_loads;
-  double **loads;    // [nmax][load_width]: n, then (partner tag, compressive bond force)
+  double **loads; // [nmax][load_width]: n, then (partner tag, compressive bond force)
   int nmax_out;
   double **out;      // [nmax][4]: pressure sum, domain count, fx, fy (per-atom output)
   double **out_atom; // [nmax][3]: pore pressure, fx, fy
@@ -204,7 +222,7 @@ class FixPipedomain : public Fix {
   void sync_state();
   void classify_sides();
   void report_conditions();
-  bool report_due = true;    // the conditions' report of this run is still to come
+  bool report_due = true; // the conditions' report of this run is still to come
   void fill_loads();
   void update_conductances();
   void publish();
@@ -232,7 +250,7 @@ class FixPipedomain : public Fix {
   void fill_local();
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -32,10 +32,10 @@ class FixPipedomainPolygonState : public PerAtomRecordFix {
   double *record(int i, int k) { return data[i] + k * NFIELD; }
 
  private:
-  int nslot;    // faces an atom can anchor: at most its number of pipes
+  int nslot; // faces an atom can anchor: at most its number of pipes
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -48,7 +48,7 @@ class FixPipedomainPressure : public PerAtomRecordFix {
   int nslot;
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -32,7 +32,8 @@ static double num(char **argv, int &i, int argc)
   char *end = nullptr;
   const double v = std::strtod(argv[i], &end);
   if (*end || end == argv[i]) throw std::invalid_argument(std::string("not a number: ") + argv[i]);
-  if (!std::isfinite(v)) throw std::invalid_argument(std::string("not a finite number: ") + argv[i]);
+  if (!std::isfinite(v))
+    throw std::invalid_argument(std::string("not a finite number: ") + argv[i]);
   return v;
 }
 
@@ -40,7 +41,8 @@ static long whole(char **argv, int &i, int argc, long lo)
 {
   const double v = num(argv, i, argc);
   if (v != std::floor(v) || v < lo || v > 2147483647.0)
-    throw std::invalid_argument(std::string("not a whole number >= ") + std::to_string(lo) + ": " + argv[i]);
+    throw std::invalid_argument(std::string("not a whole number >= ") + std::to_string(lo) + ": " +
+                                argv[i]);
   return static_cast<long>(v);
 }
 
@@ -83,8 +85,9 @@ int main(int argc, char **argv)
       } else if (a == "--polygon") {
         Zone z;
         z.type = static_cast<int>(whole(argv, i, argc, 1));
-        while (i + 1 < argc && std::string(argv[i + 1]) != ";") z.polygon.push_back(num(argv, i, argc));
-        if (i + 1 < argc) ++i;    // the closing ';'
+        while (i + 1 < argc && std::string(argv[i + 1]) != ";")
+          z.polygon.push_back(num(argv, i, argc));
+        if (i + 1 < argc) ++i; // the closing ';'
         if (z.polygon.size() < 6) throw std::invalid_argument("--polygon needs 3 or more vertices");
         spec.zones.push_back(z);
       } else if (a == "--ring") {
@@ -113,8 +116,9 @@ int main(int argc, char **argv)
     if (!bad.empty()) throw std::invalid_argument(bad);
     // a large packing takes a while: say what is coming
     if (spec.disk_bound() > 1e6)
-      std::printf("pipedomain_pack: packing %g x %g with radii %g-%g (up to %.3g disks)...\n", spec.xhi - spec.xlo,
-                  spec.yhi - spec.ylo, spec.rmin, spec.rmax, spec.disk_bound());
+      std::printf("pipedomain_pack: packing %g x %g with radii %g-%g (up to %.3g disks)...\n",
+                  spec.xhi - spec.xlo, spec.yhi - spec.ylo, spec.rmin, spec.rmax,
+                  spec.disk_bound());
     PackingStats st;
     const auto disks = pack_disks(spec, &st);
     std::ostringstream note;

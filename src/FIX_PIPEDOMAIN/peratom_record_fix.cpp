@@ -11,8 +11,8 @@ using namespace LAMMPS_NS;
 
 PerAtomRecordFix::PerAtomRecordFix(LAMMPS *lmp, int narg, char **arg, int slots, int fields,
                                    const char *name, const char *slots_by) :
-    Fix(lmp, narg, arg), nwidth(slots * fields), nfields(fields), data(nullptr), what(name),
-    slot_name(slots_by)
+    Fix(lmp, narg, arg),
+    nwidth(slots * fields), nfields(fields), data(nullptr), what(name), slot_name(slots_by)
 {
   restart_peratom = 1;
   create_attribute = 1;
@@ -32,7 +32,8 @@ PerAtomRecordFix::~PerAtomRecordFix()
 
 int PerAtomRecordFix::slots_argument(LAMMPS *lmp, int narg, char **arg)
 {
-  if (narg != 4) lmp->error->all(FLERR, "Illegal fix {} command (internal fix)", narg > 2 ? arg[2] : "");
+  if (narg != 4)
+    lmp->error->all(FLERR, "Illegal fix {} command (internal fix)", narg > 2 ? arg[2] : "");
   const int n = utils::inumeric(FLERR, arg[3], false, lmp);
   if (n < 1) lmp->error->all(FLERR, "Fix {} needs at least one slot", arg[2]);
   return n;
@@ -79,8 +80,11 @@ void PerAtomRecordFix::unpack_restart(int nlocal, int nth)
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   const int n = static_cast<int>(extra[nlocal][m]) - 1;
   if (n != nwidth)
-    error->one(FLERR, "{} in the restart file have {} slots per atom, this run {}: set {} to {}, as in the "
-               "run that wrote it", what, n / nfields, nwidth / nfields, slot_name, n / nfields);
+    error->one(
+        FLERR,
+        "{} in the restart file have {} slots per atom, this run {}: set {} to {}, as in the "
+        "run that wrote it",
+        what, n / nfields, nwidth / nfields, slot_name, n / nfields);
   memcpy(data[nlocal], &extra[nlocal][m + 1], sizeof(double) * n);
 }
 

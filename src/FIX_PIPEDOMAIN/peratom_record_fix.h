@@ -17,7 +17,8 @@ class PerAtomRecordFix : public Fix {
  public:
   // slots per atom of fields doubles each; what: the records' name in messages; slot_name:
   // what sets the number of slots (a restart file must have been written with the same)
-  PerAtomRecordFix(class LAMMPS *, int, char **, int slots, int fields, const char *what, const char *slot_name);
+  PerAtomRecordFix(class LAMMPS *, int, char **, int slots, int fields, const char *what,
+                   const char *slot_name);
   ~PerAtomRecordFix() override;
   int setmask() override { return 0; }
 
@@ -39,10 +40,10 @@ class PerAtomRecordFix : public Fix {
 
  protected:
   int nwidth, nfields;
-  double **data;    // [nmax][nwidth]
+  double **data; // [nmax][nwidth]
   const char *what, *slot_name;
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif

@@ -20,14 +20,23 @@
 using namespace LAMMPS_NS;
 
 namespace {
-template <class T> Bond *make_bond(LAMMPS *lmp) { return new T(lmp); }
-template <class T> Fix *make_fix(LAMMPS *lmp, int narg, char **arg) { return new T(lmp, narg, arg); }
+template <class T> Bond *make_bond(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+template <class T> Fix *make_fix(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
 template <class T> Compute *make_compute(LAMMPS *lmp, int narg, char **arg)
 {
   return new T(lmp, narg, arg);
 }
-template <class T> Command *make_command(LAMMPS *lmp) { return new T(lmp); }
-}    // namespace
+template <class T> Command *make_command(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+} // namespace
 
 namespace pipedomain {
 
@@ -60,4 +69,4 @@ void register_styles(LAMMPS *lmp)
   (*lmp->input->command_map)["create_bonds/contact"] = &make_command<CreateBondsContact>;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

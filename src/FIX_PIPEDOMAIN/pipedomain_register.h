@@ -15,7 +15,7 @@ class LAMMPS;
 namespace pipedomain {
 
 struct StyleInfo {
-  const char *kind;    // "bond", "compute", "fix", "command"
+  const char *kind; // "bond", "compute", "fix", "command"
   const char *name;
   const char *summary;
 };
@@ -25,6 +25,6 @@ const std::vector<StyleInfo> &package_styles();
 
 void register_styles(LAMMPS_NS::LAMMPS *lmp);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

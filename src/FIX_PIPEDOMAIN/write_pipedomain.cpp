@@ -17,11 +17,13 @@ using namespace LAMMPS_NS;
 void WritePipedomain::command(int narg, char **arg)
 {
   if (narg != 2 && narg != 4)
-    error->all(FLERR, "Illegal write_pipedomain command: write_pipedomain compute-ID file [fix fix-ID]");
+    error->all(FLERR,
+               "Illegal write_pipedomain command: write_pipedomain compute-ID file [fix fix-ID]");
   const int icompute = modify->find_compute(arg[0]);
   if (icompute < 0) error->all(FLERR, "write_pipedomain: no compute with ID {}", arg[0]);
   auto *view = dynamic_cast<ComputePipedomainPolygon *>(modify->compute[icompute]);
-  if (!view) error->all(FLERR, "write_pipedomain: compute {} is not a pipedomain/polygon compute", arg[0]);
+  if (!view)
+    error->all(FLERR, "write_pipedomain: compute {} is not a pipedomain/polygon compute", arg[0]);
   FixPipedomainNetwork *net = view->network();
   // the network needs ghost atoms and their bond lists, which exist once a run has set up
   if (update->first_update == 0 || !net->built())
@@ -29,7 +31,8 @@ void WritePipedomain::command(int narg, char **arg)
   // optional seepage fix: its domain pressures become a field
   FixPipedomain *flow = nullptr;
   if (narg == 4) {
-    if (strcmp(arg[2], "fix") != 0) error->all(FLERR, "write_pipedomain: unknown keyword {}", arg[2]);
+    if (strcmp(arg[2], "fix") != 0)
+      error->all(FLERR, "write_pipedomain: unknown keyword {}", arg[2]);
     const int ifix = modify->find_fix(arg[3]);
     if (ifix >= 0) flow = dynamic_cast<FixPipedomain *>(modify->fix[ifix]);
     if (!flow) error->all(FLERR, "write_pipedomain: {} is not a fix pipedomain", arg[3]);
@@ -41,8 +44,11 @@ void WritePipedomain::command(int narg, char **arg)
   const double **x = const_cast<const double **>(atom->x);
   for (int d = 0; d < net->num_domains(); ++d) {
     const int n = net->dom_first[d + 1] - net->dom_first[d];
-    const double p = flow && d < static_cast<int>(flow->domain_pressures().size()) ? flow->domain_pressures()[d] : 0.0;
-    mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), 1.0, net->dom_area[d], p, static_cast<double>(n)});
+    const double p = flow && d < static_cast<int>(flow->domain_pressures().size())
+                         ? flow->domain_pressures()[d]
+                         : 0.0;
+    mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), 1.0, net->dom_area[d], p,
+                             static_cast<double>(n)});
     for (int c = 0; c < 2; ++c)
       for (int k = 0; k < n; ++k) mine.push_back(x[net->side_atom[net->dom_first[d] + k]][c]);
   }
@@ -54,7 +60,8 @@ void WritePipedomain::command(int narg, char **arg)
     for (int p = 1; p < comm->nprocs; ++p) displs[p] = displs[p - 1] + counts[p - 1];
     all.resize(displs.back() + counts.back());
   }
-  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, world);
+  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, world);
   if (comm->me != 0) return;
 
   std::vector<pipedomain::VtkCell> domains, voids;
@@ -75,7 +82,8 @@ void WritePipedomain::command(int narg, char **arg)
                 static_cast<double>(v.x.size()), 0.0};
     voids.push_back(std::move(c));
   }
-  const std::string title = fmt::format("pipe-domain network of compute {} at step {}", arg[0], update->ntimestep);
+  const std::string title =
+      fmt::format("pipe-domain network of compute {} at step {}", arg[0], update->ntimestep);
   std::vector<std::string> fields = {"id", "class", "area", "vertices"};
   if (flow) fields.push_back("pressure");
   if (!pipedomain::write_vtk_network(arg[1], title, fields, domains, voids))

@@ -27,7 +27,7 @@ class WritePipedomain : public Command {
   void command(int, char **) override;
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -47,4 +47,4 @@ std::vector<std::pair<int, int>> find_close_pairs(int n, const double *x, const 
   return pairs;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

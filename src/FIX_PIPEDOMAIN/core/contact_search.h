@@ -13,6 +13,6 @@ namespace pipedomain {
 std::vector<std::pair<int, int>> find_close_pairs(int n, const double *x, const double *y,
                                                   const double *r, double tol);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

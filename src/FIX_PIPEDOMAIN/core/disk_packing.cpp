@@ -13,7 +13,7 @@ namespace pipedomain {
 
 namespace {
 
-  constexpr double kTouchTol = 1e-9;    // relative slack on "touching" and "no overlap"
+  constexpr double kTouchTol = 1e-9; // relative slack on "touching" and "no overlap"
 
   // Uniform cell grid over the box holding disk indices, cell size 2 rmax.
   class DiskGrid {
@@ -84,7 +84,7 @@ namespace {
     return 2;
   }
 
-}    // namespace
+} // namespace
 
 bool Zone::contains(double x, double y) const
 {
@@ -109,7 +109,8 @@ double PackingSpec::disk_bound() const
 
 std::string PackingSpec::validate() const
 {
-  for (double v : {xlo, xhi, ylo, yhi}) if (!std::isfinite(v)) return "box bounds must be finite numbers";
+  for (double v : {xlo, xhi, ylo, yhi})
+    if (!std::isfinite(v)) return "box bounds must be finite numbers";
   if (!std::isfinite(rmin) || !std::isfinite(rmax)) return "radii must be finite numbers";
   if (!(xhi > xlo) || !(yhi > ylo)) return "box must have xhi > xlo and yhi > ylo";
   if (!(rmin > 0.0) || !(rmax >= rmin)) return "radii must satisfy 0 < rmin <= rmax";
@@ -121,9 +122,11 @@ std::string PackingSpec::validate() const
            ": raise rmin or pack a smaller box";
   for (std::size_t k = 0; k < holes.size(); ++k) {
     const auto &h = holes[k];
-    if (!std::isfinite(h.x) || !std::isfinite(h.y) || !std::isfinite(h.r)) return "hole values must be finite numbers";
+    if (!std::isfinite(h.x) || !std::isfinite(h.y) || !std::isfinite(h.r))
+      return "hole values must be finite numbers";
     if (!(h.r > 0.0)) return "hole radius must be > 0";
-    // the porosity counts the box minus the holes: a hole must lie in the box, apart from the others
+    // the porosity counts the box minus the holes: a hole must lie in the box, apart from the
+    // others
     if (h.x - h.r < xlo || h.x + h.r > xhi || h.y - h.r < ylo || h.y + h.r > yhi)
       return "hole " + std::to_string(k + 1) + " reaches outside the box";
     for (std::size_t q = 0; q < k; ++q)
@@ -191,7 +194,9 @@ std::vector<Disk> pack_disks(const PackingSpec &s, PackingStats *stats)
   // Growth order: lowest spot first, like deposition; x breaks ties. Denser than radial
   // growth from a centre seed against walls (0.187 vs 0.190 on the paper's column).
   const double width = s.xhi - s.xlo;
-  auto priority = [&](Point p) { return (p.y - s.ylo) + 1e-3 * s.rmin * (p.x - s.xlo) / width; };
+  auto priority = [&](Point p) {
+    return (p.y - s.ylo) + 1e-3 * s.rmin * (p.x - s.xlo) / width;
+  };
 
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> front;
@@ -265,8 +270,7 @@ std::vector<Disk> pack_disks(const PackingSpec &s, PackingStats *stats)
 
   if (stats) {
     *stats = packing_stats(s, disks);
-    stats->seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return disks;
 }
@@ -284,8 +288,8 @@ PackingStats packing_stats(const PackingSpec &s, const std::vector<Disk> &disks)
     r.push_back(d.r);
   }
   st.porosity = 1.0 - solid / area;
-  const auto pairs = find_close_pairs(static_cast<int>(disks.size()), x.data(), y.data(),
-                                      r.data(), kTouchTol);
+  const auto pairs =
+      find_close_pairs(static_cast<int>(disks.size()), x.data(), y.data(), r.data(), kTouchTol);
   st.mean_coordination = disks.empty() ? 0.0 : 2.0 * pairs.size() / disks.size();
   return st;
 }
@@ -297,11 +301,14 @@ void write_lammps_data(const std::string &path, const PackingSpec &s,
   if (!fp) throw std::runtime_error("cannot open " + path + " for writing");
   int ntypes = s.base_type;
   for (const auto &d : disks) ntypes = std::max(ntypes, d.type);
-  std::fprintf(fp, "LAMMPS data file: %s (read_data FILE extra/bond/types NTYPES extra/bond/per/atom 10 "
-                  "extra/special/per/atom 40)\n\n", note.c_str());
+  std::fprintf(
+      fp,
+      "LAMMPS data file: %s (read_data FILE extra/bond/types NTYPES extra/bond/per/atom 10 "
+      "extra/special/per/atom 40)\n\n",
+      note.c_str());
   std::fprintf(fp, "%zu atoms\n%d atom types\n\n", disks.size(), ntypes);
-  std::fprintf(fp, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\n", s.xlo,
-               s.xhi, s.ylo, s.yhi);
+  std::fprintf(fp, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\n", s.xlo, s.xhi,
+               s.ylo, s.yhi);
   std::fprintf(fp, "Atoms # hybrid\n\n");
   for (size_t i = 0; i < disks.size(); ++i)
     std::fprintf(fp, "%zu %d %.17g %.17g 0 %.17g %.17g 0\n", i + 1, disks[i].type, disks[i].x,
@@ -309,4 +316,4 @@ void write_lammps_data(const std::string &path, const PackingSpec &s,
   std::fclose(fp);
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

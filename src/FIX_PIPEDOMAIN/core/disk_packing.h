@@ -2,9 +2,9 @@
 
    Constructive "touch two" placement: every new disk touches two existing objects (disks,
    box walls or hole rims) and overlaps nothing. Growth starts on the bottom wall and always
-   fills the lowest free spot next, like a deposition, which keeps the packing compact. The result has
-   zero overlap (no locked-in stress) and every contact exactly closed, so bonding with a
-   tiny tolerance leaves no gap for Eq. 4 to turn into spurious aperture. */
+   fills the lowest free spot next, like a deposition, which keeps the packing compact. The result
+   has zero overlap (no locked-in stress) and every contact exactly closed, so bonding with a tiny
+   tolerance leaves no gap for Eq. 4 to turn into spurious aperture. */
 
 #ifndef PIPEDOMAIN_DISK_PACKING_H
 #define PIPEDOMAIN_DISK_PACKING_H
@@ -27,14 +27,14 @@ struct CircularHole {
 // Disks whose centre lies inside the zone get its atom type (later zones win).
 struct Zone {
   int type = 1;
-  std::vector<double> polygon;    // x0 y0 x1 y1 ... (simple polygon), or empty for a ring
-  double cx = 0, cy = 0, r_in = 0, r_out = 0;    // annulus r_in <= |x - c| < r_out
+  std::vector<double> polygon; // x0 y0 x1 y1 ... (simple polygon), or empty for a ring
+  double cx = 0, cy = 0, r_in = 0, r_out = 0; // annulus r_in <= |x - c| < r_out
   bool contains(double x, double y) const;
 };
 
 struct PackingSpec {
   double xlo = 0, xhi = 1, ylo = 0, yhi = 1;
-  double rmin = 0.01, rmax = 0.015;    // radii uniform in [rmin, rmax]
+  double rmin = 0.01, rmax = 0.015; // radii uniform in [rmin, rmax]
   std::uint64_t seed = 1;
   std::vector<CircularHole> holes;
   std::vector<Zone> zones;
@@ -42,7 +42,7 @@ struct PackingSpec {
   // Fill gaps the drawn radius misses with the largest radius in [rmin, r) that fits: denser
   // near walls and holes, at the price of extra small disks (reported by PackingStats).
   bool fill_gaps = true;
-  static constexpr double MAX_DISKS = 5e7;    // ~10 GiB of data file: beyond a laptop's run
+  static constexpr double MAX_DISKS = 5e7; // ~10 GiB of data file: beyond a laptop's run
   // an error message, or empty
   std::string validate() const;
   // the most disks of radius rmin the box could take (area / (pi rmin^2))
@@ -65,6 +65,6 @@ PackingStats packing_stats(const PackingSpec &spec, const std::vector<Disk> &dis
 void write_lammps_data(const std::string &path, const PackingSpec &spec,
                        const std::vector<Disk> &disks, double density, const std::string &note);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

@@ -5,12 +5,12 @@
 namespace pipedomain {
 
 namespace {
-int find_root(std::vector<int> &parent, int v)
-{
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
-}    // namespace
+  int find_root(std::vector<int> &parent, int v)
+  {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  }
+} // namespace
 
 DomainNetwork build_domain_network(const std::vector<double> &x, const std::vector<double> &y,
                                    const std::vector<GraphEdge> &edges,
@@ -29,7 +29,8 @@ DomainNetwork build_domain_network(const std::vector<double> &x, const std::vect
   std::vector<int> parent(x.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (const auto &e : net.edges) parent[find_root(parent, e.u)] = find_root(parent, e.v);
-  for (std::size_t v = 0; v < x.size(); ++v) net.components += find_root(parent, static_cast<int>(v)) == static_cast<int>(v);
+  for (std::size_t v = 0; v < x.size(); ++v)
+    net.components += find_root(parent, static_cast<int>(v)) == static_cast<int>(v);
 
   const int nf = net.faces.num_faces();
   net.geometry.resize(nf);
@@ -39,8 +40,8 @@ DomainNetwork build_domain_network(const std::vector<double> &x, const std::vect
     idx.clear();
     for (int k = 0; k < net.faces.size(f); ++k) idx.push_back(g.origin(net.faces.cycle(f)[k]));
     net.geometry[f] = polygon_geometry_indexed(idx.size(), idx.data(), x.data(), y.data());
-    net.face_class[f] = classify_face(net.faces.size(f), net.geometry[f].area,
-                                      net.geometry[f].perimeter, rule);
+    net.face_class[f] =
+        classify_face(net.faces.size(f), net.geometry[f].area, net.geometry[f].perimeter, rule);
     net.domains += net.face_class[f] == DOMAIN;
     net.cavities += net.face_class[f] == CAVITY;
     net.outer += net.face_class[f] == OUTER;
@@ -64,4 +65,4 @@ DomainNetwork build_domain_network(const std::vector<double> &x, const std::vect
   return net;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

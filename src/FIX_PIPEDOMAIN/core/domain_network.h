@@ -19,21 +19,21 @@ namespace pipedomain {
 
 struct DomainNetwork {
   PlanarityReport planarity;
-  std::vector<int> edge_index;      // kept edge -> input edge
-  std::vector<GraphEdge> edges;     // kept edges
-  TracedFaces faces;                // over the kept edges; all closed
+  std::vector<int> edge_index;  // kept edge -> input edge
+  std::vector<GraphEdge> edges; // kept edges
+  TracedFaces faces;            // over the kept edges; all closed
   std::vector<PolygonGeometry> geometry;
   std::vector<FaceClass> face_class;
-  std::vector<int> left, right;     // per kept edge: face left of u->v and left of v->u
-  int components = 0;               // connected components, isolated vertices included
+  std::vector<int> left, right; // per kept edge: face left of u->v and left of v->u
+  int components = 0;           // connected components, isolated vertices included
   int domains = 0, cavities = 0, outer = 0, pipes = 0, boundary_pipes = 0;
-  int inner_edges = 0;              // edges with the same domain on both sides
+  int inner_edges = 0; // edges with the same domain on both sides
 };
 
 DomainNetwork build_domain_network(const std::vector<double> &x, const std::vector<double> &y,
                                    const std::vector<GraphEdge> &edges,
                                    const std::vector<EdgeRank> &rank, const VoidRule &rule);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

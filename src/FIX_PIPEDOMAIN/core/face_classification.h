@@ -15,8 +15,8 @@ namespace pipedomain {
 enum FaceClass { DOMAIN = 1, CAVITY = 2, OUTER = 3 };
 
 struct VoidRule {
-  int max_vertices = 60;                                        // a domain has at most this many
-  double max_area = std::numeric_limits<double>::infinity();    // and at most this area
+  int max_vertices = 60;                                     // a domain has at most this many
+  double max_area = std::numeric_limits<double>::infinity(); // and at most this area
 };
 
 // n: vertex visits of the cycle (a dangling particle inside a pore counts at both passes).
@@ -29,6 +29,6 @@ inline FaceClass classify_face(int n, double area, double perimeter, const VoidR
   return DOMAIN;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

@@ -6,15 +6,15 @@
 namespace pipedomain {
 
 namespace {
-std::uint64_t mix(std::uint64_t z)
-{
-  // splitmix64 finaliser: every input bit reaches every output bit
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-}    // namespace
+  std::uint64_t mix(std::uint64_t z)
+  {
+    // splitmix64 finaliser: every input bit reaches every output bit
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+} // namespace
 
 FaceKey face_key(int n, const std::int64_t *tags)
 {
@@ -52,7 +52,8 @@ std::vector<std::int64_t> assign_face_ids(std::int64_t anchor, int slots,
       }
   for (std::size_t f = 0; f < faces.size(); ++f) {
     if (ids[f] >= 0) continue;
-    const auto pos = std::lower_bound(sorted_partners.begin(), sorted_partners.end(), faces[f].target);
+    const auto pos =
+        std::lower_bound(sorted_partners.begin(), sorted_partners.end(), faces[f].target);
     int s = static_cast<int>(pos - sorted_partners.begin()) % slots;
     while (used[s]) s = (s + 1) % slots;
     used[s] = 1;
@@ -67,4 +68,4 @@ std::uint64_t pair_signature(std::int64_t a, std::int64_t b)
   return mix(mix(static_cast<std::uint64_t>(a)) ^ static_cast<std::uint64_t>(b));
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -14,10 +14,10 @@
 namespace pipedomain {
 
 struct FaceKey {
-  int start = 0;              // index in the cycle of the anchor half-edge
-  std::int64_t origin = 0;    // tag of the anchor's origin (the face's smallest tag)
-  std::int64_t target = 0;    // tag of the anchor's target
-  std::uint64_t hash = 0;     // of the whole cycle, read from the anchor
+  int start = 0;           // index in the cycle of the anchor half-edge
+  std::int64_t origin = 0; // tag of the anchor's origin (the face's smallest tag)
+  std::int64_t target = 0; // tag of the anchor's target
+  std::uint64_t hash = 0;  // of the whole cycle, read from the anchor
 };
 
 // tags[k] is the origin of half-edge k of a cycle of n half-edges (target: tags[k+1 mod n]).
@@ -45,6 +45,6 @@ std::vector<std::int64_t> assign_face_ids(std::int64_t anchor, int slots,
 // pair, modulo 2^64, so partial sums from MPI ranks add up to the same value in any order.
 std::uint64_t pair_signature(std::int64_t a, std::int64_t b);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

@@ -54,4 +54,4 @@ std::vector<StitchedFace> stitch_faces(std::vector<OpenHalfEdge> &rec)
   return faces;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -20,21 +20,21 @@ namespace pipedomain {
 
 struct OpenHalfEdge {
   std::int64_t origin, target, next_target;
-  double x, y;      // origin position (any periodic image)
-  double dx, dy;    // target - origin, minimum image
+  double x, y;   // origin position (any periodic image)
+  double dx, dy; // target - origin, minimum image
 };
 
 struct StitchedFace {
-  std::vector<int> members;    // indices into the sorted records, in cycle order
-  bool closed = false;         // false: the chain breaks (a record is missing)
-  bool wraps = false;          // closed, but the edge vectors do not sum to zero
-  PolygonGeometry geometry;    // valid when closed
+  std::vector<int> members; // indices into the sorted records, in cycle order
+  bool closed = false;      // false: the chain breaks (a record is missing)
+  bool wraps = false;       // closed, but the edge vectors do not sum to zero
+  PolygonGeometry geometry; // valid when closed
 };
 
 // Sorts records by (origin, target), then returns the faces; a closed face starts at its
 // anchor (smallest (origin, target)).
 std::vector<StitchedFace> stitch_faces(std::vector<OpenHalfEdge> &records);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

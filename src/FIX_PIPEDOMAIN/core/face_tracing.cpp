@@ -2,7 +2,8 @@
 
 namespace pipedomain {
 
-int trace_face_from(TracedFaces &t, const HalfEdgeGraph &g, const std::vector<char> &complete, int h0)
+int trace_face_from(TracedFaces &t, const HalfEdgeGraph &g, const std::vector<char> &complete,
+                    int h0)
 {
   if (t.face_of[h0] >= 0) return t.face_of[h0];
   const int f = t.num_faces();
@@ -39,4 +40,4 @@ TracedFaces trace_faces(const HalfEdgeGraph &g, const std::vector<char> &complet
   return t;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

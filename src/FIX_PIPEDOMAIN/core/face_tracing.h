@@ -16,10 +16,10 @@
 namespace pipedomain {
 
 struct TracedFaces {
-  std::vector<int> face_of;       // per half-edge: its face, -1 when no walk reached it
-  std::vector<int> first;         // CSR offsets per face into half_edges
-  std::vector<int> half_edges;    // in walk order; a closed face is a cycle
-  std::vector<char> closed;       // per face
+  std::vector<int> face_of;    // per half-edge: its face, -1 when no walk reached it
+  std::vector<int> first;      // CSR offsets per face into half_edges
+  std::vector<int> half_edges; // in walk order; a closed face is a cycle
+  std::vector<char> closed;    // per face
   int num_faces() const { return static_cast<int>(closed.size()); }
   int size(int f) const { return first[f + 1] - first[f]; }
   const int *cycle(int f) const { return half_edges.data() + first[f]; }
@@ -32,8 +32,9 @@ TracedFaces trace_faces(const HalfEdgeGraph &g, const std::vector<char> &complet
 
 // Face of half-edge h, walking it now if no walk has reached it yet (faces on the far side
 // of a rank's own faces are only traced when asked for).
-int trace_face_from(TracedFaces &t, const HalfEdgeGraph &g, const std::vector<char> &complete, int h);
+int trace_face_from(TracedFaces &t, const HalfEdgeGraph &g, const std::vector<char> &complete,
+                    int h);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

@@ -32,6 +32,6 @@ inline void corner_force(double p, const double *xw, double rw, const double *xu
   corner_force_at(p, xw, xu, xv, ru / (ru + rw), ru / (ru + rv), f);
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

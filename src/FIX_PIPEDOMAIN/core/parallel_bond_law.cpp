@@ -8,9 +8,11 @@ namespace pipedomain {
 std::string ParallelBondParams::validate() const
 {
   // 1e400 reads as infinity: a finite value first, then its range
-  const double all[7] = {modulus, stiffness_ratio, radius_factor, moment_factor, tensile_strength, cohesion, friction_angle};
-  const char *names[7] = {"bond modulus", "stiffness ratio", "radius multiplier", "moment contribution factor",
-                          "tensile strength", "cohesion", "friction angle"};
+  const double all[7] = {modulus,          stiffness_ratio, radius_factor, moment_factor,
+                         tensile_strength, cohesion,        friction_angle};
+  const char *names[7] = {
+      "bond modulus",     "stiffness ratio", "radius multiplier", "moment contribution factor",
+      "tensile strength", "cohesion",        "friction angle"};
   for (int k = 0; k < 7; ++k)
     if (!std::isfinite(all[k])) return std::string(names[k]) + " must be a finite number";
   if (!(modulus > 0.0)) return "bond modulus must be > 0";
@@ -107,9 +109,11 @@ ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2
                                                     : 1.0 - r.shear_strength / p.cohesion;
   r.strength_ratio = std::max(r.sigma / p.tensile_strength, shear_ratio);
   // PFC's order: tension first, then Mohr-Coulomb shear
-  if (r.sigma >= p.tensile_strength) r.failure = BondFailure::tensile;
-  else if (r.tau >= r.shear_strength) r.failure = BondFailure::shear;
+  if (r.sigma >= p.tensile_strength)
+    r.failure = BondFailure::tensile;
+  else if (r.tau >= r.shear_strength)
+    r.failure = BondFailure::shear;
   return r;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -44,20 +44,20 @@ struct ParallelBondType {
 
 // Cross-section of a bond between disks of radii r1, r2 (unit thickness).
 struct BondSection {
-  double radius = 0.0;   // Rb
-  double area = 0.0;     // A = 2 Rb
-  double inertia = 0.0;  // I = 2/3 Rb^3
-  double kn = 0.0;       // normal stiffness per area, E_b / (R1 + R2)
-  double ks = 0.0;       // shear stiffness per area, kn / kappa
+  double radius = 0.0;  // Rb
+  double area = 0.0;    // A = 2 Rb
+  double inertia = 0.0; // I = 2/3 Rb^3
+  double kn = 0.0;      // normal stiffness per area, E_b / (R1 + R2)
+  double ks = 0.0;      // shear stiffness per area, kn / kappa
 };
 BondSection bond_section(const ParallelBondParams &p, double r1, double r2);
 
 // Evolving state of one bond; all zero means "not yet initialised".
 struct ParallelBondState {
-  double d0 = 0.0;        // reference length (distance of centres when bonded)
-  double nx = 0.0;        // unit bond direction (i -> j) at the last evaluation
+  double d0 = 0.0; // reference length (distance of centres when bonded)
+  double nx = 0.0; // unit bond direction (i -> j) at the last evaluation
   double ny = 0.0;
-  double alpha_i = 0.0;   // accumulated rotation of end i relative to the bond
+  double alpha_i = 0.0; // accumulated rotation of end i relative to the bond
   double alpha_j = 0.0;
 };
 
@@ -71,18 +71,18 @@ void advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, 
 enum class BondFailure { none = 0, tensile = 1, shear = 2 };
 
 struct ParallelBondResult {
-  double fn = 0.0;          // normal force, tension positive (N per unit thickness)
-  double fs = 0.0;          // shear force on end j along t = z x n
-  double moment = 0.0;      // bending moment on end j
-  double fx = 0.0;          // force on end j (end i gets the opposite)
+  double fn = 0.0;     // normal force, tension positive (N per unit thickness)
+  double fs = 0.0;     // shear force on end j along t = z x n
+  double moment = 0.0; // bending moment on end j
+  double fx = 0.0;     // force on end j (end i gets the opposite)
   double fy = 0.0;
-  double torque_i = 0.0;    // z torques on the two ends
+  double torque_i = 0.0; // z torques on the two ends
   double torque_j = 0.0;
-  double energy = 0.0;      // stored elastic energy
-  double sigma = 0.0;       // max tensile stress Fn/A + beta |M| Rb / I
-  double tau = 0.0;         // shear stress |Fs| / A
-  double shear_strength = 0.0;  // Mohr-Coulomb c - (Fn/A) tan(phi), may be <= 0
-  double strength_ratio = 0.0;  // max(sigma/sigma_c, tau/tau_c); >= 1 means failure
+  double energy = 0.0;         // stored elastic energy
+  double sigma = 0.0;          // max tensile stress Fn/A + beta |M| Rb / I
+  double tau = 0.0;            // shear stress |Fs| / A
+  double shear_strength = 0.0; // Mohr-Coulomb c - (Fn/A) tan(phi), may be <= 0
+  double strength_ratio = 0.0; // max(sigma/sigma_c, tau/tau_c); >= 1 means failure
   BondFailure failure = BondFailure::none;
 };
 
@@ -95,6 +95,6 @@ ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2
 // failure if tau >= this strength.
 double shear_strength(const ParallelBondType &t, double sigma_n);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

@@ -8,45 +8,48 @@ namespace pipedomain {
 
 namespace {
 
-double orient(double ax, double ay, double bx, double by, double cx, double cy)
-{
-  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-}
-
-int sign(double v) { return (v > 0.0) - (v < 0.0); }
-
-// c on the closed segment a-b, given that a, b, c are collinear
-bool on_segment(double ax, double ay, double bx, double by, double cx, double cy)
-{
-  return std::min(ax, bx) <= cx && cx <= std::max(ax, bx) && std::min(ay, by) <= cy &&
-      cy <= std::max(ay, by);
-}
-
-bool conflict(const std::vector<double> &x, const std::vector<double> &y, const GraphEdge &e,
-              const GraphEdge &f)
-{
-  int a = e.u, b = e.v, c = f.u, d = f.v;
-  const bool shared = a == c || a == d || b == c || b == d;
-  if (shared) {
-    // put the shared vertex first in both
-    if (b == c || b == d) std::swap(a, b);
-    if (d == a) std::swap(c, d);
-    if (orient(x[a], y[a], x[b], y[b], x[d], y[d]) != 0.0) return false;
-    return (x[b] - x[a]) * (x[d] - x[a]) + (y[b] - y[a]) * (y[d] - y[a]) > 0.0;
+  double orient(double ax, double ay, double bx, double by, double cx, double cy)
+  {
+    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
   }
-  const int o1 = sign(orient(x[a], y[a], x[b], y[b], x[c], y[c]));
-  const int o2 = sign(orient(x[a], y[a], x[b], y[b], x[d], y[d]));
-  const int o3 = sign(orient(x[c], y[c], x[d], y[d], x[a], y[a]));
-  const int o4 = sign(orient(x[c], y[c], x[d], y[d], x[b], y[b]));
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  if (o1 == 0 && on_segment(x[a], y[a], x[b], y[b], x[c], y[c])) return true;
-  if (o2 == 0 && on_segment(x[a], y[a], x[b], y[b], x[d], y[d])) return true;
-  if (o3 == 0 && on_segment(x[c], y[c], x[d], y[d], x[a], y[a])) return true;
-  if (o4 == 0 && on_segment(x[c], y[c], x[d], y[d], x[b], y[b])) return true;
-  return false;
-}
 
-}    // namespace
+  int sign(double v)
+  {
+    return (v > 0.0) - (v < 0.0);
+  }
+
+  // c on the closed segment a-b, given that a, b, c are collinear
+  bool on_segment(double ax, double ay, double bx, double by, double cx, double cy)
+  {
+    return std::min(ax, bx) <= cx && cx <= std::max(ax, bx) && std::min(ay, by) <= cy &&
+           cy <= std::max(ay, by);
+  }
+
+  bool conflict(const std::vector<double> &x, const std::vector<double> &y, const GraphEdge &e,
+                const GraphEdge &f)
+  {
+    int a = e.u, b = e.v, c = f.u, d = f.v;
+    const bool shared = a == c || a == d || b == c || b == d;
+    if (shared) {
+      // put the shared vertex first in both
+      if (b == c || b == d) std::swap(a, b);
+      if (d == a) std::swap(c, d);
+      if (orient(x[a], y[a], x[b], y[b], x[d], y[d]) != 0.0) return false;
+      return (x[b] - x[a]) * (x[d] - x[a]) + (y[b] - y[a]) * (y[d] - y[a]) > 0.0;
+    }
+    const int o1 = sign(orient(x[a], y[a], x[b], y[b], x[c], y[c]));
+    const int o2 = sign(orient(x[a], y[a], x[b], y[b], x[d], y[d]));
+    const int o3 = sign(orient(x[c], y[c], x[d], y[d], x[a], y[a]));
+    const int o4 = sign(orient(x[c], y[c], x[d], y[d], x[b], y[b]));
+    if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+    if (o1 == 0 && on_segment(x[a], y[a], x[b], y[b], x[c], y[c])) return true;
+    if (o2 == 0 && on_segment(x[a], y[a], x[b], y[b], x[d], y[d])) return true;
+    if (o3 == 0 && on_segment(x[c], y[c], x[d], y[d], x[a], y[a])) return true;
+    if (o4 == 0 && on_segment(x[c], y[c], x[d], y[d], x[b], y[b])) return true;
+    return false;
+  }
+
+} // namespace
 
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
                             const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank)
@@ -98,7 +101,9 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   }
   if (live.size() < 2) return rep;
   const double cell = lmax;
-  auto cell_of = [&](double v, double lo) { return static_cast<std::int64_t>(std::floor((v - lo) / cell)); };
+  auto cell_of = [&](double v, double lo) {
+    return static_cast<std::int64_t>(std::floor((v - lo) / cell));
+  };
   auto key = [](std::int64_t cx, std::int64_t cy) {
     return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
   };
@@ -106,8 +111,10 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   grid.reserve(live.size());
   for (int k : live) {
     const auto &e = edges[k];
-    const auto cx0 = cell_of(std::min(x[e.u], x[e.v]), xmin), cx1 = cell_of(std::max(x[e.u], x[e.v]), xmin);
-    const auto cy0 = cell_of(std::min(y[e.u], y[e.v]), ymin), cy1 = cell_of(std::max(y[e.u], y[e.v]), ymin);
+    const auto cx0 = cell_of(std::min(x[e.u], x[e.v]), xmin),
+               cx1 = cell_of(std::max(x[e.u], x[e.v]), xmin);
+    const auto cy0 = cell_of(std::min(y[e.u], y[e.v]), ymin),
+               cy1 = cell_of(std::max(y[e.u], y[e.v]), ymin);
     for (auto cx = cx0; cx <= cx1; ++cx)
       for (auto cy = cy0; cy <= cy1; ++cy) grid[key(cx, cy)].push_back(k);
   }
@@ -155,10 +162,11 @@ HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<dou
   }
   slot_.resize(nh);
   for (int v = 0; v < nv; ++v) {
-    std::sort(rotation_.begin() + first_[v], rotation_.begin() + first_[v + 1],
-              [&](int a, int b) { return angle[a] < angle[b] || (angle[a] == angle[b] && a < b); });
+    std::sort(rotation_.begin() + first_[v], rotation_.begin() + first_[v + 1], [&](int a, int b) {
+      return angle[a] < angle[b] || (angle[a] == angle[b] && a < b);
+    });
     for (int s = first_[v]; s < first_[v + 1]; ++s) slot_[rotation_[s]] = s - first_[v];
   }
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -33,11 +33,11 @@ struct EdgeRank {
 
 struct PlanarityReport {
   enum Reason { KEPT = 0, DUPLICATE, DEGENERATE, CONFLICT };
-  std::vector<char> kept;      // per input edge
-  std::vector<char> reason;    // per input edge: why it was dropped
-  int duplicates = 0;        // same vertex pair again (the first of equal rank is kept)
-  int degenerate = 0;        // zero length or a loop
-  int conflicts = 0;         // dropped because they cross or overlap a better-ranked edge
+  std::vector<char> kept;   // per input edge
+  std::vector<char> reason; // per input edge: why it was dropped
+  int duplicates = 0;       // same vertex pair again (the first of equal rank is kept)
+  int degenerate = 0;       // zero length or a loop
+  int conflicts = 0;        // dropped because they cross or overlap a better-ranked edge
 };
 
 // Which edges to keep. Two edges conflict when they cross, touch away from a shared end, or
@@ -71,12 +71,12 @@ class HalfEdgeGraph {
   }
 
  private:
-  std::vector<int> target_;      // per half-edge
-  std::vector<int> first_;       // CSR offsets per vertex into rotation_
-  std::vector<int> rotation_;    // outgoing half-edges, sorted by angle per vertex
-  std::vector<int> slot_;        // position of each half-edge in its origin's rotation
+  std::vector<int> target_;   // per half-edge
+  std::vector<int> first_;    // CSR offsets per vertex into rotation_
+  std::vector<int> rotation_; // outgoing half-edges, sorted by angle per vertex
+  std::vector<int> slot_;     // position of each half-edge in its origin's rotation
 };
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

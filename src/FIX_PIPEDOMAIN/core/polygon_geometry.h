@@ -23,6 +23,6 @@ PolygonGeometry polygon_geometry(std::size_t n, const double *x, const double *y
 PolygonGeometry polygon_geometry_indexed(std::size_t n, const int *idx, const double *x,
                                          const double *y);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

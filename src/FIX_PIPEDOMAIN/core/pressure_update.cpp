@@ -40,4 +40,4 @@ double stable_dt(const DomainSet &s)
   return dt;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -19,10 +19,10 @@ namespace pipedomain {
 struct DomainSet {
   int n = 0;
   const int *first = nullptr;
-  const double *cond = nullptr;       // per side
-  const double *volume = nullptr;     // per domain (m^2)
-  const double *storage = nullptr;    // per domain S (1/Pa)
-  const char *fixed = nullptr;        // per domain: pressure prescribed, not updated
+  const double *cond = nullptr;    // per side
+  const double *volume = nullptr;  // per domain (m^2)
+  const double *storage = nullptr; // per domain S (1/Pa)
+  const char *fixed = nullptr;     // per domain: pressure prescribed, not updated
 };
 
 // Net inflow of every domain, sum_k cond_k (p_other_k - p_d).
@@ -37,6 +37,6 @@ double explicit_update(const DomainSet &s, UpdateLaw law, double dt, const doubl
 // min over free domains of V S / sum cond (doc/theory.md section 2)
 double stable_dt(const DomainSet &s);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

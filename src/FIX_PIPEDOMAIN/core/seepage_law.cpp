@@ -11,4 +11,4 @@ double stable_dt(double volume, double storage, double sum_conductance)
   return volume * storage / sum_conductance;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -10,10 +10,10 @@ namespace pipedomain {
 // Eq. 3 (compression F > 0): a = a0 F0 / (F + F0); Eq. 4 (F <= 0): a = a0 + lambda (d - R1 - R2).
 // Both give a0 where the particles just touch. The result is clipped to [0, amax].
 struct ApertureLaw {
-  double a0 = 1e-5;        // residual aperture (m)
-  double f0 = 1e6;         // force that halves the aperture (N per metre of thickness)
-  double lambda = 0.1;     // gap multiplier
-  double amax = 1e300;     // optional cap (m)
+  double a0 = 1e-5;    // residual aperture (m)
+  double f0 = 1e6;     // force that halves the aperture (N per metre of thickness)
+  double lambda = 0.1; // gap multiplier
+  double amax = 1e300; // optional cap (m)
   double aperture(double force, double gap) const
   {
     const double a = force > 0.0 ? a0 * f0 / (force + f0) : a0 + lambda * gap;
@@ -29,9 +29,9 @@ inline double conductance(double a, double mu, double length)
 
 // How a domain's pressure answers its net inflow Q (m^2/s) over dt.
 enum class UpdateLaw {
-  FLOW,              // Eq. 8:  dP = Q dt / (V S),  S = 1/Ks + n/Kf
-  INCOMPRESSIBLE,    // Eq. 9:  dP = Ks Q dt / V   (S = 1/Ks)
-  CLASSIC            // PFC:    dP = Kf / V (Q dt - dV), dV the mechanical change of V
+  FLOW,           // Eq. 8:  dP = Q dt / (V S),  S = 1/Ks + n/Kf
+  INCOMPRESSIBLE, // Eq. 9:  dP = Ks Q dt / V   (S = 1/Ks)
+  CLASSIC         // PFC:    dP = Kf / V (Q dt - dV), dV the mechanical change of V
 };
 
 struct Storage {
@@ -40,9 +40,12 @@ struct Storage {
   double coefficient(UpdateLaw law) const
   {
     switch (law) {
-      case UpdateLaw::FLOW: return 1.0 / ks + n / kf;
-      case UpdateLaw::INCOMPRESSIBLE: return 1.0 / ks;
-      case UpdateLaw::CLASSIC: return 1.0 / kf;
+      case UpdateLaw::FLOW:
+        return 1.0 / ks + n / kf;
+      case UpdateLaw::INCOMPRESSIBLE:
+        return 1.0 / ks;
+      case UpdateLaw::CLASSIC:
+        return 1.0 / kf;
     }
     return 0.0;
   }
@@ -61,6 +64,6 @@ inline double pressure_increment(UpdateLaw law, double storage, double volume, d
 // pipes included); doc/theory.md section 2. Returns +inf for a domain without pipes.
 double stable_dt(double volume, double storage, double sum_conductance);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif

@@ -18,7 +18,8 @@ bool write_vtk_network(const std::string &path, const std::string &title,
   std::fprintf(fp, "POINTS %zu double\n", npoints);
   for (const auto *set : {&voids, &domains})
     for (const auto &c : *set)
-      for (std::size_t k = 0; k < c.x.size(); ++k) std::fprintf(fp, "%.17g %.17g 0\n", c.x[k], c.y[k]);
+      for (std::size_t k = 0; k < c.x.size(); ++k)
+        std::fprintf(fp, "%.17g %.17g 0\n", c.x[k], c.y[k]);
   std::size_t base = 0;
   if (!voids.empty()) {
     std::fprintf(fp, "LINES %zu %zu\n", voids.size(), voids.size() * 2 + nv);
@@ -42,11 +43,12 @@ bool write_vtk_network(const std::string &path, const std::string &title,
   for (std::size_t f = 0; f < field_names.size(); ++f) {
     std::fprintf(fp, "SCALARS %s double 1\nLOOKUP_TABLE default\n", field_names[f].c_str());
     for (const auto *set : {&voids, &domains})
-      for (const auto &c : *set) std::fprintf(fp, "%.17g\n", f < c.fields.size() ? c.fields[f] : 0.0);
+      for (const auto &c : *set)
+        std::fprintf(fp, "%.17g\n", f < c.fields.size() ? c.fields[f] : 0.0);
   }
   const bool ok = std::ferror(fp) == 0;
   std::fclose(fp);
   return ok;
 }
 
-}    // namespace pipedomain
+} // namespace pipedomain

@@ -12,8 +12,8 @@
 namespace pipedomain {
 
 struct VtkCell {
-  std::vector<double> x, y;      // vertex cycle
-  std::vector<double> fields;    // one value per field name
+  std::vector<double> x, y;   // vertex cycle
+  std::vector<double> fields; // one value per field name
 };
 
 // Returns false (and writes nothing useful) if the file cannot be opened.
@@ -21,6 +21,6 @@ bool write_vtk_network(const std::string &path, const std::string &title,
                        const std::vector<std::string> &field_names,
                        const std::vector<VtkCell> &domains, const std::vector<VtkCell> &voids);
 
-}    // namespace pipedomain
+} // namespace pipedomain
 
 #endif
