@@ -154,6 +154,31 @@ def main():
         axs[2].text(0.5, 0.5, "no broken bonds", transform=axs[2].transAxes, ha="center")
     save(fig, f"fig_series.{tag}.png")
 
+    # ---- the liner's damage: where on its circumference and when ----
+    fig, ax = plt.subplots(figsize=(7, 4), constrained_layout=True)
+    liner_sel = np.isin(cracks[:, 0], [3, 4])
+    ang_all = np.degrees(np.arctan2(cracks[:, 4] - g["cy"], cracks[:, 3] - g["cx"]))
+    for typ, mk in ((3, "^"), (4, "D")):
+        for status, colour, mode in ((1, "tab:red", "tensile"), (2, "tab:blue", "shear")):
+            sel = (cracks[:, 0] == typ) & (cracks[:, 1] == status)
+            if sel.any():
+                ax.plot(np.maximum(t_break[sel], 1.0), ang_all[sel], mk, ms=3.5, color=colour, ls="none",
+                        label=f"{MATERIAL[typ]}, {mode} ({sel.sum()})")
+    for name in ("A", "B"):
+        a = math.degrees(math.atan2(g[name][1] - g["cy"], g[name][0] - g["cx"]))
+        ax.axhline(a, color="k", lw=0.6, ls=":")
+        ax.text(1.02, a, name, transform=ax.get_yaxis_transform(), va="center", fontweight="bold")
+    ax.set_xscale("log")
+    ax.set_xlim(1.0, max(t[-1], 10.0))
+    ax.set_ylim(-180, 180)
+    ax.set_yticks(range(-180, 181, 45))
+    ax.set_xlabel("fluid time (s)")
+    ax.set_ylabel("polar angle on the liner (deg, 90 = crown)")
+    ax.set_title("broken liner and junction bonds" + ("" if liner_sel.any() else ": none"), fontsize=10)
+    if liner_sel.any():
+        ax.legend(fontsize=7, loc="lower right")
+    save(fig, f"fig_liner.{tag}.png")
+
     # ---- numbers ----
     print(f"run {tag}: fluid time {t[-1]:.4g} s after {s['step'][-1]:.0f} mechanical steps")
     print(f"broken bonds: {len(cracks)} ({int((cracks[:, 1] == 1).sum())} tensile, "
