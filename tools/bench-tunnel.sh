@@ -14,7 +14,7 @@ eval ../../build/pipedomain_pack $(/usr/bin/python3 tunnel_geometry.py --emit pa
 # three fluid updates of 10 s, 300 mechanical steps (stages of 100: check 100, smax 100)
 for res in coarse full; do
   extra="-var check 100 -var smax 100 -var times 30"
-  [ $res = full ] && extra="$extra -var dt 1e-6 -var cut 0.15"
+  [ $res = full ] && extra="$extra -var dt 1e-6 -var cut 0.5"
   for np in 1 2; do
     mpirun --oversubscribe --allow-run-as-root -np $np $LMP -in in.tunnel $vars -var data /tmp/bench_tunnel_$res.data \
       -var tag bench $extra -log /tmp/bench_tunnel.log -screen none

@@ -10,10 +10,11 @@ set -euo pipefail
 cd "${SLURM_SUBMIT_DIR:-$(dirname "$0")}"
 NP=${SLURM_NTASKS:-32}
 # finer disks: a shorter mechanical step (stable ~6e-6 s for 0.01 m disks), a smaller ghost
-# cutoff (3 x the longest pipe, 0.03 m, plus the skin); a stress wave needs 5x the steps to
+# cutoff (3 x the longest pipe is 0.1 m; 0.5 leaves room for domains merged by cracks); a
+# stress wave needs 5x the steps to
 # cross the box, so the stages are checked every 2500 steps (at most 25000)
 eval ../../build/pipedomain_pack $(/usr/bin/python3 tunnel_geometry.py --emit pack --rmin 0.01 --rmax 0.015 \
      --out tunnel_full.data)
 mpirun -np "$NP" ../../build/lmp_pipedomain -in in.tunnel $(/usr/bin/python3 tunnel_geometry.py --emit lammps) \
-       -var data tunnel_full.data -var tag full -var dt 1e-6 -var cut 0.15 -var check 2500 -var smax 25000 \
+       -var data tunnel_full.data -var tag full -var dt 1e-6 -var cut 0.5 -var check 2500 -var smax 25000 \
        -log log.full
