@@ -5,13 +5,14 @@
    particles (paper's Eqs. 1-10; doc/fix_pipedomain.rst):
      per pipe:    aperture from the normal force it carries (Eqs. 3, 4), cubic-law
                   conductance (Eq. 2)
-     per domain:  explicit pressure update (Eq. 8, Eq. 9 or the classic PFC form), sub-cycled
-                  below the stable step (doc/theory.md section 2)
+     per domain:  pressure update (Eq. 8, Eq. 9 or the classic PFC form): explicit, sub-cycled
+                  below the stable step (doc/theory.md section 2), or implicit / steady
+                  through a linear solver (fix_pipedomain_implicit.cpp, doc/solvers.md)
      per particle: fluid force of every domain around it (Eq. 1)
-   Pressures cross subdomains through per-atom tables (domain id, pressure) on the domains'
-   vertex atoms: each rank writes its domains' pressures, a reverse and a forward
-   communication make every table complete, and the other side of every pipe is read
-   there. The tables migrate with the atoms and go to restart files.
+   The solvers read the pressures of other ranks' domains across their pipes through the
+   domain halo (core/domain_halo.h), point to point. Per-atom tables (domain id, pressure) on
+   the domains' vertex atoms carry the pressures across network rebuilds (filled at
+   pre_neighbor, read back by id) and go to restart files; they migrate with the atoms.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
