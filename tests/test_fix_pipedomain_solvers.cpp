@@ -357,6 +357,31 @@ TEST(FixPipedomainSolvers, FluidStepFromAVariableIsEvaluatedAtEachUpdate)
   EXPECT_EQ(s.eval("f_flow[10]"), 100.0 * 30);
 }
 
+// The last output counts the pipes whose aperture is at amax, each once over all ranks: with
+// amax below a0 every pipe that carries flow is capped, i.e. all pipes but the impermeable
+// boundary ones (these columns have no boundary condition on a void)
+TEST(FixPipedomainSolvers, CappedPipesAreCountedOnce)
+{
+  LammpsSession s;
+  s.cmds(flow_model(random_column(),
+                    "pressure top 1e6 pressure bot 0 forces no solver implicit amax 5e-6",
+                    column_regions()));
+  s.cmds({"timestep 20", "run 2"});
+  auto *fix = flow_fix(s);
+  const double capped = fix->compute_vector(fix->size_vector - 1);
+  const auto *net = network(s);
+  EXPECT_EQ(capped, net->global[LAMMPS_NS::FixPipedomainNetwork::PIPES] -
+                        net->global[LAMMPS_NS::FixPipedomainNetwork::BOUNDARY_PIPES]);
+  EXPECT_GT(capped, 0.0);
+  LammpsSession open_;
+  open_.cmds(flow_model(random_column(),
+                        "pressure top 1e6 pressure bot 0 forces no solver implicit amax 1",
+                        column_regions()));
+  open_.cmds({"timestep 20", "run 2"});
+  auto *fix2 = flow_fix(open_);
+  EXPECT_EQ(fix2->compute_vector(fix2->size_vector - 1), 0.0);
+}
+
 namespace {
 void run_with_a_fluid_step_of_zero()
 {

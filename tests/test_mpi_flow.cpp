@@ -186,3 +186,22 @@ TEST(MpiFlow, ImplicitRestartOnManyRanksContinuesTheRun)
   EXPECT_LT(d, 1e-8);
   RecordProperty("rel_diff_pressure", sci(d));
 }
+
+// The count of pipes at amax (the fix's last output) is the same on one rank and on all:
+// each pipe is counted once, also where its two domains are on different ranks.
+TEST(MpiFlow, CappedPipesAreCountedOnceOnAnyRanks)
+{
+  const std::string data = packing();
+  auto capped = [&](MPI_Comm comm) {
+    LammpsSession s(comm);
+    build(s, data, "amax 9e-6"); // below a0: every pipe that carries flow is capped
+    auto *fix = flow_fix(s);
+    return fix->compute_vector(fix->size_vector - 1);
+  };
+  double one = 0.0;
+  if (world_rank() == 0) one = capped(MPI_COMM_SELF);
+  MPI_Bcast(&one, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  const double all = capped(MPI_COMM_WORLD);
+  EXPECT_EQ(all, one);
+  EXPECT_GT(one, 0.0);
+}

@@ -54,7 +54,8 @@ def outline(ax, g):
 def series(tag):
     d = np.loadtxt(f"series.{tag}.dat", comments="#")
     return {"step": d[:, 0], "t": d[:, 1], "intact": d[:, 2], "tensile": d[:, 3], "shear": d[:, 4],
-            "inflow": d[:, 5], "pmean": d[:, 6], "balance": d[:, 7], "monitors": d[:, 8:14]}
+            "inflow": d[:, 5], "pmean": d[:, 6], "balance": d[:, 7], "monitors": d[:, 8:14],
+            "domains": d[:, 14], "rebuilds": d[:, 15], "capped": d[:, 16]}
 
 
 def last_frame(path):
@@ -203,6 +204,9 @@ def main():
                 print(f"  no liner damage within 0.6 m of {p}")
     else:
         print("no liner damage")
+    print(f"network: {s['domains'][0]:.0f} domains at the start, {s['domains'][-1]:.0f} at the end, "
+          f"{s['rebuilds'][-1]:.0f} rebuilds; pipes capped at amax: at most {s['capped'].max():.0f}, "
+          f"{s['capped'][-1]:.0f} at the end")
     print(f"tunnel inflow at the end {s['inflow'][-1]:.4g} m^2/s per m; mean pressure {s['pmean'][-1] / 1e6:.4g} MPa; "
           f"largest |balance error| {np.max(np.abs(s['balance'])):.3g} m^2")
 

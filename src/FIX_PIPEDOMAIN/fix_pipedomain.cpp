@@ -60,7 +60,8 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
   tables_complete = false;
   load_width = 1;
   vector_flag = 1;
-  size_vector = NBASE + static_cast<int>(conditions.size() + monitors.size());
+  // the last value: pipes whose aperture is at amax
+  size_vector = NBASE + static_cast<int>(conditions.size() + monitors.size()) + 1;
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
@@ -542,9 +543,9 @@ void FixPipedomain::fluid_update()
     volume_prev[d] = net->dom_area[d];
   }
   // per condition its volume in; then the volume stored, the classic law's dV, the storage
-  // set by steady solves and the count of values that are not finite
+  // set by steady solves, the count of values that are not finite and of capped pipes
   const int nb = static_cast<int>(conditions.size());
-  update_sums.assign(nb + 4, 0.0);
+  update_sums.assign(nb + 5, 0.0);
   if (used == EXPLICIT) {
     check_substeps(substeps, dtf, bound);
     for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
@@ -555,9 +556,11 @@ void FixPipedomain::fluid_update()
   // one global sum per update
   for (int d = 0; d < nd; ++d)
     if (!std::isfinite(pressure[d]) || !std::isfinite(net->dom_area[d])) update_sums[nb + 3] += 1.0;
-  std::vector<double> all(nb + 4);
-  MPI_Allreduce(update_sums.data(), all.data(), nb + 4, MPI_DOUBLE, MPI_SUM, world);
+  update_sums[nb + 4] = capped_here;
+  std::vector<double> all(nb + 5);
+  MPI_Allreduce(update_sums.data(), all.data(), nb + 5, MPI_DOUBLE, MPI_SUM, world);
   if (all[nb + 3] > 0.0) not_finite(all[nb + 3], dtf);
+  capped_pipes = all[nb + 4];
   for (int b = 0; b < nb; ++b) {
     conditions[b].rate = all[b] / dtf; // mean rate over the update
     inflow_total += all[b];
@@ -884,6 +887,7 @@ void FixPipedomain::update_conductances()
     built_for.loads = net->mapping_version();
   }
   const bool typed = !a0_type.empty();
+  capped_here = 0.0;
   for (int d = 0; d < nd; ++d) {
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
     for (int k = k0; k < k1; ++k) {
@@ -912,6 +916,10 @@ void FixPipedomain::update_conductances()
       }
       aperture[k] = a;
       cond[k] = a * a * a * cond_factor[k]; // Eq. 2 with L = R1 + R2
+      // each pipe once: a void side, the side evaluated here, or the lower id across ranks
+      if (a >= law_k.amax &&
+          (net->side_void[k] || other_local[k] >= 0 || net->dom_id[d] < net->side_other[k]))
+        capped_here += 1.0;
     }
   }
 }
@@ -1225,6 +1233,7 @@ double FixPipedomain::compute_vector(int n)
     default:
       break;
   }
+  if (n == size_vector - 1) return capped_pipes;
   const int b = n - NBASE;
   if (b < static_cast<int>(conditions.size())) return conditions[b].rate;
   // monitor: the pressure of the domain that contains the point

@@ -202,6 +202,8 @@ class FixPipedomain : public Fix {
   int substeps;
   std::vector<double> update_sums; // this rank's volumes over the sub-steps of an update
   std::vector<double> step_sums;   // the same for one sub-step (kept: no allocation per sub-step)
+  double capped_here = 0.0;        // pipes of this rank at amax, at the last conductances
+  double capped_pipes = 0.0;       // all ranks, at the last fluid update (the last output)
 
   int comm_mode;
   int nslot;
