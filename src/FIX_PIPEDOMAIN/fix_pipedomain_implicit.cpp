@@ -1,8 +1,8 @@
 // fix pipedomain: implicit (backward Euler) and steady fluid updates through a linear solver
 // of the core (linear_solver.h). Each update assembles the system of this rank's free
 // domains, exchanges one value per shared domain with the neighbouring ranks (the diagonal of
-// a free domain or the pressure of a prescribed one) through the pressure tables, solves, and
-// publishes the new pressures once: two table exchanges per update, however stiff the
+// a free domain or the pressure of a prescribed one) through the domain halo, solves, and
+// exchanges the new pressures once: two halo exchanges per update, however stiff the
 // network, instead of one per explicit sub-step. See doc/solvers.md.
 #include "fix_pipedomain.h"
 
@@ -24,7 +24,7 @@ using namespace pipedomain;
 FixPipedomain::Solver FixPipedomain::choose_solver(int explicit_substeps) const
 {
   if (solver != AUTO) return solver;
-  // cost in units of one explicit sub-step (a pass over the sides and a table exchange):
+  // cost in units of one explicit sub-step (a pass over the sides and a halo exchange):
   // a rough model, a set-up of about 10 and about 3 per iteration, not a measurement (on the
   // column a whole implicit update measured ~50 sub-steps with Eigen, so auto switches
   // early); deterministic, so every rank and every rerun makes the same choice
