@@ -362,24 +362,24 @@ TEST(FixPipedomainSolvers, FluidStepFromAVariableIsEvaluatedAtEachUpdate)
 // boundary ones (these columns have no boundary condition on a void)
 TEST(FixPipedomainSolvers, CappedPipesAreCountedOnce)
 {
-  LammpsSession s;
-  s.cmds(flow_model(random_column(),
-                    "pressure top 1e6 pressure bot 0 forces no solver implicit amax 5e-6",
-                    column_regions()));
-  s.cmds({"timestep 20", "run 2"});
-  auto *fix = flow_fix(s);
-  const double capped = fix->compute_vector(fix->size_vector - 1);
-  const auto *net = network(s);
-  EXPECT_EQ(capped, net->global[LAMMPS_NS::FixPipedomainNetwork::PIPES] -
-                        net->global[LAMMPS_NS::FixPipedomainNetwork::BOUNDARY_PIPES]);
-  EXPECT_GT(capped, 0.0);
-  LammpsSession open_;
-  open_.cmds(flow_model(random_column(),
-                        "pressure top 1e6 pressure bot 0 forces no solver implicit amax 1",
-                        column_regions()));
-  open_.cmds({"timestep 20", "run 2"});
-  auto *fix2 = flow_fix(open_);
-  EXPECT_EQ(fix2->compute_vector(fix2->size_vector - 1), 0.0);
+  // the count after two implicit updates, and the pipes that carry flow (all but the
+  // impermeable boundary ones), with the given cap
+  auto run_with_cap = [](const std::string &amax) {
+    LammpsSession s;
+    s.cmds(flow_model(random_column(),
+                      "pressure top 1e6 pressure bot 0 forces no solver implicit amax " + amax,
+                      column_regions()));
+    s.cmds({"timestep 20", "run 2"});
+    auto *fix = flow_fix(s);
+    const auto *net = network(s);
+    return std::make_pair(fix->compute_vector(fix->size_vector - 1),
+                          net->global[LAMMPS_NS::FixPipedomainNetwork::PIPES] -
+                              net->global[LAMMPS_NS::FixPipedomainNetwork::BOUNDARY_PIPES]);
+  };
+  const auto below_a0 = run_with_cap("5e-6");
+  EXPECT_EQ(below_a0.first, below_a0.second);
+  EXPECT_GT(below_a0.first, 0.0);
+  EXPECT_EQ(run_with_cap("1").first, 0.0);
 }
 
 namespace {

@@ -52,6 +52,21 @@ def read_vtk(path):
     return points, lines, polys, {k: (v[:nl], v[nl:]) for k, v in fields.items()}
 
 
+def area_centroids(points, polys):
+    """centroid x, centroid y and signed area of each polygon (shoelace; the vertex mean is
+    biased for irregular polygons)"""
+    cx, cy, area = [], [], []
+    for c in polys:
+        x, y = points[c, 0], points[c, 1]
+        x1, y1 = np.roll(x, -1), np.roll(y, -1)
+        cr = x * y1 - x1 * y
+        a = cr.sum() / 2
+        area.append(a)
+        cx.append(((x + x1) * cr).sum() / (6 * a))
+        cy.append(((y + y1) * cr).sum() / (6 * a))
+    return np.array(cx), np.array(cy), np.array(area)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("vtk")

@@ -26,25 +26,12 @@ import scipy.sparse
 import scipy.sparse.linalg
 
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
-from plot_domains import read_vtk  # noqa: E402
-
-
-def centroids(pts, polys):
-    cx, cy, area = [], [], []
-    for c in polys:
-        x, y = pts[c, 0], pts[c, 1]
-        x1, y1 = np.roll(x, -1), np.roll(y, -1)
-        cr = x * y1 - x1 * y
-        a = cr.sum() / 2
-        area.append(a)
-        cx.append(((x + x1) * cr).sum() / (6 * a))
-        cy.append(((y + y1) * cr).sum() / (6 * a))
-    return np.array(cx), np.array(cy), np.array(area)
+from plot_domains import area_centroids, read_vtk  # noqa: E402
 
 
 def mobility(vtk, q, p0):
     pts, lines, polys, fields = read_vtk(vtk)
-    cx, cy, area = centroids(pts, polys)
+    cx, cy, area = area_centroids(pts, polys)
     p = fields["pressure"][1]
     top = p >= p0 * (1 - 1e-12)
     bottom = (p <= 1e-12 * p0) & (cy < cy.mean())
@@ -57,7 +44,7 @@ def mobility(vtk, q, p0):
 
 def tunnel_boundaries(vtk, cx0, cy0, p0):
     pts, lines, polys, fields = read_vtk(vtk)
-    cx, cy, area = centroids(pts, polys)
+    cx, cy, area = area_centroids(pts, polys)
     p = fields["pressure"][1]
     y_top = cy[p >= p0 * (1 - 1e-12)].min()
     rims = [pts[c] for c in lines]

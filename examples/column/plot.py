@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.collections import PolyCollection
 
 sys.path.insert(0, "../../tools")
-from plot_domains import read_vtk  # noqa: E402
+from plot_domains import area_centroids, read_vtk  # noqa: E402
 
 HEIGHTS = {"A": 1.9, "B": 1.6, "C": 1.3, "D": 1.0, "E": 0.7, "F": 0.4, "G": 0.1}
 KS, KF = 6e9, 2e9
@@ -30,16 +30,7 @@ def domains(vtk):
     pts, lines, polys, fields = read_vtk(vtk)
     shapes = [pts[c] for c in polys]
     area = fields["area"][1]
-    cx = np.array([s[:, 0].mean() for s in shapes])
-    cy = np.array([np.sum(s[:, 1]) / len(s) for s in shapes])
-    # area centroids (the vertex mean is biased for irregular polygons)
-    for i, s in enumerate(shapes):
-        x, y = s[:, 0], s[:, 1]
-        x1, y1 = np.roll(x, -1), np.roll(y, -1)
-        c = x * y1 - x1 * y
-        a = c.sum() / 2
-        cx[i] = ((x + x1) * c).sum() / (6 * a)
-        cy[i] = ((y + y1) * c).sum() / (6 * a)
+    cx, cy, _ = area_centroids(pts, polys)
     return shapes, area, cx, cy, fields["pressure"][1]
 
 

@@ -94,7 +94,7 @@ void FixPipedomain::parse_keywords(int narg, char **arg, int &local_every)
     c.value = r.word();
     if (c.value.rfind("v_", 0) != 0)
       c.current =
-          InputReader::finite(lmp, "Fix pipedomain", in.keyword_name().c_str(), c.value.c_str());
+          InputReader::finite(lmp, "Fix pipedomain", r.keyword_name().c_str(), c.value.c_str());
     conditions.push_back(c);
   };
   auto yes_no = [&](InputReader &r, const char *what) {
@@ -468,18 +468,17 @@ void FixPipedomain::pre_neighbor()
   }
 }
 
-// before a run: the tables are complete from the end of the last run (or a restart file), or
-// the last run stopped early
+// Before a run. The first: the tables hold what a restart file gave (or nothing), owners'
+// rows only. Later runs: the network is the one our state was made for (it changes only at
+// post_neighbor, and every step after one syncs the state), so this is pre_neighbor's case.
 void FixPipedomain::setup_pre_neighbor()
 {
-  if (built_for.state >= 0 && built_for.state == net->topology_version())
-    pre_neighbor();
-  else if (tables_complete || built_for.state < 0) {
+  if (built_for.state < 0) {
     comm_mode = COMM_TABLE;
     comm->forward_comm_fix(this);
-  } else {
-    publish_by_tag();
+    return;
   }
+  pre_neighbor();
 }
 
 void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
@@ -516,7 +515,7 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   }
   if (fluid) fluid_update();
   // every pressure in the tables before a restart file or the end of a run (a later run or
-  // rebuild reads them); other steps send only what other ranks read
+  // rebuild reads them); during a run the solvers read other ranks through the halo
   if (!tables_complete &&
       (update->ntimestep == update->laststep || output->next_restart == update->ntimestep))
     publish();
@@ -996,8 +995,9 @@ void FixPipedomain::exchange_pressures()
   halo.exchange(pressure.data(), halo_pressure.data());
 }
 
-// After re-neighbouring the domains' vertex indices are stale until the compute re-maps
-// them; the pressures go to the vertices found by tag (any image: ghosts are merged).
+// After re-neighbouring and before the network re-maps (post_neighbor) the domains' vertex
+// indices are stale; the pressures go to the vertices found by tag (any image: ghosts are
+// merged).
 void FixPipedomain::publish_by_tag()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -1172,8 +1172,8 @@ void FixPipedomain::fill_local()
 
 double FixPipedomain::compute_vector(int n)
 {
-  // another consumer of the compute may have rebuilt the network since our last update
-  if (static_cast<int>(pressure.size()) != net->num_domains()) sync_state();
+  // output between a rebuild (post_neighbor) and this step's pre_reverse: follow it first
+  if (built_for.state != net->topology_version()) sync_state();
   const int nd = net->num_domains();
   if (n == STORED || n == PMIN || n == PMAX || n == PMEAN || n == NDOMAINS || n == BALANCE_ERROR) {
     double s[3] = {0.0, 0.0, 0.0}, mm[2] = {-INFINITY, -INFINITY};

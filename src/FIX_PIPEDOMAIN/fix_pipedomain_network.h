@@ -72,7 +72,6 @@ class FixPipedomainNetwork : public Fix {
   void init() override;
   void setup_post_neighbor() override;
   void post_neighbor() override;
-  void min_setup_post_neighbor() { setup_post_neighbor(); }
   void min_post_neighbor() override { post_neighbor(); }
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -86,6 +85,8 @@ class FixPipedomainNetwork : public Fix {
   // areas of the owned domains from the current positions; with full also their centroids
   // and perimeters
   void geometry(bool full);
+  // for benchmarks: a full rebuild now (collective)
+  void rebuild_now() { rebuild(); }
 
   // ---- the network on this rank ----
   struct Void {
@@ -161,11 +162,6 @@ class FixPipedomainNetwork : public Fix {
   struct CornerCandidate {
     int prev, corner, next; // local vertices
   };
-  // for benchmarks: a full rebuild now (collective)
- public:
-  void rebuild_now() { rebuild(); }
-
- private:
   struct OwnedFace {
     int face; // local face, or -1 for a void
     int void_index;
