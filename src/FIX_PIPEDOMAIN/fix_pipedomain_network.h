@@ -30,24 +30,18 @@ FixStyle(PIPEDOMAIN/NETWORK,FixPipedomainNetwork);
 
 #include "fix.h"
 
-#include "face_classification.h"
-#include "face_identity.h"
-#include "face_stitching.h"
-#include "face_tracing.h"
-#include "planar_graph.h"
+#include "network_build.h"
 
 #include <cstdint>
-#include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace LAMMPS_NS {
 
 class FixPipedomainNetwork : public Fix {
  public:
-  static constexpr int CONTACT_PIPE = -1; // side_type of a never-bonded contact pipe
-  static constexpr int MAX_PIPES = 64;    // the largest maxpipes
+  static constexpr int CONTACT_PIPE = pipedomain::CONTACT_PIPE; // side_type of a contact pipe
+  static constexpr int MAX_PIPES = 64;                          // the largest maxpipes
   enum Output {
     DOMAINS,
     VOIDS,
@@ -89,13 +83,7 @@ class FixPipedomainNetwork : public Fix {
   void rebuild_now() { rebuild(); }
 
   // ---- the network on this rank ----
-  struct Void {
-    std::int64_t id;
-    int face_class;
-    bool wraps; // goes around a periodic box: area and centroid undefined
-    double area, cx, cy, perimeter;
-    std::vector<double> x, y; // vertex cycle (positions at the last rebuild)
-  };
+  using Void = pipedomain::VoidFace;
   int num_domains() const { return static_cast<int>(dom_id.size()); }
   int max_pipes() const { return maxslot; }
   std::vector<std::int64_t> dom_id;
@@ -137,52 +125,18 @@ class FixPipedomainNetwork : public Fix {
   int nmax_lists;
   double **stored, **full; // [nmax][1 + 2 maxslot]: count, then (tag, type) pairs
 
-  // ---- the rebuild, phase by phase (fix_pipedomain_network_build.cpp) ----
-  // the group's atoms this rank holds, owned or ghost, and the pipes among them
+  // ---- the rebuild (fix_pipedomain_network_build.cpp): the glue around the core pipeline ----
+  // the group's atoms this rank holds, owned or ghost, as the pipeline's graph
   struct LocalGraph {
     std::vector<int> vertices, vertex_of; // vertex -> atom, atom -> vertex (-1: none)
-    std::vector<double> vx, vy;
-    std::vector<char> complete, seed; // all edges near it are here / it is owned
-    std::vector<pipedomain::GraphEdge> edges;
-    std::vector<int> edge_type;
+    pipedomain::RankGraph graph;
   };
-  struct ClosedFace {
-    pipedomain::FaceKey key;
-    pipedomain::FaceClass cls;
-  };
-  // the faces traced on the planar graph of this rank, classified on first use (periodic
-  // images trace a face twice: one copy is kept)
-  struct LocalFaces {
-    std::vector<pipedomain::GraphEdge> kept;
-    std::vector<int> kept_type;
-    std::optional<pipedomain::HalfEdgeGraph> graph;
-    pipedomain::TracedFaces faces;
-    std::unordered_map<int, ClosedFace> closed;
-  };
-  struct CornerCandidate {
-    int prev, corner, next; // local vertices
-  };
-  struct OwnedFace {
-    int face; // local face, or -1 for a void
-    int void_index;
-    pipedomain::FaceKey key;
-    pipedomain::FaceClass cls;
-    std::int64_t id;
-  };
+  class AtomFaceRecords;
   void rebuild();
   LocalGraph collect_edges();
   void mark_incomplete_near_shell(LocalGraph &g);
-  LocalFaces planar_faces(const LocalGraph &g);
-  const ClosedFace &closed_face(LocalFaces &lf, const LocalGraph &g, int f);
-  std::unordered_map<std::uint64_t, int> stitch_voids(LocalFaces &lf, const LocalGraph &g,
-                                                      std::vector<pipedomain::FaceKey> &void_keys);
-  void shell_too_small(const pipedomain::StitchedFace &s,
-                       const std::vector<pipedomain::OpenHalfEdge> &open);
-  std::vector<OwnedFace> assign_ids(LocalFaces &lf, const LocalGraph &g,
-                                    const std::vector<pipedomain::FaceKey> &void_keys);
-  void fill_domain_arrays(LocalFaces &lf, const LocalGraph &g, std::vector<OwnedFace> &owned,
-                          const std::unordered_map<std::uint64_t, int> &void_of_half_edge);
-  void count_globals(double pipes_here, double boundary_here, double inner_here, int largest_here);
+  void rank_edges(LocalGraph &g);
+  void take(pipedomain::RankNetwork &&rn, const LocalGraph &g);
 
   void remap();
   std::uint64_t pipe_signature();

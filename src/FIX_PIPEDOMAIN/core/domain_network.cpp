@@ -1,5 +1,9 @@
 #include "domain_network.h"
 
+#include "network_build.h"
+
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace pipedomain {
@@ -10,21 +14,66 @@ namespace {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
   }
+
+  // the whole graph as one rank's: every vertex a complete seed, tags = indices
+  RankGraph whole_graph(const std::vector<double> &x, const std::vector<double> &y,
+                        const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank)
+  {
+    RankGraph g;
+    const int nv = static_cast<int>(x.size());
+    g.tag.resize(nv);
+    std::iota(g.tag.begin(), g.tag.end(), 0);
+    g.x = x;
+    g.y = y;
+    g.complete.assign(nv, 1);
+    g.seed.assign(nv, 1);
+    g.edges = edges;
+    g.edge_type.assign(edges.size(), 1);
+    g.rank = rank;
+    std::vector<std::vector<std::int64_t>> adj(nv);
+    for (const auto &e : edges) {
+      adj[e.u].push_back(e.v);
+      adj[e.v].push_back(e.u);
+    }
+    g.partner_first.assign(1, 0);
+    for (auto &a : adj) {
+      std::sort(a.begin(), a.end());
+      g.partners.insert(g.partners.end(), a.begin(), a.end());
+      g.partner_first.push_back(static_cast<int>(g.partners.size()));
+    }
+    return g;
+  }
 } // namespace
 
 DomainNetwork build_domain_network(const std::vector<double> &x, const std::vector<double> &y,
                                    const std::vector<GraphEdge> &edges,
                                    const std::vector<EdgeRank> &rank, const VoidRule &rule)
 {
+  const RankGraph g = whole_graph(x, y, edges, rank);
+  NetworkBuildParams params;
+  params.rule = rule;
+  params.slots = 3;
+  for (std::size_t v = 0; v < x.size(); ++v)
+    params.slots = std::max(params.slots, g.partner_first[v + 1] - g.partner_first[v]);
+  params.shell.cutoff = params.shell.edge_max = INFINITY;
+  SerialExchange serial;
+  MemoryFaceRecords records;
+  RankNetwork rn = build_rank_network(g, params, serial, records);
+
   DomainNetwork net;
-  net.planarity = make_planar(x, y, edges, rank);
-  for (std::size_t k = 0; k < edges.size(); ++k)
-    if (net.planarity.kept[k]) {
-      net.edge_index.push_back(static_cast<int>(k));
-      net.edges.push_back(edges[k]);
-    }
-  const HalfEdgeGraph g(x, y, net.edges);
-  net.faces = trace_faces(g);
+  net.planarity = std::move(rn.planarity);
+  net.edge_index = std::move(rn.kept_index);
+  net.edges = std::move(rn.kept);
+  net.faces = std::move(rn.faces);
+  net.geometry = std::move(rn.face_geometry);
+  const int nf = net.faces.num_faces();
+  net.face_class.resize(nf);
+  for (int f = 0; f < nf; ++f) {
+    net.face_class[f] = static_cast<FaceClass>(rn.face_class[f]);
+    net.domains += net.face_class[f] == DOMAIN;
+    net.cavities += net.face_class[f] == CAVITY;
+    net.outer += net.face_class[f] == OUTER;
+  }
 
   std::vector<int> parent(x.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -32,34 +81,20 @@ DomainNetwork build_domain_network(const std::vector<double> &x, const std::vect
   for (std::size_t v = 0; v < x.size(); ++v)
     net.components += find_root(parent, static_cast<int>(v)) == static_cast<int>(v);
 
-  const int nf = net.faces.num_faces();
-  net.geometry.resize(nf);
-  net.face_class.resize(nf);
-  std::vector<int> idx;
-  for (int f = 0; f < nf; ++f) {
-    idx.clear();
-    for (int k = 0; k < net.faces.size(f); ++k) idx.push_back(g.origin(net.faces.cycle(f)[k]));
-    net.geometry[f] = polygon_geometry_indexed(idx.size(), idx.data(), x.data(), y.data());
-    net.face_class[f] =
-        classify_face(net.faces.size(f), net.geometry[f].area, net.geometry[f].perimeter, rule);
-    net.domains += net.face_class[f] == DOMAIN;
-    net.cavities += net.face_class[f] == CAVITY;
-    net.outer += net.face_class[f] == OUTER;
-  }
   const int ne = static_cast<int>(net.edges.size());
   net.left.resize(ne);
   net.right.resize(ne);
+  // pipes counted per edge from the face labels, not from the pipeline's side arrays: the
+  // MPI tests compare the two
   for (int k = 0; k < ne; ++k) {
     const int l = net.left[k] = net.faces.face_of[2 * k];
     const int r = net.right[k] = net.faces.face_of[2 * k + 1];
     const bool dl = net.face_class[l] == DOMAIN, dr = net.face_class[r] == DOMAIN;
     if (l == r) {
       if (dl) ++net.inner_edges;
-    } else if (dl && dr) {
-      ++net.pipes;
     } else if (dl || dr) {
       ++net.pipes;
-      ++net.boundary_pipes;
+      net.boundary_pipes += !(dl && dr);
     }
   }
   return net;

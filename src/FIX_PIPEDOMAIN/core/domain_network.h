@@ -1,5 +1,6 @@
 /* FIX_PIPEDOMAIN core: the whole pipe-domain network of one graph held in memory (serial
-   use: unit tests, tools, and the reference the MPI build is checked against).
+   use: unit tests and tools). It runs the build pipeline of each MPI rank
+   (network_build.h) on the whole graph, then labels every edge with the faces on its sides.
 
    Pipe: a kept edge with different faces on its two sides, at least one a domain. It is a
    boundary pipe when the other side is a void. An edge with the same face on both sides

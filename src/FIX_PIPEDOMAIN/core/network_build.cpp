@@ -1,0 +1,420 @@
+// The build pipeline of network_build.h, phase by phase.
+#include "network_build.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace pipedomain {
+
+namespace {
+
+  std::uint64_t pair_key(std::int64_t a, std::int64_t b)
+  {
+    return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint32_t>(b);
+  }
+
+  std::string fmt_g(double v)
+  {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%.6g", v);
+    return b;
+  }
+
+  struct ClosedFace {
+    FaceKey key;
+    FaceClass cls;
+  };
+
+  struct OwnedFace {
+    int face;       // traced face, or -1 for a void
+    int void_index; // or -1
+    FaceKey key;
+    FaceClass cls;
+    std::int64_t id;
+  };
+
+  struct CornerCandidate {
+    int prev, corner, next;
+  };
+
+  // The state the phases share: the input, the network being filled, caches
+  class Pipeline {
+   public:
+    Pipeline(const RankGraph &g, const NetworkBuildParams &p, RankExchange &ex,
+             FaceRecordStore &rec) :
+        g(g),
+        params(p), ex(ex), records(rec)
+    {
+      for (int v = 0; v < g.num_vertices(); ++v)
+        if (g.seed[v]) seed_of_tag.emplace(g.tag[v], v);
+    }
+    RankNetwork run()
+    {
+      planar_faces();
+      stitch_voids();
+      assign_ids();
+      fill_domain_arrays();
+      count_globals();
+      return std::move(net);
+    }
+
+   private:
+    const RankGraph &g;
+    const NetworkBuildParams &params;
+    RankExchange &ex;
+    FaceRecordStore &records;
+    RankNetwork net;
+    std::unordered_map<std::int64_t, int> seed_of_tag;
+    std::unordered_map<int, ClosedFace> closed;               // classified faces, by traced face
+    std::unordered_map<std::uint64_t, int> void_of_half_edge; // (origin, target) tags -> void
+    std::vector<FaceKey> void_keys;
+    std::vector<OwnedFace> owned;
+    double pipes_here = 0.0, boundary_here = 0.0, inner_here = 0.0;
+    int largest_here = 0;
+
+    int owned_vertex(std::int64_t tag) const
+    {
+      auto it = seed_of_tag.find(tag);
+      return it == seed_of_tag.end() ? -1 : it->second;
+    }
+
+    // Crossing pipes dropped, the planar graph of the rest and the faces traced from the
+    // seeds. A dropped pipe is counted once: by the rank owning its smaller tag.
+    void planar_faces()
+    {
+      net.planarity = make_planar(g.x, g.y, g.edges, g.rank);
+      double dropped_here = 0.0;
+      for (std::size_t e = 0; e < g.edges.size(); ++e) {
+        if (net.planarity.kept[e]) {
+          net.kept_index.push_back(static_cast<int>(e));
+          net.kept.push_back(g.edges[e]);
+          net.kept_type.push_back(g.edge_type[e]);
+        } else if (net.planarity.reason[e] == PlanarityReport::CONFLICT) {
+          const int u = g.edges[e].u, v = g.edges[e].v;
+          if (g.seed[g.tag[u] < g.tag[v] ? u : v]) dropped_here += 1.0;
+        }
+      }
+      ex.sum(&dropped_here, 1);
+      net.counts.dropped = dropped_here;
+      net.graph.emplace(g.x, g.y, net.kept);
+      net.faces = trace_faces(*net.graph, g.complete, g.seed);
+      net.face_class.assign(net.faces.num_faces(), 0);
+      net.face_geometry.resize(net.faces.num_faces());
+    }
+
+    // a face closed here: its key (anchor, cycle hash) and class, computed once
+    const ClosedFace &closed_face(int f)
+    {
+      auto it = closed.find(f);
+      if (it != closed.end()) return it->second;
+      const int n = net.faces.size(f);
+      std::vector<std::int64_t> cyc(n);
+      std::vector<double> px(n), py(n);
+      for (int k = 0; k < n; ++k) {
+        const int v = net.graph->origin(net.faces.cycle(f)[k]);
+        cyc[k] = g.tag[v];
+        px[k] = g.x[v];
+        py[k] = g.y[v];
+      }
+      const PolygonGeometry geo = polygon_geometry(n, px.data(), py.data());
+      const ClosedFace c{face_key(n, cyc.data()),
+                         classify_face(n, geo.area, geo.perimeter, params.rule)};
+      if (f >= static_cast<int>(net.face_class.size())) { // traced after planar_faces
+        net.face_class.resize(f + 1, 0);
+        net.face_geometry.resize(f + 1);
+      }
+      net.face_class[f] = static_cast<char>(c.cls);
+      net.face_geometry[f] = geo;
+      return closed.emplace(f, c).first->second;
+    }
+
+    // The open half-edges leaving the seeds: those on faces not closed here as domains.
+    std::vector<OpenHalfEdge> open_half_edges(std::vector<CornerCandidate> &candidates)
+    {
+      const HalfEdgeGraph &graph = *net.graph;
+      std::vector<OpenHalfEdge> mine;
+      for (int v = 0; v < g.num_vertices(); ++v) {
+        if (!g.seed[v]) continue;
+        const int *out = graph.outgoing(v);
+        for (int k = 0; k < graph.degree(v); ++k) {
+          const int h = out[k], f = net.faces.face_of[h];
+          if (net.faces.closed[f] && closed_face(f).cls == DOMAIN) continue;
+          const int t = graph.target(h);
+          if (!g.complete[t])
+            throw NetworkBuildError("pipe partner of atom " + std::to_string(g.tag[v]) +
+                                        " beyond the ghost shell",
+                                    false);
+          const int w = graph.target(graph.next(h));
+          mine.push_back(
+              {g.tag[v], g.tag[t], g.tag[w], g.x[v], g.y[v], g.x[t] - g.x[v], g.y[t] - g.y[v]});
+          candidates.push_back({v, t, w});
+        }
+      }
+      return mine;
+    }
+
+    // The faces no rank can close alone are voids (cavities, the outer boundary, faces around
+    // a periodic box): every rank stitches the same cycles from all ranks' open half-edges. A
+    // stitched face that classifies as a domain did not fit the ghost shell: an error.
+    void stitch_voids()
+    {
+      std::vector<CornerCandidate> candidates;
+      std::vector<OpenHalfEdge> open = ex.gather(open_half_edges(candidates));
+      for (const auto &s : stitch_faces(open)) {
+        const int n = static_cast<int>(s.members.size());
+        const FaceClass cls =
+            !s.closed ? DOMAIN
+            : s.wraps ? OUTER
+                      : classify_face(n, s.geometry.area, s.geometry.perimeter, params.rule);
+        if (cls == DOMAIN) shell_too_small(s, open);
+        std::vector<std::int64_t> tags(n);
+        VoidFace vd;
+        vd.face_class = cls;
+        double px = open[s.members.front()].x, py = open[s.members.front()].y;
+        for (int k = 0; k < n; ++k) {
+          const OpenHalfEdge &r = open[s.members[k]];
+          tags[k] = r.origin;
+          void_of_half_edge[pair_key(r.origin, r.target)] = static_cast<int>(net.voids.size());
+          vd.x.push_back(px);
+          vd.y.push_back(py);
+          px += r.dx;
+          py += r.dy;
+        }
+        vd.id = -1;
+        vd.wraps = s.wraps;
+        vd.area = s.geometry.area;
+        vd.cx = s.geometry.cx;
+        vd.cy = s.geometry.cy;
+        vd.perimeter = s.geometry.perimeter;
+        void_keys.push_back(face_key(n, tags.data()));
+        net.voids.push_back(std::move(vd));
+      }
+      for (const auto &cr : candidates) {
+        auto it = void_of_half_edge.find(pair_key(g.tag[cr.prev], g.tag[cr.corner]));
+        if (it == void_of_half_edge.end()) continue;
+        net.corner_vertex.insert(net.corner_vertex.end(), {cr.prev, cr.corner, cr.next});
+        net.corner_void.push_back(it->second);
+      }
+    }
+
+    // A face some rank could not close is a void or too big for the ghost shell; a broken
+    // chain means another rank closed it as a domain: the shell is too small there too. The
+    // error says what cutoff would do.
+    [[noreturn]] void shell_too_small(const StitchedFace &s, const std::vector<OpenHalfEdge> &open)
+    {
+      const OpenHalfEdge &first = open[s.members.front()];
+      double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY, px = first.x,
+             py = first.y;
+      for (int m : s.members) {
+        xlo = std::min(xlo, px);
+        xhi = std::max(xhi, px);
+        ylo = std::min(ylo, py);
+        yhi = std::max(yhi, py);
+        px += open[m].dx;
+        py += open[m].dy;
+      }
+      const ShellLimits &sh = params.shell;
+      const double span = std::hypot(xhi - xlo, yhi - ylo);
+      // a broken chain is only a piece of the face: its span says little, double the shell
+      const double need =
+          std::max(span + 3.0 * sh.edge_max + 2.0 * sh.skin, s.closed ? 0.0 : 2.0 * sh.cutoff);
+      const std::string least = s.closed ? "" : "at least ";
+      throw NetworkBuildError("a domain of " + least + std::to_string(s.members.size()) +
+                                  " vertices near atom " + std::to_string(first.origin) +
+                                  " spans " + least + fmt_g(span) +
+                                  ", more than the ghost shell (cutoff " + fmt_g(sh.cutoff) +
+                                  ") can hold; use comm_modify cutoff " + fmt_g(need) +
+                                  " or more, or lower void/vertices",
+                              true);
+    }
+
+    // the faces anchored at each seed: closed domains once (periodic images trace a face
+    // twice), and the voids
+    std::unordered_map<int, std::vector<OwnedFace>> faces_by_anchor()
+    {
+      std::unordered_map<int, std::vector<OwnedFace>> by_anchor;
+      std::unordered_map<std::uint64_t, char> seen_key;
+      for (int f = 0; f < net.faces.num_faces(); ++f) {
+        if (!net.faces.closed[f]) continue;
+        const ClosedFace &c = closed_face(f);
+        if (c.cls != DOMAIN) continue;
+        const int a = owned_vertex(c.key.origin);
+        if (a < 0) continue;
+        if (!seen_key.emplace(pair_key(c.key.origin, c.key.target), 1).second) continue;
+        by_anchor[a].push_back({f, -1, c.key, c.cls, -1});
+      }
+      for (std::size_t vi = 0; vi < net.voids.size(); ++vi) {
+        const int a = owned_vertex(void_keys[vi].origin);
+        if (a >= 0)
+          by_anchor[a].push_back({-1, static_cast<int>(vi), void_keys[vi],
+                                  static_cast<FaceClass>(net.voids[vi].face_class), -1});
+      }
+      return by_anchor;
+    }
+
+    // Ids kept from the anchor's records while a face's cycle is unchanged (face_identity.h);
+    // the new records replace the old, and every void gets the id its anchor's rank gave it.
+    // The owned domains end in the order of their anchors (the memory order of the atoms: the
+    // per-step loops then walk the atom arrays nearly in order).
+    void assign_ids()
+    {
+      auto by_anchor = faces_by_anchor();
+      std::vector<std::int64_t> void_id(net.voids.size(), -1);
+      std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> published;
+      for (int v = 0; v < g.num_vertices(); ++v) {
+        auto it = by_anchor.find(v);
+        if (it == by_anchor.end()) continue;
+        auto &list = it->second;
+        std::sort(list.begin(), list.end(), [](const OwnedFace &p, const OwnedFace &q) {
+          return p.key.target < q.key.target;
+        });
+        if (static_cast<int>(list.size()) > params.slots)
+          throw NetworkBuildError("atom " + std::to_string(g.tag[v]) + " anchors more than " +
+                                      std::to_string(params.slots) + " faces; raise maxpipes",
+                                  false);
+        std::vector<FaceRecord> now;
+        for (const auto &o : list) now.push_back({o.key.target, o.key.hash, -1});
+        const std::vector<std::int64_t> partners(g.partners.begin() + g.partner_first[v],
+                                                 g.partners.begin() + g.partner_first[v + 1]);
+        const auto ids =
+            assign_face_ids(g.tag[v], params.slots, records.previous(g.tag[v]), now, partners);
+        std::vector<AnchoredFace> rec;
+        for (std::size_t k = 0; k < list.size(); ++k) {
+          list[k].id = ids[k];
+          rec.push_back({list[k].key.target, list[k].key.hash, ids[k], list[k].cls});
+          if (list[k].void_index >= 0)
+            void_id[list[k].void_index] = ids[k];
+          else
+            owned.push_back(list[k]);
+        }
+        published.emplace_back(g.tag[v], std::move(rec));
+      }
+      records.replace(published);
+      if (!net.voids.empty()) {
+        ex.max(void_id.data(), static_cast<int>(void_id.size()));
+        for (std::size_t v = 0; v < net.voids.size(); ++v) net.voids[v].id = void_id[v];
+      }
+      std::sort(owned.begin(), owned.end(), [&](const OwnedFace &p, const OwnedFace &q) {
+        const int ap = owned_vertex(p.key.origin), aq = owned_vertex(q.key.origin);
+        return ap < aq || (ap == aq && p.id < q.id);
+      });
+    }
+
+    // the id of a traced face, from its anchor's records; -1 if it is not known here
+    std::int64_t id_of_face(int f)
+    {
+      if (!net.faces.closed[f]) return -1;
+      const ClosedFace &c = closed_face(f);
+      return records.id_of(c.key.origin, c.key.target);
+    }
+
+    // one side of an owned domain: the face across it, a void or a domain
+    void add_side(std::int64_t dom, int h)
+    {
+      const HalfEdgeGraph &graph = *net.graph;
+      const int u = graph.origin(h), t = graph.target(h);
+      net.side_vertex.push_back(u);
+      net.side_tag.push_back(g.tag[u]);
+      net.side_type.push_back(net.kept_type[HalfEdgeGraph::edge(h)]);
+      auto vit = void_of_half_edge.find(pair_key(g.tag[t], g.tag[u]));
+      if (vit != void_of_half_edge.end()) {
+        net.side_void.push_back(1);
+        net.side_other.push_back(net.voids[vit->second].id);
+        pipes_here += 1.0;
+        boundary_here += 1.0;
+        return;
+      }
+      const int across = trace_face_from(net.faces, graph, g.complete, HalfEdgeGraph::twin(h));
+      const std::int64_t other = id_of_face(across);
+      if (other < 0)
+        throw NetworkBuildError("the face beside domain " + std::to_string(dom) + " at atom " +
+                                    std::to_string(g.tag[u]) +
+                                    " is not resolved here (ghost cutoff " +
+                                    fmt_g(params.shell.cutoff) + "); raise comm_modify cutoff",
+                                false);
+      net.side_void.push_back(0);
+      net.side_other.push_back(other);
+      if (other == dom)
+        inner_here += 0.5;
+      else if (other > dom)
+        pipes_here += 1.0;
+    }
+
+    // The owned domains as flat arrays (CSR over their sides), each from its anchor.
+    void fill_domain_arrays()
+    {
+      net.dom_first.assign(1, 0);
+      for (const OwnedFace &o : owned) {
+        const int f = o.face, n = net.faces.size(f);
+        net.dom_id.push_back(o.id);
+        largest_here = std::max(largest_here, n);
+        for (int k = 0; k < n; ++k) add_side(o.id, net.faces.cycle(f)[(o.key.start + k) % n]);
+        net.dom_first.push_back(static_cast<int>(net.side_vertex.size()));
+      }
+    }
+
+    void count_globals()
+    {
+      double sums[4] = {static_cast<double>(net.num_domains()), pipes_here, boundary_here,
+                        inner_here};
+      ex.sum(sums, 4);
+      NetworkCounts &c = net.counts;
+      c.domains = sums[0];
+      c.pipes = sums[1];
+      c.boundary_pipes = sums[2];
+      c.inner_edges = sums[3];
+      std::int64_t largest = largest_here;
+      ex.max(&largest, 1);
+      c.largest_domain = static_cast<int>(largest);
+      int smallest = INT_MAX;
+      for (const auto &v : net.voids) {
+        if (v.face_class == CAVITY) {
+          c.cavity_area += v.area;
+          smallest = std::min(smallest, static_cast<int>(v.x.size()));
+        } else if (!v.wraps) {
+          c.outer_area += -v.area;
+        }
+      }
+      c.smallest_void = smallest == INT_MAX ? 0 : smallest;
+    }
+  };
+
+} // namespace
+
+RankNetwork build_rank_network(const RankGraph &g, const NetworkBuildParams &params,
+                               RankExchange &exchange, FaceRecordStore &records)
+{
+  return Pipeline(g, params, exchange, records).run();
+}
+
+// ---- records in memory ----
+
+std::vector<FaceRecord> MemoryFaceRecords::previous(std::int64_t tag)
+{
+  std::vector<FaceRecord> out;
+  auto it = by_tag.find(tag);
+  if (it != by_tag.end())
+    for (const auto &a : it->second) out.push_back({a.target, a.hash, a.id});
+  return out;
+}
+
+void MemoryFaceRecords::replace(
+    const std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> &faces)
+{
+  by_tag.clear();
+  for (const auto &[tag, list] : faces) by_tag[tag] = list;
+}
+
+std::int64_t MemoryFaceRecords::id_of(std::int64_t origin, std::int64_t target) const
+{
+  auto it = by_tag.find(origin);
+  if (it == by_tag.end()) return -1;
+  for (const auto &a : it->second)
+    if (a.target == target) return a.id;
+  return -1;
+}
+
+} // namespace pipedomain
