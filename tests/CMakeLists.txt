@@ -10,7 +10,7 @@ target_link_libraries(test_core PRIVATE pipedomain_core GTest::gtest GTest::gtes
 add_test(NAME core COMMAND test_core)
 
 # Implicit and steady solves (core, no LAMMPS): Eigen on one rank, hypre on 1, 2 and 4
-add_executable(test_solvers test_main.cpp test_solvers.cpp test_domain_halo.cpp)
+add_executable(test_solvers test_main.cpp test_solvers.cpp test_domain_halo.cpp test_network_build.cpp)
 target_link_libraries(test_solvers PRIVATE pipedomain_core GTest::gtest)
 # one ctest entry per rank count: NAME_np1, NAME_np2, NAME_np4
 function(add_mpi_tests name target)
