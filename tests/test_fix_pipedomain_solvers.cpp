@@ -222,23 +222,27 @@ TEST(FixPipedomainSolvers, AutoTakesExplicitWhenCheapAndImplicitWhenStiff)
   EXPECT_GT(s.eval(ITERS), 0);
 }
 
-TEST(FixPipedomainSolvers, RestartContinuesAnImplicitRun)
+namespace {
+// 200 steps in one run, and 100 + 100 through a restart file: the same solves in the same
+// order, so the pressures and the inflow agree to round-off
+void expect_restart_continues(const std::string &solver, const std::string &dt,
+                              const std::string &name)
 {
-  const std::string data = random_column(), restart = tmp("implicit.restart");
-  const std::string args = "pressure top 1e6 pressure bot 0 solver implicit every 3";
+  const std::string data = random_column(), restart = tmp(name);
+  const std::string args = "pressure top 1e6 pressure bot 0 every 3 " + solver;
   std::vector<DomainPressure> cont;
   double inflow = 0.0;
   {
     LammpsSession s;
     s.cmds(flow_model(data, args, column_regions()));
-    s.cmds({"timestep 2000", "run 200"});
+    s.cmds({"timestep " + dt, "run 200"});
     cont = pressures_of(s);
     inflow = s.eval(INFLOW);
   }
   {
     LammpsSession s;
     s.cmds(flow_model(data, args, column_regions()));
-    s.cmds({"timestep 2000", "run 100", "write_restart " + restart});
+    s.cmds({"timestep " + dt, "run 100", "write_restart " + restart});
   }
   LammpsSession s;
   s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
@@ -248,9 +252,21 @@ TEST(FixPipedomainSolvers, RestartContinuesAnImplicitRun)
           "fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + args,
           "thermo_style custom step f_flow[*]", "run 100"});
   const auto after = pressures_of(s);
-  // the same solves in the same order: round-off only
   EXPECT_LT(max_difference(after, cont), 1e-12 * P0);
   EXPECT_NEAR(s.eval(INFLOW), inflow, 1e-12 * inflow);
+}
+} // namespace
+
+TEST(FixPipedomainSolvers, RestartContinuesAnImplicitRun)
+{
+  expect_restart_continues("solver implicit", "2000", "implicit.restart");
+}
+
+// BDF2 needs the pressures of the update before: the restart file carries them (a restart
+// that restarted BDF2 from backward Euler steps differed by 2.7e-6 P0 here)
+TEST(FixPipedomainSolvers, RestartContinuesABdf2Run)
+{
+  expect_restart_continues("solver implicit order 2", "20", "bdf2.restart");
 }
 
 namespace {

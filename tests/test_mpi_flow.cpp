@@ -187,6 +187,15 @@ TEST(MpiFlow, ImplicitRestartOnManyRanksContinuesTheRun)
   RecordProperty("rel_diff_pressure", sci(d));
 }
 
+// BDF2's previous pressures travel through the restart file too (by domain id, like the
+// pressures), on any number of ranks
+TEST(MpiFlow, Bdf2RestartOnManyRanksContinuesTheRun)
+{
+  const double d = restart_difference(packing(), "bdf2.restart", "solver implicit order 2");
+  EXPECT_LT(d, 1e-8);
+  RecordProperty("rel_diff_pressure", sci(d));
+}
+
 // The count of pipes at amax (the fix's last output) is the same on one rank and on all:
 // each pipe is counted once, also where its two domains are on different ranks.
 TEST(MpiFlow, CappedPipesAreCountedOnceOnAnyRanks)

@@ -289,6 +289,8 @@ void FixPipedomain::parse_keywords(int narg, char **arg, int &local_every)
 FixPipedomain::~FixPipedomain()
 {
   if (modify && !table_id.empty() && modify->find_fix(table_id) >= 0) modify->delete_fix(table_id);
+  if (modify && !history_table_id.empty() && modify->find_fix(history_table_id) >= 0)
+    modify->delete_fix(history_table_id);
   delete[] compute_id;
   memory->destroy(loads);
   memory->destroy(out);
@@ -383,6 +385,13 @@ void FixPipedomain::post_constructor()
   if (modify->find_fix(table_id) < 0)
     modify->add_fix(fmt::format("{} all PIPEDOMAIN/PRESSURE {}", table_id, nslot));
   table = dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(table_id)]);
+  if (order == 2) {
+    history_table_id = std::string(id) + "_PRESSURE_PREV";
+    if (modify->find_fix(history_table_id) < 0)
+      modify->add_fix(fmt::format("{} all PIPEDOMAIN/PRESSURE {}", history_table_id, nslot));
+    history_table =
+        dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(history_table_id)]);
+  }
   comm_forward = std::max(1 + 2 * std::max(atom->bond_per_atom, 1), table->width());
   comm_reverse = std::max(NOUT, table->width());
 }
@@ -392,6 +401,9 @@ void FixPipedomain::init()
   attach();
   report_due = true;
   table = dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(table_id)]);
+  if (!history_table_id.empty())
+    history_table =
+        dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(history_table_id)]);
   if (!force->newton_pair) error->all(FLERR, "Fix pipedomain requires newton on");
   for (auto &c : conditions) {
     if (domain->find_region(c.region) < 0)
@@ -476,6 +488,10 @@ void FixPipedomain::setup_pre_neighbor()
   if (built_for.state < 0) {
     comm_mode = COMM_TABLE;
     comm->forward_comm_fix(this);
+    if (history_from_restart && history_table) {
+      comm_mode = COMM_HISTORY;
+      comm->forward_comm_fix(this);
+    }
     return;
   }
   pre_neighbor();
@@ -516,9 +532,10 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
   if (fluid) fluid_update();
   // every pressure in the tables before a restart file or the end of a run (a later run or
   // rebuild reads them); during a run the solvers read other ranks through the halo
-  if (!tables_complete &&
-      (update->ntimestep == update->laststep || output->next_restart == update->ntimestep))
-    publish();
+  const bool restart_due = update->ntimestep == update->laststep ||
+                           output->next_restart == update->ntimestep;
+  if (!tables_complete && restart_due) publish();
+  if (history_table && restart_due) publish_history();
   if (fluid || remapped)
     pre_reverse_forces();
   else if (forces_on)
@@ -693,6 +710,7 @@ void FixPipedomain::sync_state()
     }
     if (nfound) pressure[d] = sum / nfound;
   }
+  if (history_from_restart && history_table) restore_history();
   classify_sides();
   double *radius = atom->radius;
   cond_factor.assign(nside, 0.0);
@@ -1014,6 +1032,41 @@ void FixPipedomain::publish_by_tag()
   tables_complete = true;
 }
 
+// BDF2's P^(n-1) into its own tables where a restart file may be written. A step whose
+// history is not valid (after a rebuild, an explicit update) leaves the tables empty.
+void FixPipedomain::publish_history()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) history_table->clear(i);
+  const int nd = net->num_domains();
+  if (history_valid && static_cast<int>(p_history.size()) == nd)
+    for (int d = 0; d < nd; ++d)
+      for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+        history_table->put(net->side_atom[k], net->dom_id[d], p_history[d]);
+  comm_mode = COMM_HISTORY;
+  comm->reverse_comm_fix(this);
+  comm->forward_comm_fix(this);
+}
+
+// After read_restart: P^(n-1) by domain id, as the pressures. It holds only if every domain
+// finds it (the network is the one it was written for).
+void FixPipedomain::restore_history()
+{
+  history_from_restart = false;
+  const int nd = net->num_domains();
+  p_history.assign(nd, 0.0);
+  int missing = 0, missing_all = 0;
+  for (int d = 0; d < nd; ++d) {
+    bool found = false;
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1] && !found; ++k)
+      found = history_table->get(net->side_atom[k], net->dom_id[d], p_history[d]);
+    missing += !found;
+  }
+  MPI_Allreduce(&missing, &missing_all, 1, MPI_INT, MPI_SUM, world);
+  history_valid = missing_all == 0;
+  if (history_valid) history_restored_for = net->topology_version();
+}
+
 double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
 {
   double p;
@@ -1268,9 +1321,10 @@ int FixPipedomain::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fl
     }
     return m;
   }
-  const int w = table->width();
+  FixPipedomainPressure *t = comm_mode == COMM_HISTORY ? history_table : table;
+  const int w = t->width();
   for (int k = 0; k < n; ++k) {
-    std::memcpy(buf + m, table->row(list[k]), sizeof(double) * w);
+    std::memcpy(buf + m, t->row(list[k]), sizeof(double) * w);
     m += w;
   }
   return m;
@@ -1287,9 +1341,10 @@ void FixPipedomain::unpack_forward_comm(int n, int first, double *buf)
     }
     return;
   }
-  const int w = table->width();
+  FixPipedomainPressure *t = comm_mode == COMM_HISTORY ? history_table : table;
+  const int w = t->width();
   for (int i = first; i < first + n; ++i) {
-    std::memcpy(table->row(i), buf + m, sizeof(double) * w);
+    std::memcpy(t->row(i), buf + m, sizeof(double) * w);
     m += w;
   }
 }
@@ -1302,9 +1357,10 @@ int FixPipedomain::pack_reverse_comm(int n, int first, double *buf)
       for (int c = 0; c < NOUT; ++c) buf[m++] = out[i][c];
     return m;
   }
-  const int w = table->width();
+  FixPipedomainPressure *t = comm_mode == COMM_HISTORY ? history_table : table;
+  const int w = t->width();
   for (int i = first; i < first + n; ++i) {
-    std::memcpy(buf + m, table->row(i), sizeof(double) * w);
+    std::memcpy(buf + m, t->row(i), sizeof(double) * w);
     m += w;
   }
   return m;
@@ -1318,37 +1374,53 @@ void FixPipedomain::unpack_reverse_comm(int n, int *list, double *buf)
       for (int c = 0; c < NOUT; ++c) out[list[k]][c] += buf[m++];
     return;
   }
-  const int w = table->width();
+  FixPipedomainPressure *t = comm_mode == COMM_HISTORY ? history_table : table;
+  const int w = t->width();
   for (int k = 0; k < n; ++k, m += w) {
     const double *row = buf + m;
-    for (int q = 0; q < table->slots() && row[2 * q] != 0.0; ++q)
-      if (!table->put(list[k], static_cast<std::int64_t>(row[2 * q]) - 1, row[2 * q + 1]))
+    for (int q = 0; q < t->slots() && row[2 * q] != 0.0; ++q)
+      if (!t->put(list[k], static_cast<std::int64_t>(row[2 * q]) - 1, row[2 * q + 1]))
         error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains",
-                   atom->tag[list[k]], table->slots());
+                   atom->tag[list[k]], t->slots());
   }
 }
 
+// Global state: a format marker (-2; the first format began with the fluid time, never
+// negative), the totals, and BDF2's last step with whether the tables hold P^(n-1).
 void FixPipedomain::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double list[7] = {fluid_time,    inflow_total, stored_added,
-                          dvolume_total, steady_jumps, static_cast<double>(last_fluid_step),
-                          stages_forced};
+  const bool history = history_table && history_valid;
+  const double list[10] = {-2.0,
+                           fluid_time,
+                           inflow_total,
+                           stored_added,
+                           dvolume_total,
+                           steady_jumps,
+                           static_cast<double>(last_fluid_step),
+                           stages_forced,
+                           dt_history,
+                           history ? 1.0 : 0.0};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 7, fp);
+  fwrite(list, sizeof(double), 10, fp);
 }
 
 void FixPipedomain::restart(char *buf)
 {
   const double *list = reinterpret_cast<double *>(buf);
-  fluid_time = list[0];
-  inflow_total = list[1];
-  stored_added = list[2];
-  dvolume_total = list[3];
-  steady_jumps = list[4];
-  last_fluid_step = static_cast<bigint>(list[5]);
-  stages_forced = list[6];
+  const int at = list[0] == -2.0 ? 1 : 0;
+  fluid_time = list[at];
+  inflow_total = list[at + 1];
+  stored_added = list[at + 2];
+  dvolume_total = list[at + 3];
+  steady_jumps = list[at + 4];
+  last_fluid_step = static_cast<bigint>(list[at + 5]);
+  stages_forced = list[at + 6];
+  if (at == 1) {
+    dt_history = list[8];
+    history_from_restart = list[9] != 0.0;
+  }
 }
 
 double FixPipedomain::memory_usage()

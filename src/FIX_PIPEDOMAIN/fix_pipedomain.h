@@ -88,7 +88,7 @@ class FixPipedomain : public Fix {
   const std::vector<double> &domain_pressures() const { return pressure; }
 
  private:
-  enum CommMode { COMM_LOADS, COMM_TABLE, COMM_OUTPUT };
+  enum CommMode { COMM_LOADS, COMM_TABLE, COMM_HISTORY, COMM_OUTPUT };
   enum BcKind { BC_DOMAIN, BC_VOID, BC_INJECT };
   struct Condition {
     BcKind kind;
@@ -105,6 +105,12 @@ class FixPipedomain : public Fix {
   class FixPipedomainNetwork *net;    // the network of the compute (fix_pipedomain_network.h)
   class FixPipedomainPressure *table; // per atom: (domain id + 1, pressure) x slots
   std::string table_id;
+  // BDF2 (order 2 only): P^(n-1) per atom like the pressures, written where a restart file is
+  // due and read back once after read_restart, so that a restarted run continues with BDF2
+  class FixPipedomainPressure *history_table = nullptr;
+  std::string history_table_id;
+  bool history_from_restart = false; // the restart file's global state says it holds P^(n-1)
+  bigint history_restored_for = -1;  // the network version whose P^(n-1) came from it
 
   double mu;
   pipedomain::UpdateLaw law;
@@ -230,6 +236,8 @@ class FixPipedomain : public Fix {
   void update_conductances();
   void publish();
   void publish_by_tag();
+  void publish_history();
+  void restore_history();
   void fluid_step(double dt);
   void measure_flows(std::vector<double> &sums);
   Solver choose_solver(int explicit_substeps) const;

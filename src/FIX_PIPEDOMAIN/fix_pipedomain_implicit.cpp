@@ -101,7 +101,8 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
     number_rows();
     find_anchored();
     built_for.rows = net->topology_version();
-    history_valid = false;
+    // P^(n-1) holds for the network it was made on, or the one a restart file restored it on
+    history_valid = history_valid && history_restored_for == net->topology_version();
   }
   // BDF2 starts from backward Euler; a sudden change (a load applied at t = 0, a first
   // update) costs BE's first-order error over that step, so the start is taken in steps of
