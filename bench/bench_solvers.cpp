@@ -303,9 +303,12 @@ void bench_network(double w, double h)
   // ratio within the round
   std::vector<double> step, solve_ratio, solver_ratio;
   double its = 0.0;
+  // BENCH_STEADY="linear hypre ..." tries other solver settings
+  const char *extra = std::getenv("BENCH_STEADY");
   const std::string flow =
-      "fix flow all pipedomain net mu 1e-3 aperture 1e-5 1e6 0.1 pressure top 1e6 "
-      "pressure bot 0 solver steady";
+      std::string("fix flow all pipedomain net mu 1e-3 aperture 1e-5 1e6 0.1 pressure top 1e6 "
+                  "pressure bot 0 solver steady ") +
+      (extra ? extra : "");
   for (int round = 0; round < 3; ++round) {
     const double mech = s.timed("run 50") / 50;
     s.cmd(flow);

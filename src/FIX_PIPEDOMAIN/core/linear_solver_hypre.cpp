@@ -1,11 +1,21 @@
 // hypre's PCG preconditioned by one BoomerAMG V-cycle, through the IJ interface: the rows of
 // each rank are its free domains, numbered contiguously across ranks.
+//
+// PCG runs on the scaled system B = S A S (S = D^-1/2), so that its criterion ||r|| / ||b||
+// weighs every domain alike. The V-cycle is built on A itself, normalised by its largest
+// entry, and applied as S^-1 AMG(A) S^-1, which is B^-1 where AMG(A) is A^-1. AMG built on B
+// needs 60 iterations on a 1e5-domain packing where AMG on A needs 8: classical coarsening
+// interpolates constants, A's smooth error, while B's smooth error is D^1/2 times that.
 #include "linear_solver.h"
 
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+// the local values of a ParVector (the preconditioner scales them pointwise)
+#include <_hypre_parcsr_mv.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -40,28 +50,81 @@ namespace {
     return vec;
   }
 
+  HYPRE_IJMatrix make_matrix(MPI_Comm comm, const PressureSystem &sys,
+                             std::vector<HYPRE_BigInt> &rows, std::vector<HYPRE_BigInt> &cols,
+                             const std::vector<double> &values)
+  {
+    const HYPRE_BigInt lo = big(sys.row0), hi = big(sys.row0 + sys.n - 1);
+    HYPRE_IJMatrix m;
+    HYPRE_IJMatrixCreate(comm, lo, hi, lo, hi, &m);
+    HYPRE_IJMatrixSetObjectType(m, HYPRE_PARCSR);
+    std::vector<HYPRE_Int> sizes(sys.n);
+    for (int r = 0; r < sys.n; ++r) sizes[r] = sys.ptr[r + 1] - sys.ptr[r];
+    HYPRE_IJMatrixSetRowSizes(m, sizes.data());
+    HYPRE_IJMatrixInitialize(m);
+    HYPRE_IJMatrixSetValues(m, sys.n, sizes.data(), rows.data(), cols.data(), values.data());
+    HYPRE_IJMatrixAssemble(m);
+    return m;
+  }
+
   // The matrix and its preconditioner, kept while the system's matrix is unchanged (a
   // flow-only run, or a run whose apertures do not move): then a solve is iterations only.
   struct HypreSetup {
-    MPI_Comm comm = MPI_COMM_NULL; // the ranks with rows
-    HYPRE_IJMatrix a = nullptr;
+    MPI_Comm comm = MPI_COMM_NULL;                   // the ranks with rows
+    HYPRE_IJMatrix a = nullptr;                      // B, for PCG
+    HYPRE_IJMatrix a_amg = nullptr;                  // A / max |A|, for the V-cycle
+    HYPRE_IJVector r_amg = nullptr, z_amg = nullptr; // the V-cycle's input and output
+    HYPRE_ParCSRMatrix pa_amg = nullptr;
+    HYPRE_ParVector pr_amg = nullptr, pz_amg = nullptr;
+    std::vector<double> unscale; // per row: S^-1 of the normalised A
     HYPRE_Solver pcg = nullptr, amg = nullptr;
     std::int64_t row0 = 0;
     std::vector<int> ptr;
     std::vector<std::int64_t> col;
-    std::vector<double> val;
+    std::vector<double> val, raw;
     ~HypreSetup()
     {
       if (amg) HYPRE_BoomerAMGDestroy(amg);
       if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+      if (z_amg) HYPRE_IJVectorDestroy(z_amg);
+      if (r_amg) HYPRE_IJVectorDestroy(r_amg);
+      if (a_amg) HYPRE_IJMatrixDestroy(a_amg);
       if (a) HYPRE_IJMatrixDestroy(a);
       if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
     }
     bool holds(const PressureSystem &sys) const
     {
-      return row0 == sys.row0 && ptr == sys.ptr && col == sys.col && val == sys.val;
+      return row0 == sys.row0 && ptr == sys.ptr && col == sys.col && val == sys.val &&
+             raw == sys.raw;
     }
   };
+
+  double *local_values(HYPRE_Vector v)
+  {
+    auto *pv = reinterpret_cast<hypre_ParVector *>(v);
+    return hypre_VectorData(hypre_ParVectorLocalVector(pv));
+  }
+
+  // the preconditioner of B: x = S^-1 AMG(A)(S^-1 b); its set-up is done with the matrices
+  HYPRE_Int scaled_amg_setup(HYPRE_Solver, HYPRE_Matrix, HYPRE_Vector, HYPRE_Vector)
+  {
+    return 0;
+  }
+
+  HYPRE_Int scaled_amg_solve(HYPRE_Solver solver, HYPRE_Matrix, HYPRE_Vector b, HYPRE_Vector x)
+  {
+    auto &h = *reinterpret_cast<HypreSetup *>(solver);
+    const double *bv = local_values(b);
+    double *r = local_values(reinterpret_cast<HYPRE_Vector>(h.pr_amg));
+    const std::size_t n = h.unscale.size();
+    for (std::size_t i = 0; i < n; ++i) r[i] = h.unscale[i] * bv[i];
+    HYPRE_ParVectorSetConstantValues(h.pz_amg, 0.0);
+    HYPRE_BoomerAMGSolve(h.amg, h.pa_amg, h.pr_amg, h.pz_amg);
+    const double *z = local_values(reinterpret_cast<HYPRE_Vector>(h.pz_amg));
+    double *xv = local_values(x);
+    for (std::size_t i = 0; i < n; ++i) xv[i] = h.unscale[i] * z[i];
+    return 0;
+  }
 
   // The right-hand side and the solution of one solve, and the objects PCG takes
   struct Vectors {
@@ -135,18 +198,27 @@ namespace {
       h.ptr = sys.ptr;
       h.col = sys.col;
       h.val = sys.val;
+      h.raw = sys.raw;
       const HYPRE_BigInt lo = big(sys.row0), hi = big(sys.row0 + sys.n - 1);
-      HYPRE_IJMatrixCreate(h.comm, lo, hi, lo, hi, &h.a);
-      HYPRE_IJMatrixSetObjectType(h.a, HYPRE_PARCSR);
-      std::vector<HYPRE_Int> sizes(sys.n);
-      for (int r = 0; r < sys.n; ++r) sizes[r] = sys.ptr[r + 1] - sys.ptr[r];
-      HYPRE_IJMatrixSetRowSizes(h.a, sizes.data());
-      HYPRE_IJMatrixInitialize(h.a);
       std::vector<HYPRE_BigInt> rows(sys.n), cols(sys.col.size());
       for (int r = 0; r < sys.n; ++r) rows[r] = lo + r;
       for (std::size_t e = 0; e < cols.size(); ++e) cols[e] = big(sys.col[e]);
-      HYPRE_IJMatrixSetValues(h.a, sys.n, sizes.data(), rows.data(), cols.data(), sys.val.data());
-      HYPRE_IJMatrixAssemble(h.a);
+      h.a = make_matrix(h.comm, sys, rows, cols, sys.val);
+      // A normalised by its largest entry (hypre's absolute thresholds then see O(1) values)
+      double amax = 0.0;
+      for (double v : sys.raw) amax = std::max(amax, std::fabs(v));
+      MPI_Allreduce(MPI_IN_PLACE, &amax, 1, MPI_DOUBLE, MPI_MAX, h.comm);
+      std::vector<double> normal(sys.raw.size());
+      for (std::size_t e = 0; e < normal.size(); ++e) normal[e] = sys.raw[e] / amax;
+      h.a_amg = make_matrix(h.comm, sys, rows, cols, normal);
+      h.unscale.resize(sys.n);
+      for (int r = 0; r < sys.n; ++r) h.unscale[r] = 1.0 / (sys.scale[r] * std::sqrt(amax));
+      const std::vector<double> zero(sys.n, 0.0);
+      h.r_amg = make_vector(h.comm, lo, hi, rows, zero);
+      h.z_amg = make_vector(h.comm, lo, hi, rows, zero);
+      HYPRE_IJMatrixGetObject(h.a_amg, reinterpret_cast<void **>(&h.pa_amg));
+      HYPRE_IJVectorGetObject(h.r_amg, reinterpret_cast<void **>(&h.pr_amg));
+      HYPRE_IJVectorGetObject(h.z_amg, reinterpret_cast<void **>(&h.pz_amg));
 
       HYPRE_ParCSRPCGCreate(h.comm, &h.pcg);
       HYPRE_PCGSetTol(h.pcg, settings.tolerance);
@@ -163,10 +235,11 @@ namespace {
       HYPRE_BoomerAMGSetMaxIter(h.amg, 1);
       HYPRE_BoomerAMGSetTol(h.amg, 0.0);
       HYPRE_BoomerAMGSetPrintLevel(h.amg, 0);
-      HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                          reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
-      // the preconditioner is built here, once for this matrix (vectors only give the layout)
-      Vectors v(h, lo, hi, rows, sys.rhs, sys.guess);
+      // the V-cycle is built here, once for this matrix
+      HYPRE_BoomerAMGSetup(h.amg, h.pa_amg, h.pr_amg, h.pz_amg);
+      HYPRE_PCGSetPrecond(h.pcg, scaled_amg_solve, scaled_amg_setup,
+                          reinterpret_cast<HYPRE_Solver>(&h));
+      Vectors v(h, lo, hi, rows, sys.rhs, sys.guess); // (vectors only give the layout)
       HYPRE_ParCSRPCGSetup(h.pcg, v.pa, v.pb, v.px);
     }
 

@@ -34,7 +34,15 @@ PressureSystem assemble_pressure_system(const PressureSystemInput &in, double dt
   for (int d = 0; d < in.n; ++d)
     if (in.row[d] != KNOWN_PRESSURE) order.push_back({in.row[d], d});
   std::sort(order.begin(), order.end());
-  std::vector<std::pair<std::int64_t, double>> entries;
+  struct Entry {
+    std::int64_t col;
+    double scaled, raw;
+    bool operator<(const Entry &o) const
+    {
+      return col < o.col || (col == o.col && scaled < o.scaled);
+    }
+  };
+  std::vector<Entry> entries;
   for (const auto &[r, d] : order) {
     if (first_row) sys.row0 = r;
     first_row = false;
@@ -42,7 +50,7 @@ PressureSystem assemble_pressure_system(const PressureSystemInput &in, double dt
     const bool usable = diag[d] > 0.0 && std::isfinite(diag[d]);
     const double s = usable ? 1.0 / std::sqrt(diag[d]) : 1.0;
     double b = 0.0;
-    entries.assign(1, {r, 1.0});
+    entries.assign(1, {r, 1.0, usable ? diag[d] : 1.0});
     if (usable) {
       b = is_steady(in, d) ? 0.0 : in.volume[d] * in.storage[d] / dt * in.p_old[d];
       if (in.source) b += in.source[d];
@@ -54,7 +62,7 @@ PressureSystem assemble_pressure_system(const PressureSystemInput &in, double dt
         } else {
           // (the row across is the identity, scale 1, if its diagonal is unusable)
           const double sk = side_diag[k] > 0.0 ? 1.0 / std::sqrt(side_diag[k]) : 1.0;
-          entries.push_back({in.side_row[k], -c * s * sk});
+          entries.push_back({in.side_row[k], -c * s * sk, -c});
         }
       }
       b *= s;
@@ -64,12 +72,14 @@ PressureSystem assemble_pressure_system(const PressureSystemInput &in, double dt
     // columns in order, one entry per neighbour (two domains may share several pipes)
     std::sort(entries.begin(), entries.end());
     for (std::size_t e = 0; e < entries.size(); ++e) {
-      if (e > 0 && entries[e].first == entries[e - 1].first) {
-        sys.val.back() += entries[e].second;
+      if (e > 0 && entries[e].col == entries[e - 1].col) {
+        sys.val.back() += entries[e].scaled;
+        sys.raw.back() += entries[e].raw;
         continue;
       }
-      sys.col.push_back(entries[e].first);
-      sys.val.push_back(entries[e].second);
+      sys.col.push_back(entries[e].col);
+      sys.val.push_back(entries[e].scaled);
+      sys.raw.push_back(entries[e].raw);
     }
     sys.ptr.push_back(static_cast<int>(sys.col.size()));
     sys.rhs.push_back(b);

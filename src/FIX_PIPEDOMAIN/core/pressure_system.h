@@ -44,6 +44,9 @@ struct PressureSystem {
   std::vector<int> ptr{0};
   std::vector<std::int64_t> col;
   std::vector<double> val, rhs;
+  // per entry: the unscaled A (same pattern as val). Multigrid is built on A, whose smooth
+  // error is the constant vector; B's is D^1/2 times it, which the coarse grids miss
+  std::vector<double> raw;
   std::vector<double> scale; // per row: D^-1/2; the pressure is scale * solution
   std::vector<double> guess; // per row: the old pressure, scaled (a solver's first guess)
   std::vector<int> domain;   // per row: the local domain it is
