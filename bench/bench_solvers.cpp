@@ -167,9 +167,10 @@ struct Trajectory {
   std::vector<double> wall, fluid_steps;
 };
 
-// run a method through the checkpoints; dt is the LAMMPS (= fluid) step
+// run a method through the checkpoints; dt is the LAMMPS (= fluid) step. Adaptive BDF2
+// takes a number of sub-steps per update of its own: it runs one step at a time and counts.
 Trajectory transient(const std::string &data, const std::string &method, const std::string &extra,
-                     double dt_over_bound, double dt_fixed)
+                     double dt_over_bound, double dt_fixed, bool adaptive = false)
 {
   Session s;
   column_flow(s, data, extra);
@@ -184,7 +185,14 @@ Trajectory transient(const std::string &data, const std::string &method, const s
     while (now < c * (1 - 1e-12)) {
       const double step = std::min(t.dt, c - now);
       const long long n = static_cast<long long>(std::floor((c - now) / t.dt * (1 + 1e-12)));
-      if (n >= 1 && step == t.dt) {
+      if (adaptive && n >= 1 && step == t.dt) {
+        s.cmd("timestep " + num(t.dt));
+        for (long long k = 0; k < n; ++k) {
+          wall += s.timed(k == 0 ? "run 1" : "run 1 pre no post no");
+          sub += s.eval("f_flow[9]");
+        }
+        now += n * t.dt;
+      } else if (n >= 1 && step == t.dt) {
         s.cmd("timestep " + num(t.dt));
         wall += s.timed("run " + std::to_string(n));
         sub += n * s.eval("f_flow[9]");
@@ -250,6 +258,12 @@ void bench_column(const std::string &out, const std::string &only)
   for (double k : {10.0, 100.0, 300.0, 1000.0, 1e4})
     if (wanted("BDF2 " + num(k) + "x"))
       row(transient(data, "BDF2 " + num(k) + "x", "solver implicit order 2", k, 0));
+  // adaptive BDF2: updates of 1e3 and 1e4 times the bound, sub-steps as the error allows
+  for (double e : {1e-3, 1e-4})
+    for (double k : {1000.0, 1e4}) {
+      const std::string m = "BDF2 error " + num(e) + " " + num(k) + "x";
+      if (wanted(m)) row(transient(data, m, "solver implicit order 2 error " + num(e), k, 0, true));
+    }
 
   // the steady state: the explicit path (sub-cycled, 2000 s steps) until it is within
   // 1e-6 P0 of the steady solve everywhere, against one steady solve

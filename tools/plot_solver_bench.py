@@ -41,15 +41,17 @@ if steady:
           f"{steady['explicit_wall'] / steady['solver']:.0f}x less")
 
 fig, ax = plt.subplots(1, 2, figsize=(13, 4.6), constrained_layout=True)
-styles = {"explicit": ("k", "o"), "implicit": ("tab:blue", "s"), "BDF2": ("tab:red", "^")}
+styles = {"explicit": ("k", "o"), "implicit": ("tab:blue", "s"), "BDF2": ("tab:red", "^"),
+          "adaptive": ("tab:green", "D")}
 for m, r in rows.items():
-    kind = m.split()[0]
+    kind = "adaptive" if " error " in m else m.split()[0]
     color, marker = styles.get(kind, ("gray", "x"))
     ls = "--" if "bound" in m else "-"
     err = [x[3] for x in r]    # the error at each checkpoint
     for a, xs in ((ax[0], [x[2] for x in r]), (ax[1], [x[1] for x in r])):
         a.loglog(xs, [100 * e for e in err], ls, color=color, marker=marker, ms=4,
-                 alpha=0.35 + 0.65 * (("1000" in m) or ("sub" in m) or ("bound" in m)), label=m)
+                 alpha=0.35 + 0.65 * (("1000x" in m and kind != "adaptive") or ("sub" in m) or ("bound" in m)
+                                      or m == "BDF2 error 0.001 10000x"), label=m)
 for a, lab, letter in ((ax[0], "wall time (s), one core", "(a)"), (ax[1], "fluid steps (solves or explicit steps)", "(b)")):
     a.axhline(1.0, color="gray", lw=0.8, ls=":")
     a.set_xlabel(lab)

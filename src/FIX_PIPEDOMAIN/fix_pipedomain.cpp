@@ -56,6 +56,9 @@ FixPipedomain::FixPipedomain(LAMMPS *lmp, int narg, char **arg) :
   int local_every = 0;
 
   parse_keywords(narg, arg, local_every);
+  if (step_error > 0.0 && (order != 2 || solver == EXPLICIT || solver == STEADY))
+    error->all(FLERR, "Fix pipedomain: error (adaptive BDF2 sub-steps) needs solver implicit or "
+                      "auto with order 2");
 
   tables_complete = false;
   load_width = 1;
@@ -246,6 +249,11 @@ void FixPipedomain::parse_keywords(int narg, char **arg, int &local_every)
            {1,
             [&](InputReader &r) {
               order = r.integer("order (1 backward Euler, 2 BDF2)", 1, 2);
+            }}},
+          {"error",
+           {1,
+            [&](InputReader &r) {
+              step_error = r.real("error (relative to the largest pressure)", 1e-12, 0.1);
             }}},
           {"linear",
            {1,

@@ -155,10 +155,19 @@ class FixPipedomain : public Fix {
   std::vector<double> side_value;            // per side: a value of the domain across (exchange)
   std::vector<double> side_known, side_diag; // per side: known pressure / diagonal across
   std::vector<double> diag, source, dom_value, p_before, p_start; // per domain scratch of a solve
-  int order = 1;                       // implicit: 1 backward Euler, 2 BDF2
-  std::vector<double> p_history;       // per domain: P^(n-1) for BDF2
-  double dt_history = 0.0;             // the step that led to P^n
-  bool history_valid = false;          // P^(n-1) holds for this network
+  int order = 1;                 // implicit: 1 backward Euler, 2 BDF2
+  std::vector<double> p_history; // per domain: P^(n-1) for BDF2
+  double dt_history = 0.0;       // the step that led to P^n
+  bool history_valid = false;    // P^(n-1) holds for this network
+  // adaptive BDF2 (keyword error): P^(n-2) for the error estimate, the step that led to
+  // P^(n-1), the estimate of the last sub-step and the next sub-step's length
+  double step_error = 0.0; // the local error allowed per sub-step, relative; 0: off
+  std::vector<double> p_history2;
+  double dt_history2 = 0.0;
+  bool history2_valid = false;
+  double last_estimate = -1.0; // -1: none (too little history)
+  double dt_next = 0.0;
+  int substeps_rejected = 0;
   std::vector<double> substep_lengths; // the implicit solves of one update
   double steady_jumps = 0.0;           // stored volume set by steady solves, not by flow
 
@@ -242,7 +251,11 @@ class FixPipedomain : public Fix {
   void measure_flows(std::vector<double> &sums);
   Solver choose_solver(int explicit_substeps) const;
   void implicit_update(double dtf, bool steady);
-  void implicit_solve(double dt, double dtf, bool steady);
+  bool implicit_solve(double dt, double dtf, bool steady);
+  void adaptive_bdf2(double dtf, pipedomain::SolveReport &total);
+  const std::vector<double> &fixed_substeps(double dtf, bool steady);
+  static void add_report(pipedomain::SolveReport &total, const pipedomain::SolveReport &one);
+  double bdf2_error_estimate(double dt);
   void number_rows();
   void find_anchored();
   void exchange_shared(const std::vector<double> &value);

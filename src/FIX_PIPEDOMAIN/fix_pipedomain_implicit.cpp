@@ -104,10 +104,26 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
     // P^(n-1) holds for the network it was made on, or the one a restart file restored it on
     history_valid = history_valid && history_restored_for == net->topology_version();
   }
-  // BDF2 starts from backward Euler; a sudden change (a load applied at t = 0, a first
-  // update) costs BE's first-order error over that step, so the start is taken in steps of
-  // 1/8, 1/8, 1/4 and 1/2 of it (BE, then BDF2 at step ratios 1, 2, 2). A step more than
-  // 1 + sqrt(2) times the one before (BDF2's stability limit) is reached by doubling.
+  SolveReport total;
+  total.converged = true;
+  if (step_error > 0.0 && !steady) {
+    adaptive_bdf2(dtf, total);
+  } else {
+    for (const double dt : fixed_substeps(dtf, steady)) {
+      implicit_solve(dt, dtf, steady);
+      add_report(total, last_solve);
+    }
+  }
+  last_solve = total;
+  report_solve(dtf);
+}
+
+// BDF2 starts from backward Euler; a sudden change (a load applied at t = 0, a first
+// update) costs BE's first-order error over that step, so the start is taken in steps of
+// 1/8, 1/8, 1/4 and 1/2 of it (BE, then BDF2 at step ratios 1, 2, 2). A step more than
+// 1 + sqrt(2) times the one before (BDF2's stability limit) is reached by doubling.
+const std::vector<double> &FixPipedomain::fixed_substeps(double dtf, bool steady)
+{
   std::vector<double> &parts = substep_lengths;
   parts.clear();
   const bool history = history_valid && static_cast<int>(p_history.size()) == net->num_domains();
@@ -124,22 +140,80 @@ void FixPipedomain::implicit_update(double dtf, bool steady)
     }
     parts.push_back(rest);
   }
-  SolveReport total;
-  total.converged = true;
-  for (const double dt : parts) {
-    implicit_solve(dt, dtf, steady);
-    total.iterations += last_solve.iterations;
-    total.residual = std::max(total.residual, last_solve.residual);
-    total.setup_s += last_solve.setup_s;
-    total.solve_s += last_solve.solve_s;
-    total.converged = total.converged && last_solve.converged;
+  return parts;
+}
+
+void FixPipedomain::add_report(SolveReport &total, const SolveReport &one)
+{
+  total.iterations += one.iterations;
+  total.residual = std::max(total.residual, one.residual);
+  total.setup_s += one.setup_s;
+  total.solve_s += one.solve_s;
+  total.converged = total.converged && one.converged;
+}
+
+// BDF2 sub-steps as long as the estimated local error allows (keyword error): from rest
+// (no history: a start, a rebuild, an explicit update) backward Euler at 1/256 of the update,
+// then BDF2; each sub-step 0.2 to 2 times the one before (2 keeps BDF2 zero-stable), and a
+// sub-step over the error is taken again, shorter. The next update starts where this one
+// left off.
+void FixPipedomain::adaptive_bdf2(double dtf, SolveReport &total)
+{
+  const bool history = history_valid && static_cast<int>(p_history.size()) == net->num_domains();
+  double h = history && dt_next > 0.0 ? dt_next : dtf / 256.0;
+  double rest = dtf;
+  int accepted = 0, rejected = 0;
+  while (rest > 1e-12 * dtf) {
+    if (history_valid) h = std::min(h, 2.0 * dt_history);
+    if (h >= rest)
+      h = rest;
+    else if (h > 0.5 * rest)
+      h = 0.5 * rest; // two even sub-steps rather than one and a sliver
+    const bool ok = implicit_solve(h, dtf, false);
+    add_report(total, last_solve);
+    // the error of BDF2 grows as h^3
+    const double f = last_estimate > 0.0
+                         ? std::clamp(0.9 * std::cbrt(step_error / last_estimate), 0.2, 2.0)
+                         : 2.0;
+    if (!ok) {
+      ++rejected;
+      h *= std::min(f, 0.9);
+      continue;
+    }
+    ++accepted;
+    rest -= h;
+    h *= f;
   }
-  last_solve = total;
-  report_solve(dtf);
+  dt_next = h;
+  substeps = accepted;
+  substeps_rejected = rejected;
+}
+
+// The local error of the BDF2 sub-step just taken, relative to the largest pressure: the
+// difference between it and the quadratic extrapolation of P^n, P^(n-1), P^(n-2), times
+// h / (h + a (h + h1 + h2)), the share of BDF2's own error in that difference (both are
+// y''' times a known factor of the steps; for equal steps 2/11). Free domains only.
+double FixPipedomain::bdf2_error_estimate(double dt)
+{
+  const double h = dt, h1 = dt_history, h2 = dt_history2;
+  const double l0 = (h + h1) * (h + h1 + h2) / (h1 * (h1 + h2));
+  const double l1 = -h * (h + h1 + h2) / (h1 * h2);
+  const double l2 = h * (h + h1) / ((h1 + h2) * h2);
+  const double share = h / (h + bdf2(h / h1).a * (h + h1 + h2));
+  double m[2] = {0.0, 0.0}; // the estimate, the largest pressure
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d) {
+    m[1] = std::max(m[1], std::fabs(pressure[d]));
+    if (fixed[d]) continue;
+    const double pred = l0 * p_before[d] + l1 * p_history[d] + l2 * p_history2[d];
+    m[0] = std::max(m[0], std::fabs(pressure[d] - pred) * share);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, m, 2, MPI_DOUBLE, MPI_MAX, world);
+  return m[1] > 0.0 ? m[0] / m[1] : 0.0;
 }
 
 // One implicit solve over dt (a part of the update's dtf) from the current pressures.
-void FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
+bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
 {
   const int nd = net->num_domains(), nside = net->dom_first[nd];
   const int nb = static_cast<int>(conditions.size());
@@ -195,6 +269,17 @@ void FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
   last_solve = linear->solve(sys, y);
   unscale_solution(sys, y, pressure.data());
   exchange_pressures();
+  // adaptive BDF2: a sub-step over the error is undone (nothing was counted yet)
+  last_estimate = -1.0;
+  if (step_error > 0.0 && w.c != 0.0 && history2_valid &&
+      static_cast<int>(p_history2.size()) == nd) {
+    last_estimate = bdf2_error_estimate(dt);
+    if (last_estimate > step_error && dt > 1e-6 * dtf) {
+      pressure = p_before;
+      exchange_pressures();
+      return false;
+    }
+  }
   // the flows at the new pressures: backward Euler stores exactly what they bring in
   std::vector<double> &sums = step_sums;
   sums.assign(nb + 2, 0.0);
@@ -215,9 +300,14 @@ void FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
     update_sums[nb] += vs * w.a * (pressure[d] - p_start[d]);
     if (law == UpdateLaw::CLASSIC) update_sums[nb + 1] += dvolume[d] * dt / dtf;
   }
-  p_history.swap(p_before); // P^n, for the next BDF2 step
+  // P^n and P^(n-1) for the next BDF2 step and its error estimate
+  history2_valid = history_valid && static_cast<int>(p_history.size()) == nd;
+  p_history2.swap(p_history);
+  p_history.swap(p_before);
+  dt_history2 = dt_history;
   dt_history = dt;
   history_valid = !steady;
+  return true;
 }
 
 // Times of the slowest rank; a solve that missed its tolerance warns (the first 10 times) or
