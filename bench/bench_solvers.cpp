@@ -259,7 +259,7 @@ void bench_column(const std::string &out, const std::string &only)
     if (wanted("BDF2 " + num(k) + "x"))
       row(transient(data, "BDF2 " + num(k) + "x", "solver implicit order 2", k, 0));
   // adaptive BDF2: updates of 1e3 and 1e4 times the bound, sub-steps as the error allows
-  for (double e : {1e-3, 1e-4})
+  for (double e : {3e-3, 1e-3, 1e-4})
     for (double k : {1000.0, 1e4}) {
       const std::string m = "BDF2 error " + num(e) + " " + num(k) + "x";
       if (wanted(m)) row(transient(data, m, "solver implicit order 2 error " + num(e), k, 0, true));

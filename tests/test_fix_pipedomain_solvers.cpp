@@ -324,6 +324,44 @@ TEST(FixPipedomainSolvers, Bdf2IsMoreAccurateThanBackwardEulerAndBalances)
   RecordProperty("err_bdf2_over_P0", sci(e2 / P0));
 }
 
+// Adaptive BDF2 (keyword error): one update of 3000 x the explicit bound right after 1 MPa is
+// applied, its sub-steps chosen from the estimated local error. The error against the
+// reference follows the tolerance, a tighter one takes more sub-steps, and the fluid balances.
+TEST(FixPipedomainSolvers, AdaptiveBdf2ErrorFollowsItsTolerance)
+{
+  const std::string data = random_column();
+  struct Result {
+    std::vector<DomainPressure> p;
+    double balance = 0.0, substeps = 0.0;
+  };
+  auto run = [&](const std::string &args) {
+    LammpsSession s;
+    s.cmds(flow_model(data, "pressure top 1e6 pressure bot 0 forces no " + args, column_regions()));
+    s.cmd("run 0");
+    const double bound = s.eval(BOUND);
+    const bool reference = args.find("safety") != std::string::npos;
+    s.cmd("timestep " + std::to_string(reference ? 3000 * bound : 1500 * bound));
+    s.cmd(reference ? "run 1" : "run 2");
+    Result r;
+    r.balance = s.eval(BALANCE) / s.eval(INFLOW);
+    r.substeps = s.eval("f_flow[9]");
+    r.p = pressures_of(s);
+    return r;
+  };
+  const Result ref = run("safety 0.1");
+  const Result loose = run("solver implicit order 2 error 1e-3");
+  const Result tight = run("solver implicit order 2 error 1e-5");
+  const double e3 = max_difference(loose.p, ref.p) / P0, e5 = max_difference(tight.p, ref.p) / P0;
+  EXPECT_LT(e3, 3e-3);
+  EXPECT_LT(e5, 0.2 * e3);
+  EXPECT_GT(tight.substeps, loose.substeps); // of the last update
+  EXPECT_NEAR(loose.balance, 0.0, 1e-9);
+  EXPECT_NEAR(tight.balance, 0.0, 1e-9);
+  RecordProperty("err_1e-3_over_P0", sci(e3));
+  RecordProperty("err_1e-5_over_P0", sci(e5));
+  RecordProperty("substeps_last_update", sci(loose.substeps) + " " + sci(tight.substeps));
+}
+
 TEST(FixPipedomainSolvers, StagingAdvancesPhysicalFluidTimeOnceSettled)
 {
   // mechanical steps of 1e-6 s; each fluid update advances 500 s of fluid time, at the step

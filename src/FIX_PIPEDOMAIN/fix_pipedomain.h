@@ -146,7 +146,8 @@ class FixPipedomain : public Fix {
   int nonconverged_error = 0; // 1: a solve that misses the tolerance is an error
   std::unique_ptr<pipedomain::LinearSolver> linear;
   pipedomain::SolveReport last_solve;
-  int used = EXPLICIT; // the Solver of the last update
+  pipedomain::PressureAssembler assembler; // the system's pattern, kept between solves
+  int used = EXPLICIT;                     // the Solver of the last update
   int nonconverged_count = 0;
   std::vector<std::int64_t> dom_row;         // per domain: global row, or KNOWN_PRESSURE
   std::vector<std::int64_t> side_row;        // per side: global row across, or KNOWN_PRESSURE

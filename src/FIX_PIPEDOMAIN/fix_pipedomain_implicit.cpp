@@ -264,7 +264,7 @@ bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
         (side_row[k] == KNOWN_PRESSURE ? side_known[k] : side_diag[k]) = side_value[k];
     }
   in.side_known = side_known.data();
-  const PressureSystem sys = assemble_pressure_system(in, dt_eff, diag, side_diag.data());
+  const PressureSystem &sys = assembler.assemble(in, dt_eff, diag, side_diag.data());
   std::vector<double> y = sys.guess;
   last_solve = linear->solve(sys, y);
   unscale_solution(sys, y, pressure.data());

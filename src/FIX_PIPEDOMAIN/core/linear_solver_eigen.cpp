@@ -4,6 +4,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -63,13 +64,16 @@ namespace {
       // symbolic analysis while the pattern holds; the numeric factorisation while the
       // values hold too (a flow-only run: every update is a back-substitution)
       if (sys.ptr != ptr || sys.col != col) {
-        ldlt.analyzePattern(to_eigen(sys));
+        a = to_eigen(sys);
+        ldlt.analyzePattern(a);
         ptr = sys.ptr;
         col = sys.col;
         val.clear();
       }
       if (sys.val != val) {
-        ldlt.factorize(to_eigen(sys));
+        // column r of the matrix is row r of the system, in the same (sorted) order
+        std::copy(sys.val.begin(), sys.val.end(), a.valuePtr());
+        ldlt.factorize(a);
         val = sys.val;
       }
       rep.setup_s = seconds_since(t0);
@@ -88,6 +92,7 @@ namespace {
 
    private:
     Eigen::SimplicialLDLT<Matrix> ldlt;
+    Matrix a; // the system's matrix, compressed: its values are the system's entries
     std::vector<int> ptr;
     std::vector<std::int64_t> col;
     std::vector<double> val;

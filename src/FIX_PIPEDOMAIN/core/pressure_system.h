@@ -58,6 +58,24 @@ void system_diagonal(const PressureSystemInput &in, double dt, std::vector<doubl
 // The scaled system. side_diag: per side, the diagonal of the free domain across (from
 // system_diagonal on its rank); ignored on other sides. A row whose diagonal is not positive
 // (a domain without volume or pipes) keeps its old pressure.
+//
+// The pattern (rows in global order, each row's columns sorted, the entry each side adds
+// to) depends only on the rows, so it is made once and kept while in.row and in.side_row
+// hold; each assembly then only fills values, into the same arrays. A pipe of zero
+// conductance keeps its entry, as an explicit zero.
+class PressureAssembler {
+ public:
+  const PressureSystem &assemble(const PressureSystemInput &in, double dt,
+                                 const std::vector<double> &diag, const double *side_diag);
+
+ private:
+  PressureSystem sys;
+  std::vector<std::int64_t> pattern_row, pattern_side_row; // what the pattern was made for
+  std::vector<int> diag_entry, side_entry;                 // per row / per side (-1: none)
+  void make_pattern(const PressureSystemInput &in);
+};
+
+// One assembly with a pattern of its own (tests, one-off solves).
 PressureSystem assemble_pressure_system(const PressureSystemInput &in, double dt,
                                         const std::vector<double> &diag, const double *side_diag);
 
