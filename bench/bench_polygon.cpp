@@ -148,6 +148,26 @@ int main(int argc, char **argv)
                 median(flow10_ratio));
   }
   if (me == 0) std::printf("rebuilds in all: %.0f\n", net->global[FixPipedomainNetwork::REBUILDS]);
+
+  // memory per disk, summed over the ranks: the network (its fix, the face records), the
+  // fluid (fix pipedomain, its pressure tables), the bond states
+  cmd(flow);
+  cmd("run 0");
+  double mem[3] = {0.0, 0.0, 0.0}, all[3];
+  for (int i = 0; i < lmp->modify->nfix; ++i) {
+    Fix *f = lmp->modify->fix[i];
+    const std::string style = f->style;
+    const int part = style == "PIPEDOMAIN/NETWORK" || style == "PIPEDOMAIN/POLYGON/STATE" ? 0
+                     : style == "pipedomain" || style == "PIPEDOMAIN/PRESSURE"            ? 1
+                     : style == "BOND/PARALLEL/STATE"                                     ? 2
+                                                                                          : -1;
+    if (part >= 0) mem[part] += f->memory_usage();
+  }
+  MPI_Allreduce(mem, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  const double n = static_cast<double>(lmp->atom->natoms);
+  if (me == 0)
+    std::printf("memory per disk (bytes): network %.0f  fluid %.0f  bond states %.0f\n", all[0] / n,
+                all[1] / n, all[2] / n);
   delete lmp;
   MPI_Finalize();
   return 0;

@@ -1431,10 +1431,25 @@ void FixPipedomain::restart(char *buf)
   }
 }
 
+namespace {
+template <class... V> double vector_bytes(const V &...v)
+{
+  return (0.0 + ... + static_cast<double>(v.capacity() * sizeof(typename V::value_type)));
+}
+} // namespace
+
+// the per-atom arrays and every per-domain and per-side vector (the solvers' own storage,
+// Eigen's factor or hypre's hierarchy, is not counted)
 double FixPipedomain::memory_usage()
 {
   double bytes = static_cast<double>(nmax_loads) * load_width * sizeof(double);
   bytes += static_cast<double>(nmax_out) * (NOUT + 3) * sizeof(double);
-  bytes += (pressure.size() * 8 + cond.size() * 4) * sizeof(double);
+  bytes += vector_bytes(pressure, volume_prev, storage, inflow, dvolume, fixed, fixed_by, inject_by,
+                        inject_share, p_history, p_history2, dom_row, anchored, steady_row, diag,
+                        source, dom_value, p_before, p_start);
+  bytes += vector_bytes(cond, aperture, p_other, void_bc, cond_factor, frac_prev, frac_next,
+                        own_slot, other_local, twin_side, load_ptr, side_halo, side_row, side_value,
+                        side_known, side_diag);
+  bytes += vector_bytes(halo_pressure, halo_value, corner_bc);
   return bytes;
 }
