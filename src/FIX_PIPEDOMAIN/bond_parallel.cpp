@@ -298,14 +298,15 @@ void BondParallel::compute(int eflag, int vflag)
   const bool moving = !update->setupflag;
   const double dt = update->dt;
 
+  const bool first = entries_for != neighbor->ncalls ||
+                     static_cast<int>(entries.size()) != nbondlist;
+  if (first) refresh_entries(nbondlist);
+
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
-    const int m = find_slot(i, tag[j], type);
-    if (m < 0)
-      error->one(FLERR, "Bond style parallel: bond {}-{} not stored on atom {}", tag[i], tag[j],
-                 tag[i]);
+    const int m = entries[n].slot;
 
     const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
     if (dx == 0.0 && dy == 0.0)
@@ -313,23 +314,26 @@ void BondParallel::compute(int eflag, int vflag)
                  "Bond style parallel: bond {}-{} has zero length (the two atoms coincide: "
                  "duplicate atoms in the data file?)",
                  tag[i], tag[j]);
-    bool fresh;
-    double *rec = fix_state->record(i, m, fresh);
+    // a bond without a record (new) gets one on the first evaluation after the list build
+    bool fresh = false;
+    double *rec = first ? fix_state->record(i, m, fresh) : entries[n].rec;
+    entries[n].rec = rec;
     ParallelBondState s;
+    double d;
     if (fresh) {
       s = pipedomain::initial_state(dx, dy);
+      d = s.d0;
     } else {
       s = load(rec);
-      pipedomain::advance_state(s, dx, dy, moving ? omega[i][2] * dt : 0.0,
-                                moving ? omega[j][2] * dt : 0.0);
+      d = pipedomain::advance_state(s, dx, dy, moving ? omega[i][2] * dt : 0.0,
+                                    moving ? omega[j][2] * dt : 0.0);
     }
     store(s, rec);
 
     const ParallelBondResult r =
-        pipedomain::evaluate_bond(types[type], radius[i], radius[j], s, dx, dy);
+        pipedomain::evaluate_bond_at(types[type], radius[i], radius[j], s, d);
 
     if (breakflag && moving && r.failure != BondFailure::none) {
-      const double d = std::sqrt(dx * dx + dy * dy);
       const double li = radius[i] + 0.5 * (d - radius[i] - radius[j]);
       rec[Rec::STATUS] = static_cast<double>(r.failure);
       rec[Rec::BREAK_STEP] = static_cast<double>(update->ntimestep);
@@ -351,6 +355,25 @@ void BondParallel::compute(int eflag, int vflag)
     torque[j][2] += r.torque_j;
     if (evflag) tally(i, j, nlocal, r.energy, dx, dy, r.fx, r.fy);
   }
+}
+
+// The slot of every bond-list entry on its storing atom; the records follow on the first
+// evaluation (which creates those of new bonds).
+void BondParallel::refresh_entries(int nbondlist)
+{
+  int **bondlist = neighbor->bondlist;
+  tagint *tag = atom->tag;
+  entries.assign(nbondlist, {-1, nullptr});
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;
+    const int i = bondlist[n][0], j = bondlist[n][1];
+    entries[n].slot = find_slot(i, tag[j], type);
+    if (entries[n].slot < 0)
+      error->one(FLERR, "Bond style parallel: bond {}-{} not stored on atom {}", tag[i], tag[j],
+                 tag[i]);
+  }
+  entries_for = neighbor->ncalls;
 }
 
 bool BondParallel::evaluate_slot(int i, int m, ParallelBondResult &result)

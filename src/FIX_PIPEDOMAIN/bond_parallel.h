@@ -56,8 +56,17 @@ class BondParallel : public Bond, public BondLoadSource {
   int breakflag;
   double max_radius;
   class FixBondParallelState *fix_state;
+  // per bond-list entry: its slot on the storing atom and its state record, found once per
+  // neighbour-list build (the bond list and the atoms' order and storage change only then)
+  struct BondEntry {
+    int slot;
+    double *rec;
+  };
+  std::vector<BondEntry> entries;
+  bigint entries_for = -1; // neighbor->ncalls when made
 
   void allocate();
+  void refresh_entries(int nbondlist);
   int find_slot(int i, tagint partner, int type) const;
   FILE *open_material_file(const char *file);
   void check_bond_reach();

@@ -52,7 +52,7 @@ ParallelBondState initial_state(double dx, double dy)
   return s;
 }
 
-void advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j)
+double advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j)
 {
   const double d = std::sqrt(dx * dx + dy * dy);
   const double nx = dx / d, ny = dy / d;
@@ -62,6 +62,7 @@ void advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, 
   s.alpha_j += dtheta_j - dphi;
   s.nx = nx;
   s.ny = ny;
+  return d;
 }
 
 double shear_strength(const ParallelBondType &t, double sigma_n)
@@ -69,51 +70,69 @@ double shear_strength(const ParallelBondType &t, double sigma_n)
   return t.params.cohesion - sigma_n * t.tan_friction;
 }
 
+namespace {
+  ParallelBondResult evaluate_along(const ParallelBondType &t, double r1, double r2,
+                                    const ParallelBondState &s, double d, double nx, double ny);
+}
+
 ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2,
                                  const ParallelBondState &s, double dx, double dy)
 {
-  const ParallelBondParams &p = t.params;
-  const BondSection b = bond_section(p, r1, r2);
   const double d = std::sqrt(dx * dx + dy * dy);
-  const double nx = dx / d, ny = dy / d;
-  const double tx = -ny, ty = nx;
-
-  const double gap0 = s.d0 - r1 - r2;
-  const double li = r1 + 0.5 * gap0, lj = r2 + 0.5 * gap0;
-  const double ds = -(li * s.alpha_i + lj * s.alpha_j);
-  const double rot = s.alpha_j - s.alpha_i;
-
-  const double kn_a = b.kn * b.area, ks_a = b.ks * b.area, kn_i = b.kn * b.inertia;
-
-  ParallelBondResult r;
-  r.fn = kn_a * (d - s.d0);
-  r.fs = -ks_a * ds;
-  r.moment = -kn_i * rot;
-
-  // dU/dphi = ks A ds d0 and dphi/dx_j = t / d: the shear force on the centres carries d0/d
-  const double ft = r.fs * s.d0 / d;
-  r.fx = -r.fn * nx + ft * tx;
-  r.fy = -r.fn * ny + ft * ty;
-  r.torque_i = -r.fs * li - r.moment;
-  r.torque_j = -r.fs * lj + r.moment;
-
-  r.energy = 0.5 * (r.fn * r.fn / kn_a + r.fs * r.fs / ks_a + r.moment * r.moment / kn_i);
-
-  const double sigma_n = r.fn / b.area;
-  r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * b.radius / b.inertia;
-  r.tau = std::fabs(r.fs) / b.area;
-  r.shear_strength = shear_strength(t, sigma_n);
-  // With a large friction angle tension can drive tau_c to zero or below (doc/theory.md
-  // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
-  const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength
-                                                    : 1.0 - r.shear_strength / p.cohesion;
-  r.strength_ratio = std::max(r.sigma / p.tensile_strength, shear_ratio);
-  // PFC's order: tension first, then Mohr-Coulomb shear
-  if (r.sigma >= p.tensile_strength)
-    r.failure = BondFailure::tensile;
-  else if (r.tau >= r.shear_strength)
-    r.failure = BondFailure::shear;
-  return r;
+  return evaluate_along(t, r1, r2, s, d, dx / d, dy / d);
 }
+
+ParallelBondResult evaluate_bond_at(const ParallelBondType &t, double r1, double r2,
+                                    const ParallelBondState &s, double d)
+{
+  return evaluate_along(t, r1, r2, s, d, s.nx, s.ny);
+}
+
+namespace {
+  ParallelBondResult evaluate_along(const ParallelBondType &t, double r1, double r2,
+                                    const ParallelBondState &s, double d, double nx, double ny)
+  {
+    const ParallelBondParams &p = t.params;
+    const BondSection b = bond_section(p, r1, r2);
+    const double tx = -ny, ty = nx;
+
+    const double gap0 = s.d0 - r1 - r2;
+    const double li = r1 + 0.5 * gap0, lj = r2 + 0.5 * gap0;
+    const double ds = -(li * s.alpha_i + lj * s.alpha_j);
+    const double rot = s.alpha_j - s.alpha_i;
+
+    const double kn_a = b.kn * b.area, ks_a = b.ks * b.area, kn_i = b.kn * b.inertia;
+
+    ParallelBondResult r;
+    r.fn = kn_a * (d - s.d0);
+    r.fs = -ks_a * ds;
+    r.moment = -kn_i * rot;
+
+    // dU/dphi = ks A ds d0 and dphi/dx_j = t / d: the shear force on the centres carries d0/d
+    const double ft = r.fs * s.d0 / d;
+    r.fx = -r.fn * nx + ft * tx;
+    r.fy = -r.fn * ny + ft * ty;
+    r.torque_i = -r.fs * li - r.moment;
+    r.torque_j = -r.fs * lj + r.moment;
+
+    r.energy = 0.5 * (r.fn * r.fn / kn_a + r.fs * r.fs / ks_a + r.moment * r.moment / kn_i);
+
+    const double sigma_n = r.fn / b.area;
+    r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * b.radius / b.inertia;
+    r.tau = std::fabs(r.fs) / b.area;
+    r.shear_strength = shear_strength(t, sigma_n);
+    // With a large friction angle tension can drive tau_c to zero or below (doc/theory.md
+    // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
+    const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength
+                                                      : 1.0 - r.shear_strength / p.cohesion;
+    r.strength_ratio = std::max(r.sigma / p.tensile_strength, shear_ratio);
+    // PFC's order: tension first, then Mohr-Coulomb shear
+    if (r.sigma >= p.tensile_strength)
+      r.failure = BondFailure::tensile;
+    else if (r.tau >= r.shear_strength)
+      r.failure = BondFailure::shear;
+    return r;
+  }
+} // namespace
 
 } // namespace pipedomain

@@ -65,8 +65,9 @@ struct ParallelBondState {
 ParallelBondState initial_state(double dx, double dy);
 
 // Bring the state to the current geometry. dtheta_k = omega_k dt of this step (zero when
-// re-evaluating without motion, e.g. in LAMMPS's setup). Idempotent in positions.
-void advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j);
+// re-evaluating without motion, e.g. in LAMMPS's setup). Idempotent in positions. Returns
+// the bond's length; the state then holds its direction.
+double advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j);
 
 enum class BondFailure { none = 0, tensile = 1, shear = 2 };
 
@@ -89,6 +90,12 @@ struct ParallelBondResult {
 // Forces and failure state for a state already advanced to the geometry dx, dy.
 ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2,
                                  const ParallelBondState &s, double dx, double dy);
+
+// The same for a state that holds the current direction (after initial_state or
+// advance_state), at the length d they give (s.d0 of a fresh state): no second square root.
+// Equal to evaluate_bond to the bit.
+ParallelBondResult evaluate_bond_at(const ParallelBondType &t, double r1, double r2,
+                                    const ParallelBondState &s, double d);
 
 // Mohr-Coulomb shear strength c - sigma_n tan(phi), sigma_n = Fn / A (tension positive).
 // evaluate_bond applies PFC's rule: tensile failure if sigma >= sigma_c, otherwise shear
