@@ -223,3 +223,53 @@ TEST(BondParallel, MaterialFilesAreFoundInLammpsPotentialsAndInThePackage)
   unsetenv("LAMMPS_POTENTIALS");
   EXPECT_EQ(modulus_of("sun2022.parallel"), 20e9);
 }
+
+// The bond style keeps each bond-list entry's slot and state from one neighbour-list build or
+// set-up to the next. A run split into several, with run 0 between (the coupled column's
+// stages) and the atoms re-sorted at every set-up and often in the run, must give the
+// one-run trajectory to the bit.
+TEST(BondParallel, SplitRunsEqualOneRunBitwise)
+{
+  auto positions = [](const std::vector<std::string> &runs) {
+    LammpsSession s;
+    s.cmds({"units si",
+            "dimension 2",
+            "boundary s s p",
+            "atom_style hybrid sphere bond",
+            "newton on",
+            "comm_modify vel yes",
+            "atom_modify sort 10 0.01",
+            "region box block 0 0.6 0 0.6 -0.01 0.01",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20",
+            "lattice hex 0.025",
+            "create_atoms 1 region box",
+            "set atom * diameter 0.025",
+            "set atom * density/disc 2500",
+            "mass * 1.0",
+            "pair_style zero 0.03",
+            "pair_coeff * *",
+            "bond_style parallel",
+            "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 30",
+            "create_bonds/contact all btype 1 tol 1e-6",
+            "special_bonds lj/coul 1 1 1",
+            "velocity all create 1e26 87287 dist gaussian",
+            "fix integrate all nve/sphere disc",
+            "fix plane all enforce2d",
+            "timestep 1e-6",
+            "neighbor 0.0005 bin",
+            "neigh_modify every 1 delay 0 check yes"});
+    s.cmds(runs);
+    std::vector<double> out(3 * s.lmp->atom->natoms, 0.0);
+    for (int i = 0; i < s.lmp->atom->nlocal; ++i)
+      for (int d = 0; d < 3; ++d)
+        out[3 * (s.lmp->atom->tag[i] - 1) + d] = d < 2 ? s.lmp->atom->x[i][d]
+                                                       : s.lmp->atom->omega[i][2];
+    return out;
+  };
+  const auto one = positions({"run 300"});
+  const auto split = positions({"run 120", "run 0 post no", "run 80", "run 0", "run 100"});
+  ASSERT_EQ(one.size(), split.size());
+  int differ = 0;
+  for (std::size_t k = 0; k < one.size(); ++k) differ += one[k] != split[k];
+  EXPECT_EQ(differ, 0);
+}

@@ -298,7 +298,9 @@ void BondParallel::compute(int eflag, int vflag)
   const bool moving = !update->setupflag;
   const double dt = update->dt;
 
-  const bool first = entries_for != neighbor->ncalls ||
+  // the bond list is built with the neighbour lists (this step, if ago is 0) and at every
+  // set-up; between builds it and the atoms' storage stay as they are
+  const bool first = update->setupflag || neighbor->ago == 0 ||
                      static_cast<int>(entries.size()) != nbondlist;
   if (first) refresh_entries(nbondlist);
 
@@ -373,7 +375,6 @@ void BondParallel::refresh_entries(int nbondlist)
       error->one(FLERR, "Bond style parallel: bond {}-{} not stored on atom {}", tag[i], tag[j],
                  tag[i]);
   }
-  entries_for = neighbor->ncalls;
 }
 
 bool BondParallel::evaluate_slot(int i, int m, ParallelBondResult &result)
@@ -479,6 +480,13 @@ double BondParallel::compressive_force(int i, int m) const
   if (atom->bond_type[i][m] <= 0) return 0.0;
   const double *rec = record_of(fix_state, atom, i, m);
   return rec ? std::max(0.0, -rec[FixBondParallelState::FN]) : 0.0;
+}
+
+const double *BondParallel::normal_force(int i, int m) const
+{
+  if (atom->bond_type[i][m] < 0) return nullptr; // turned off: not evaluated
+  const double *rec = record_of(fix_state, atom, i, m);
+  return rec ? rec + FixBondParallelState::FN : nullptr;
 }
 
 int BondParallel::original_type(int i, int m) const

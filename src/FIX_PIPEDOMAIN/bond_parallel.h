@@ -48,6 +48,7 @@ class BondParallel : public Bond, public BondLoadSource {
   const pipedomain::ParallelBondParams &params(int type) const { return coeffs[type]; }
   // BondLoadSource: read from the per-bond state record of the slot
   double compressive_force(int i, int m) const override;
+  const double *normal_force(int i, int m) const override;
   int original_type(int i, int m) const override;
 
  protected:
@@ -57,13 +58,13 @@ class BondParallel : public Bond, public BondLoadSource {
   double max_radius;
   class FixBondParallelState *fix_state;
   // per bond-list entry: its slot on the storing atom and its state record, found once per
-  // neighbour-list build (the bond list and the atoms' order and storage change only then)
+  // neighbour-list build or set-up (the bond list and the atoms' order and storage change
+  // only then)
   struct BondEntry {
     int slot;
     double *rec;
   };
   std::vector<BondEntry> entries;
-  bigint entries_for = -1; // neighbor->ncalls when made
 
   void allocate();
   void refresh_entries(int nbondlist);

@@ -452,7 +452,8 @@ void FixPipedomain::init()
   law_type.assign(a0_type.size(), aperture_law);
   for (std::size_t t = 0; t < a0_type.size(); ++t)
     if (a0_type[t] > 0.0) law_type[t].a0 = a0_type[t];
-  if (force->bond && !dynamic_cast<BondLoadSource *>(force->bond) && comm->me == 0)
+  load_source = dynamic_cast<const BondLoadSource *>(force->bond);
+  if (force->bond && !load_source && comm->me == 0)
     error->warning(FLERR,
                    "Fix pipedomain: bond style gives no bond forces (bond_style parallel does); "
                    "apertures see contact forces only");
@@ -851,38 +852,47 @@ void FixPipedomain::report_conditions()
 
 // Compressive normal force of every intact bond, from the atom that stores it, sent to
 // ghosts so that both sides of a pipe read the same value.
+// The bonds' normal forces where the fluid reads them. A pipe's bond stored on an owned atom
+// is read in the bond style's own record; one stored on a ghost in the loads table, whose
+// rows (partner tag, force) per bond the owners send: the whole rows when the atoms were
+// re-mapped, the forces alone otherwise, read straight from the bond style as they are packed.
 void FixPipedomain::fill_loads()
 {
   const int nlocal = atom->nlocal;
-  int width = load_width;
-  if (built_for.loads != net->mapping_version()) {
-    // every rank must pack the same width; the most bonds on one atom changes only with
-    // the bonds themselves (re-neighbouring steps, runs)
-    int most = 0, most_all = 0;
-    for (int i = 0; i < nlocal; ++i) most = std::max(most, atom->num_bond[i]);
-    MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
-    width = 1 + 2 * std::max(most_all, 1);
+  if (built_for.loads == net->mapping_version()) {
+    comm_mode = COMM_LOAD_FORCES;
+    comm->forward_comm_fix(this);
+    return;
   }
+  // every rank must pack the same width; the most bonds on one atom changes only with the
+  // bonds themselves (re-neighbouring steps, runs)
+  int most = 0, most_all = 0;
+  for (int i = 0; i < nlocal; ++i) most = std::max(most, atom->num_bond[i]);
+  MPI_Allreduce(&most, &most_all, 1, MPI_INT, MPI_MAX, world);
+  const int width = 1 + 2 * std::max(most_all, 1);
   if (atom->nmax > nmax_loads || width != load_width) {
     nmax_loads = std::max(nmax_loads, atom->nmax);
     load_width = width;
     memory->destroy(loads);
     memory->create(loads, nmax_loads, load_width, "pipedomain:loads");
-    built_for.loads = -1; // the pointers into it
   }
-  const auto *src = dynamic_cast<const BondLoadSource *>(force->bond);
   for (int i = 0; i < nlocal; ++i) {
-    int n = 0;
     double *row = loads[i];
+    row[0] = atom->num_bond[i];
     for (int m = 0; m < atom->num_bond[i]; ++m) {
-      row[1 + 2 * n] = ubuf(atom->bond_atom[i][m]).d;
-      row[2 + 2 * n] = src ? src->compressive_force(i, m) : 0.0;
-      ++n;
+      row[1 + 2 * m] = ubuf(atom->bond_atom[i][m]).d;
+      row[2 + 2 * m] = bond_force(i, m);
     }
-    row[0] = n;
   }
   comm_mode = COMM_LOADS;
   comm->forward_comm_fix(this);
+}
+
+// the normal force of bond slot m of owned atom i (0 without a bond style that gives it)
+double FixPipedomain::bond_force(int i, int m) const
+{
+  const double *f = load_source ? load_source->normal_force(i, m) : nullptr;
+  return f ? *f : 0.0;
 }
 
 // Apertures (Eqs. 3, 4) and conductances (Eq. 2) of every pipe from the current positions;
@@ -893,12 +903,17 @@ void FixPipedomain::update_conductances()
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   const int nd = net->num_domains();
-  // the bond's compressive force in the loads table: on u (partner v) or on v (partner u)
+  // the bond's normal force, stored on u (partner v) or on v (partner u): in the bond
+  // style's record where that atom is owned, in the loads table where it is a ghost
+  const int nlocal = atom->nlocal;
   auto find_bond = [&](int i, tagint partner) -> const double * {
     const double *row = loads[i];
     const int n = static_cast<int>(row[0]);
     for (int q = 0; q < n; ++q)
-      if (static_cast<tagint>(ubuf(row[1 + 2 * q]).i) == partner) return row + 2 + 2 * q;
+      if (static_cast<tagint>(ubuf(row[1 + 2 * q]).i) == partner) {
+        if (i >= nlocal) return row + 2 + 2 * q;
+        return load_source ? load_source->normal_force(i, q) : nullptr;
+      }
     return nullptr;
   };
   if (built_for.loads != net->mapping_version()) {
@@ -926,7 +941,7 @@ void FixPipedomain::update_conductances()
         aperture[k] = aperture[tw];
         continue;
       }
-      const double fb = load_ptr[k] ? *load_ptr[k] : 0.0;
+      const double fb = load_ptr[k] ? std::max(0.0, -*load_ptr[k]) : 0.0; // compression
       const int t = net->side_type[k];
       const ApertureLaw &law_k =
           typed && t > 0 && t < static_cast<int>(law_type.size()) ? law_type[t] : aperture_law;
@@ -1329,6 +1344,15 @@ int FixPipedomain::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fl
     }
     return m;
   }
+  if (comm_mode == COMM_LOAD_FORCES) {
+    // an owned atom's forces from the bond style; a ghost's (sent on) from its row
+    for (int k = 0; k < n; ++k) {
+      const int i = list[k], nb = static_cast<int>(loads[i][0]);
+      for (int q = 0; q < nb; ++q)
+        buf[m++] = i < atom->nlocal ? bond_force(i, q) : loads[i][2 + 2 * q];
+    }
+    return m;
+  }
   FixPipedomainPressure *t = comm_mode == COMM_HISTORY ? history_table : table;
   const int w = t->width();
   for (int k = 0; k < n; ++k) {
@@ -1346,6 +1370,13 @@ void FixPipedomain::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; ++i) {
       std::memcpy(loads[i], buf + m, sizeof(double) * w);
       m += w;
+    }
+    return;
+  }
+  if (comm_mode == COMM_LOAD_FORCES) {
+    for (int i = first; i < first + n; ++i) {
+      const int nb = static_cast<int>(loads[i][0]);
+      for (int q = 0; q < nb; ++q) loads[i][2 + 2 * q] = buf[m++];
     }
     return;
   }

@@ -88,7 +88,7 @@ class FixPipedomain : public Fix {
   const std::vector<double> &domain_pressures() const { return pressure; }
 
  private:
-  enum CommMode { COMM_LOADS, COMM_TABLE, COMM_HISTORY, COMM_OUTPUT };
+  enum CommMode { COMM_LOADS, COMM_LOAD_FORCES, COMM_TABLE, COMM_HISTORY, COMM_OUTPUT };
   enum BcKind { BC_DOMAIN, BC_VOID, BC_INJECT };
   struct Condition {
     BcKind kind;
@@ -146,8 +146,9 @@ class FixPipedomain : public Fix {
   int nonconverged_error = 0; // 1: a solve that misses the tolerance is an error
   std::unique_ptr<pipedomain::LinearSolver> linear;
   pipedomain::SolveReport last_solve;
-  pipedomain::PressureAssembler assembler; // the system's pattern, kept between solves
-  int used = EXPLICIT;                     // the Solver of the last update
+  pipedomain::PressureAssembler assembler;           // the system's pattern, kept between solves
+  const class BondLoadSource *load_source = nullptr; // the bond style, if it gives forces
+  int used = EXPLICIT;                               // the Solver of the last update
   int nonconverged_count = 0;
   std::vector<std::int64_t> dom_row;         // per domain: global row, or KNOWN_PRESSURE
   std::vector<std::int64_t> side_row;        // per side: global row across, or KNOWN_PRESSURE
@@ -247,6 +248,7 @@ class FixPipedomain : public Fix {
   void publish();
   void publish_by_tag();
   void publish_history();
+  double bond_force(int i, int m) const;
   void restore_history();
   void fluid_step(double dt);
   void measure_flows(std::vector<double> &sums);
