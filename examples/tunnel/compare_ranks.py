@@ -1,0 +1,57 @@
+#!/usr/bin/python3
+"""Broken bonds and inflow of the 20 MPa tunnel on 1 and 2 ranks, per seed, at the picture
+times, from ranks/series.s<seed>.np<ranks>.dat (run_ranks.sh writes them).
+
+    compare_ranks.py 1 2 3      (from examples/tunnel/ranks)"""
+import statistics
+import sys
+
+TIMES = [100, 1000, 10000, 30000, 100000]  # s of fluid time (the deck's picture times)
+
+
+def series(path):
+    rows = []
+    for line in open(path):
+        if line.startswith("#"):
+            continue
+        f = line.split()
+        # TimeStep v_t_fluid c_bp[1] c_bp[2] c_bp[3] v_inflow ...
+        rows.append((float(f[1]), float(f[3]) + float(f[4]), float(f[5])))
+    return rows
+
+
+def at(rows, t):
+    """the last row at or before fluid time t"""
+    best = rows[0]
+    for r in rows:
+        if r[0] <= t * (1 + 1e-9):
+            best = r
+    return best
+
+
+def first_break(rows):
+    for r in rows:
+        if r[1] > 0:
+            return r[0]
+    return float("nan")
+
+
+seeds = sys.argv[1:] or ["1", "2", "3"]
+print("broken bonds (tensile + shear) and inflow into the tunnel (m^2/s) at fluid time t, 20 MPa")
+print(f"{'seed':>4} {'ranks':>5} {'first break (s)':>16} " +
+      " ".join(f"{'t=' + format(t, 'g'):>14}" for t in TIMES))
+ratio = {t: [] for t in TIMES}
+for s in seeds:
+    runs = {n: series(f"series.s{s}.np{n}.dat") for n in (1, 2)}
+    for n, rows in runs.items():
+        cells = " ".join(f"{at(rows, t)[1]:6.0f} {at(rows, t)[2]:7.2e}" for t in TIMES)
+        print(f"{s:>4} {n:>5} {first_break(rows):16.4g} {cells}")
+    for t in TIMES:
+        b1, b2 = at(runs[1], t)[1], at(runs[2], t)[1]
+        if b1 > 0:
+            ratio[t].append(b2 / b1)
+print("\nbroken bonds, 2 ranks over 1 rank, per seed (median):")
+for t in TIMES:
+    v = ratio[t]
+    if v:
+        print(f"  t={t:g} s: " + ", ".join(f"{x:.2f}" for x in v) + f"  (median {statistics.median(v):.2f})")
