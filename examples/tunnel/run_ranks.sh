@@ -29,4 +29,4 @@ while [ $# -gt 0 ]; do
   shift $(( $# > 1 ? 2 : 1 ))
 done
 for s in $seeds; do run "$s" 2; done
-/usr/bin/python3 ../compare_ranks.py $seeds | tee ranks.txt
+/usr/bin/python3 ../compare_ranks.py $seeds | tee ranks.txt ../ranks.txt
