@@ -1,5 +1,6 @@
 #include "create_bonds_contact.h"
 #include "contact_search.h"
+#include "lammps_compat.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -69,10 +70,10 @@ void CreateBondsContact::command(int narg, char **arg)
       rules.push_back(r);
       iarg += 4;
     } else if (strcmp(arg[iarg], "region") == 0 && iarg + 3 <= narg) {
-      const int ireg = domain->find_region(arg[iarg + 1]);
-      if (ireg < 0)
+      Region *region = compat::find_region(domain, arg[iarg + 1]);
+      if (!region)
         error->all(FLERR, "Create_bonds/contact: region {} does not exist", arg[iarg + 1]);
-      rules.push_back({true, 0, 0, 0, 0, domain->regions[ireg], bond_type(arg[iarg + 2])});
+      rules.push_back({true, 0, 0, 0, 0, region, bond_type(arg[iarg + 2])});
       iarg += 3;
     } else {
       error->all(FLERR, "Create_bonds/contact: unknown or incomplete keyword '{}': {}", arg[iarg],

@@ -1,4 +1,5 @@
 #include "fix_pipedomain.h"
+#include "lammps_compat.h"
 #include "pipedomain_citation.h"
 
 #include "bond_load_source.h"
@@ -92,7 +93,7 @@ void FixPipedomain::parse_keywords(int narg, char **arg, int &local_every)
     Condition c;
     c.kind = kind;
     c.region = r.word();
-    if (domain->find_region(c.region) < 0)
+    if (!compat::find_region(domain, c.region))
       error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
     c.value = r.word();
     if (c.value.rfind("v_", 0) != 0)
@@ -414,7 +415,7 @@ void FixPipedomain::init()
         dynamic_cast<FixPipedomainPressure *>(modify->fix[modify->find_fix(history_table_id)]);
   if (!force->newton_pair) error->all(FLERR, "Fix pipedomain requires newton on");
   for (auto &c : conditions) {
-    if (domain->find_region(c.region) < 0)
+    if (!compat::find_region(domain, c.region))
       error->all(FLERR, "Fix pipedomain: region {} does not exist", c.region);
     if (c.value.rfind("v_", 0) == 0) {
       const int ivar = input->variable->find(c.value.c_str() + 2);
@@ -483,7 +484,7 @@ void FixPipedomain::pre_neighbor()
 {
   if (tables_complete) {
     comm_mode = COMM_TABLE;
-    comm->forward_comm_fix(this); // owners' tables are current, ghosts' are not
+    compat::forward_comm(comm, this); // owners' tables are current, ghosts' are not
   } else {
     publish_by_tag();
   }
@@ -496,10 +497,10 @@ void FixPipedomain::setup_pre_neighbor()
 {
   if (built_for.state < 0) {
     comm_mode = COMM_TABLE;
-    comm->forward_comm_fix(this);
+    compat::forward_comm(comm, this);
     if (history_from_restart && history_table) {
       comm_mode = COMM_HISTORY;
-      comm->forward_comm_fix(this);
+      compat::forward_comm(comm, this);
     }
     return;
   }
@@ -746,7 +747,7 @@ void FixPipedomain::classify_sides()
   double **x = atom->x;
   const int nd = net->num_domains();
   std::vector<double> region_area(conditions.size(), 0.0);
-  for (auto &c : conditions) domain->regions[domain->find_region(c.region)]->prematch();
+  for (auto &c : conditions) compat::find_region(domain, c.region)->prematch();
   for (int d = 0; d < nd; ++d) {
     double s = 0.0;
     int n = 0;
@@ -761,7 +762,7 @@ void FixPipedomain::classify_sides()
     storage[d] = s / std::max(n, 1);
     for (std::size_t b = 0; b < conditions.size(); ++b) {
       const auto &c = conditions[b];
-      Region *r = domain->regions[domain->find_region(c.region)];
+      Region *r = compat::find_region(domain, c.region);
       if (c.kind == BC_VOID || !r->match(net->dom_cx[d], net->dom_cy[d], 0.0)) continue;
       if (c.kind == BC_DOMAIN && !fixed[d]) {
         fixed[d] = 1;
@@ -783,7 +784,7 @@ void FixPipedomain::classify_sides()
     const double mx = 0.5 * (x[i][0] + x[j][0]), my = 0.5 * (x[i][1] + x[j][1]);
     for (std::size_t b = 0; b < conditions.size(); ++b)
       if (conditions[b].kind == BC_VOID &&
-          domain->regions[domain->find_region(conditions[b].region)]->match(mx, my, 0.0))
+          compat::find_region(domain, conditions[b].region)->match(mx, my, 0.0))
         return static_cast<int>(b);
     return -1;
   };
@@ -861,7 +862,7 @@ void FixPipedomain::fill_loads()
   const int nlocal = atom->nlocal;
   if (built_for.loads == net->mapping_version()) {
     comm_mode = COMM_LOAD_FORCES;
-    comm->forward_comm_fix(this);
+    compat::forward_comm(comm, this);
     return;
   }
   // every rank must pack the same width; the most bonds on one atom changes only with the
@@ -885,7 +886,7 @@ void FixPipedomain::fill_loads()
     }
   }
   comm_mode = COMM_LOADS;
-  comm->forward_comm_fix(this);
+  compat::forward_comm(comm, this);
 }
 
 // the normal force of bond slot m of owned atom i (0 without a bond style that gives it)
@@ -991,8 +992,8 @@ void FixPipedomain::publish_values(const std::vector<double> &value)
                    "of compute {}",
                    atom->tag[net->side_atom[k]], table->slots(), compute_id);
   comm_mode = COMM_TABLE;
-  comm->reverse_comm_fix(this);
-  comm->forward_comm_fix(this);
+  compat::reverse_comm(comm, this);
+  compat::forward_comm(comm, this);
   tables_fresh = true;
   tables_complete = false;
 }
@@ -1050,8 +1051,8 @@ void FixPipedomain::publish_by_tag()
       if (i >= 0) table->put(i, net->dom_id[d], pressure[d]);
     }
   comm_mode = COMM_TABLE;
-  comm->reverse_comm_fix(this);
-  comm->forward_comm_fix(this);
+  compat::reverse_comm(comm, this);
+  compat::forward_comm(comm, this);
   tables_complete = true;
 }
 
@@ -1067,8 +1068,8 @@ void FixPipedomain::publish_history()
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
         history_table->put(net->side_atom[k], net->dom_id[d], p_history[d]);
   comm_mode = COMM_HISTORY;
-  comm->reverse_comm_fix(this);
-  comm->forward_comm_fix(this);
+  compat::reverse_comm(comm, this);
+  compat::forward_comm(comm, this);
 }
 
 // After read_restart: P^(n-1) by domain id, as the pressures. It holds only if every domain
@@ -1199,7 +1200,7 @@ void FixPipedomain::pre_reverse_forces()
     out[u][3] += fu[1];
   }
   comm_mode = COMM_OUTPUT;
-  comm->reverse_comm_fix(this);
+  compat::reverse_comm(comm, this);
   for (int i = 0; i < atom->nlocal; ++i) {
     out_atom[i][0] = out[i][1] > 0.0 ? out[i][0] / out[i][1] : 0.0;
     out_atom[i][1] = out[i][2];

@@ -1,6 +1,7 @@
 // The network fix: keywords, re-neighbouring hooks, re-mapping, geometry and the bond lists
 // the rebuild reads. The rebuild itself is in fix_pipedomain_network_build.cpp.
 #include "fix_pipedomain_network.h"
+#include "lammps_compat.h"
 
 #include "bond_load_source.h"
 #include "fix_pipedomain_polygon_state.h"
@@ -188,7 +189,7 @@ void FixPipedomainNetwork::fill_stored_lists()
     list[0] = n;
   }
   comm_mode = COMM_STORED;
-  comm->forward_comm_fix(this);
+  compat::forward_comm(comm, this);
 }
 
 // Each owner collects the bonds stored on its partners (owned or ghost), then sends the
@@ -221,7 +222,7 @@ void FixPipedomainNetwork::fill_full_lists()
     }
   }
   comm_mode = COMM_FULL;
-  comm->forward_comm_fix(this);
+  compat::forward_comm(comm, this);
 }
 
 std::vector<std::pair<int, int>>

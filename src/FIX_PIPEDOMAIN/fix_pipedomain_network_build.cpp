@@ -3,6 +3,7 @@
 // vertices see all edges near them, the face records on the atoms, and the copy of the
 // pipeline's flat arrays with local atom indices. See doc/pipedomain_network.md.
 #include "fix_pipedomain_network.h"
+#include "lammps_compat.h"
 
 #include "fix_pipedomain_polygon_state.h"
 
@@ -79,7 +80,7 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
       }
     }
     fix.comm_mode = COMM_RECORDS;
-    fix.comm->forward_comm_fix(&fix);
+    compat::forward_comm(fix.comm, &fix);
   }
 
   std::int64_t id_of(std::int64_t origin, std::int64_t target) const override
