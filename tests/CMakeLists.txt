@@ -35,13 +35,21 @@ add_executable(test_mpi test_main.cpp test_mpi_consistency.cpp test_mpi_polygon.
 target_link_libraries(test_mpi PRIVATE pipedomain_styles GTest::gtest)
 add_mpi_tests(mpi test_mpi)
 
-# The launcher itself: -h lists the package's styles
-add_test(NAME launcher_help COMMAND lmp_pipedomain -h)
-set_tests_properties(launcher_help PROPERTIES PASS_REGULAR_EXPRESSION "bond +parallel.*damping/local")
-# the styles print the paper's citation reminder (citeme)
-add_test(NAME launcher_citation COMMAND lmp_pipedomain -in ${CMAKE_CURRENT_SOURCE_DIR}/in.citation -log none)
-set_tests_properties(launcher_citation PROPERTIES PASS_REGULAR_EXPRESSION
-                     "Shi, Zhang, Chen, Wang, Frontiers in Physics \\(2022\\)")
+if(NOT PIPEDOMAIN_LAMMPS_2025)
+  # The launcher itself: -h lists the package's styles
+  add_test(NAME launcher_help COMMAND lmp_pipedomain -h)
+  set_tests_properties(launcher_help PROPERTIES PASS_REGULAR_EXPRESSION "bond +parallel.*damping/local")
+  # the styles print the paper's citation reminder (citeme)
+  add_test(NAME launcher_citation COMMAND lmp_pipedomain -in ${CMAKE_CURRENT_SOURCE_DIR}/in.citation -log none)
+  set_tests_properties(launcher_citation PROPERTIES PASS_REGULAR_EXPRESSION
+                       "Shi, Zhang, Chen, Wang, Frontiers in Physics \\(2022\\)")
+else()
+  # the plugin in LAMMPS 2025's own lmp: it loads every style and the citation reminder comes
+  add_test(NAME plugin_citation COMMAND ${LMP_BUILD}/lmp -var plugin $<TARGET_FILE:pipedomainplugin>
+           -var deck ${CMAKE_CURRENT_SOURCE_DIR}/in.citation -in ${CMAKE_CURRENT_SOURCE_DIR}/in.plugin -log none)
+  set_tests_properties(plugin_citation PROPERTIES PASS_REGULAR_EXPRESSION
+                       "Loading plugin: 2D linear parallel bond.*Shi, Zhang, Chen, Wang, Frontiers in Physics \\(2022\\)")
+endif()
 # pipedomain_pack refuses what would hang or give a porosity above 1 (output regex; exit 2)
 add_test(NAME pack_refuses_tiny_radius COMMAND pipedomain_pack -o pack_refused.data --radius 1e-6 0.015)
 set_tests_properties(pack_refuses_tiny_radius PROPERTIES PASS_REGULAR_EXPRESSION "raise rmin")

@@ -14,6 +14,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,18 @@ class LammpsSession {
     pipedomain::register_styles(lmp);
   }
   ~LammpsSession() { delete lmp; }
-  void cmd(const std::string &line) { lmp->input->one(line); }
+  // An error ends the process with LAMMPS's message on stderr, whichever LAMMPS this is: the
+  // 2022 library aborts by itself, LAMMPS 2025 throws (what the death tests read either way)
+  void cmd(const std::string &line)
+  {
+    try {
+      lmp->input->one(line);
+    } catch (const std::exception &e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      std::fflush(stderr);
+      std::exit(1);
+    }
+  }
   void cmds(const std::vector<std::string> &lines)
   {
     for (const auto &l : lines) cmd(l);

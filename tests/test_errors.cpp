@@ -231,10 +231,25 @@ void run_until_error(const ErrorCase &c)
 
 class Errors : public ::testing::TestWithParam<ErrorCase> {};
 
+// Where LAMMPS 2025 (the plugin build) refuses the same input itself, before the package's
+// check, with a message of its own: bond_style hybrid checks its sub-styles first, and
+// fix bond/break is in the MC package, not built there.
+bool refused_first_by_lammps_2025(const std::string &name)
+{
+#ifdef PIPEDOMAIN_LAMMPS_2025
+  return name == "BondStyleParallelInHybrid" || name == "BondStyleParallelWithBondBreak";
+#else
+  (void)name;
+  return false;
+#endif
+}
+
 TEST_P(Errors, EndInANamedLammpsError)
 {
   if (parallel_run()) GTEST_SKIP() << "death tests run serially";
   const ErrorCase &c = GetParam();
+  if (refused_first_by_lammps_2025(c.name))
+    GTEST_SKIP() << "LAMMPS 2025 refuses this input itself, with its own message";
   EXPECT_DEATH(run_until_error(c), c.message);
 }
 

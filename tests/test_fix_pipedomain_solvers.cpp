@@ -496,6 +496,9 @@ void run_with_a_pressure_no_rock_holds()
 
 TEST(FixPipedomainSolvers, PressuresOrAreasThatAreNotFiniteEndTheRunWithTheCause)
 {
+#ifdef PIPEDOMAIN_LAMMPS_2025
+  GTEST_SKIP() << "LAMMPS 2025 stops this run itself when the flying atoms leave the box";
+#endif
   EXPECT_DEATH(
       run_with_a_pressure_no_rock_holds(),
       "domain pressures or areas are not finite after the fluid update of step .* boundary "

@@ -8,7 +8,8 @@ set -euo pipefail
 
 headers_dir=${PIPEDOMAIN_HEADERS:-/var/cache/pipedomain/lammps-headers}
 packages=(cmake g++ make lammps liblammps-dev libopenmpi-dev openmpi-bin
-          libeigen3-dev libhypre-dev libgtest-dev python3-matplotlib python3-numpy python3-scipy clang-format dpkg-dev)
+          libeigen3-dev libhypre-dev libgtest-dev python3-matplotlib python3-numpy python3-scipy clang-format dpkg-dev
+          curl xz-utils)
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
 

@@ -13,7 +13,6 @@ namespace LAMMPS_NS {
 
 class BondLoadSource {
  public:
-  virtual ~BondLoadSource() = default;
   // compressive normal force (>= 0, N per metre) of bond slot m of owned atom i at its last
   // evaluation; 0 for a broken bond or a slot without state
   virtual double compressive_force(int i, int m) const = 0;
@@ -24,6 +23,11 @@ class BondLoadSource {
   // the material type of bond slot m of atom i: the original type of a broken bond, 0 if
   // unknown
   virtual int original_type(int i, int m) const = 0;
+
+ protected:
+  // never deleted through this interface: the bond style is LAMMPS's (whose destructors may
+  // throw in LAMMPS 2025, which a virtual one here would forbid)
+  ~BondLoadSource() = default;
 };
 
 } // namespace LAMMPS_NS

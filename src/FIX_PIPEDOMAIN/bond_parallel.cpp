@@ -1,5 +1,7 @@
 #include "bond_parallel.h"
 #include "fix_bond_parallel_state.h"
+#include "input_reader.h"
+#include "lammps_compat.h"
 #include "pipedomain_citation.h"
 
 #include "atom.h"
@@ -77,11 +79,11 @@ FILE *BondParallel::open_material_file(const char *file)
 {
   if (FILE *fp = utils::open_potential(file, lmp, nullptr)) return fp;
   std::string tried = file;
-  const std::string base = utils::path_basename(file);
+  const std::string base = compat::path_basename(file);
   const char *dirs[] = {std::getenv("LAMMPS_POTENTIALS"), PIPEDOMAIN_POTENTIALS};
   for (const char *dir : dirs) {
     if (!dir || !*dir) continue;
-    const std::string path = utils::path_join(dir, base);
+    const std::string path = compat::path_join(dir, base);
     if (FILE *fp = std::fopen(path.c_str(), "r")) return fp;
     tried += ", " + path;
   }
@@ -106,7 +108,9 @@ ParallelBondParams BondParallel::read_material(const char *file, const char *nam
       if (words.size() != 8)
         error->one(FLERR, "Bond style parallel: material '{}' in {} has {} values, expected 7",
                    name, file, words.size() - 1);
-      for (int k = 0; k < 7; k++) v[k] = utils::numeric(FLERR, words[k + 1].c_str(), false, lmp);
+      for (int k = 0; k < 7; k++)
+        v[k] = InputReader::finite(lmp, "Bond style parallel material file", "value",
+                                   words[k + 1].c_str());
       found = 1;
     }
     fclose(fp);
@@ -132,13 +136,13 @@ void BondParallel::coeff(int narg, char **arg)
   if (narg == 4 && strcmp(arg[1], "file") == 0) {
     p = read_material(arg[2], arg[3]);
   } else if (narg == 8) {
-    p.modulus = utils::numeric(FLERR, arg[1], false, lmp);
-    p.stiffness_ratio = utils::numeric(FLERR, arg[2], false, lmp);
-    p.radius_factor = utils::numeric(FLERR, arg[3], false, lmp);
-    p.moment_factor = utils::numeric(FLERR, arg[4], false, lmp);
-    p.tensile_strength = utils::numeric(FLERR, arg[5], false, lmp);
-    p.cohesion = utils::numeric(FLERR, arg[6], false, lmp);
-    p.friction_angle = utils::numeric(FLERR, arg[7], false, lmp);
+    p.modulus = InputReader::finite(lmp, "Bond_coeff", "bond modulus", arg[1]);
+    p.stiffness_ratio = InputReader::finite(lmp, "Bond_coeff", "stiffness ratio", arg[2]);
+    p.radius_factor = InputReader::finite(lmp, "Bond_coeff", "radius factor", arg[3]);
+    p.moment_factor = InputReader::finite(lmp, "Bond_coeff", "moment factor", arg[4]);
+    p.tensile_strength = InputReader::finite(lmp, "Bond_coeff", "tensile strength", arg[5]);
+    p.cohesion = InputReader::finite(lmp, "Bond_coeff", "cohesion", arg[6]);
+    p.friction_angle = InputReader::finite(lmp, "Bond_coeff", "friction angle", arg[7]);
   } else {
     error->all(FLERR,
                "Bond_coeff for bond style parallel takes 'N Eb kappa lambda beta sigma_c c phi' "

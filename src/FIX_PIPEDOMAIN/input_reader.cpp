@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 using namespace LAMMPS_NS;
@@ -70,8 +71,15 @@ std::string InputReader::choice(const char *what, std::initializer_list<const ch
   return v;
 }
 
+// A number beyond the range of a double reads as infinity here and in LAMMPS 2022, while
+// LAMMPS 2025 stops with an error of its own: the range is checked first, so both say which
+// keyword got it.
 double InputReader::finite(LAMMPS *lmp, const std::string &cmd, const char *what, const char *text)
 {
+  char *end = nullptr;
+  const double parsed = std::strtod(text, &end);
+  if (end != text && *end == '\0' && !std::isfinite(parsed))
+    lmp->error->all(FLERR, "{}: {} must be a finite number, not {}", cmd, what, text);
   const double v = utils::numeric(FLERR, text, false, lmp);
   if (!std::isfinite(v))
     lmp->error->all(FLERR, "{}: {} must be a finite number, not {}", cmd, what, text);

@@ -9,6 +9,10 @@
 #include "comm.h"
 #include "domain.h"
 #include "region.h"
+#include "utils.h"
+#ifdef PIPEDOMAIN_LAMMPS_2025
+#include "platform.h"
+#endif
 
 #include <string>
 
@@ -32,6 +36,25 @@ namespace compat {
     comm->reverse_comm(fix);
 #else
     comm->reverse_comm_fix(fix);
+#endif
+  }
+
+  // file name helpers (moved from utils to platform)
+  inline std::string path_basename(const std::string &path)
+  {
+#ifdef PIPEDOMAIN_LAMMPS_2025
+    return platform::path_basename(path);
+#else
+    return utils::path_basename(path);
+#endif
+  }
+
+  inline std::string path_join(const std::string &a, const std::string &b)
+  {
+#ifdef PIPEDOMAIN_LAMMPS_2025
+    return platform::path_join(a, b);
+#else
+    return utils::path_join(a, b);
 #endif
   }
 

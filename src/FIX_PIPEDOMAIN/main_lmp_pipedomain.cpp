@@ -24,7 +24,7 @@ int main(int argc, char **argv)
       printf("lmp_pipedomain: LAMMPS with package FIX_PIPEDOMAIN (pipe-domain seepage in "
              "bonded-particle DEM)\n\nStyles added by FIX_PIPEDOMAIN:\n");
       for (const auto &s : pipedomain::package_styles())
-        printf("  %-8s %-22s %s\n", s.kind, s.name, s.summary);
+        if (s.summary) printf("  %-8s %-22s %s\n", s.kind_name(), s.name, s.summary);
       printf("\n");
       fflush(stdout);
     }

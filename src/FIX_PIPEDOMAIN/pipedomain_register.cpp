@@ -40,33 +40,90 @@ template <class T> Command *make_command(LAMMPS *lmp)
 
 namespace pipedomain {
 
+namespace {
+  using Create = decltype(StyleInfo::create);
+  template <class T> StyleInfo bond(const char *name, const char *summary)
+  {
+    Create c;
+    c.bond = &make_bond<T>;
+    return {StyleInfo::BOND, name, summary, c};
+  }
+  template <class T> StyleInfo fix(const char *name, const char *summary)
+  {
+    Create c;
+    c.fix = &make_fix<T>;
+    return {StyleInfo::FIX, name, summary, c};
+  }
+  template <class T> StyleInfo compute(const char *name, const char *summary)
+  {
+    Create c;
+    c.compute = &make_compute<T>;
+    return {StyleInfo::COMPUTE, name, summary, c};
+  }
+  template <class T> StyleInfo command(const char *name, const char *summary)
+  {
+    Create c;
+    c.command = &make_command<T>;
+    return {StyleInfo::COMMAND, name, summary, c};
+  }
+} // namespace
+
 const std::vector<StyleInfo> &package_styles()
 {
   static const std::vector<StyleInfo> styles = {
-      {"bond", "parallel", "2D linear parallel bond (Potyondy & Cundall) with breakage"},
-      {"compute", "bond/parallel", "intact/broken counts and per-bond values of parallel bonds"},
-      {"compute", "pipedomain/polygon", "pipe-domain network: domains, voids and pipes from bonds"},
-      {"fix", "pipedomain", "seepage through the pipe network, coupled to the particles"},
-      {"fix", "damping/local", "PFC local damping of forces and moments"},
-      {"command", "write_pipedomain", "write the domain network as legacy VTK"},
-      {"command", "create_bonds/contact", "bond touching disks, types by atom type or region"},
+      bond<BondParallel>("parallel", "2D linear parallel bond (Potyondy & Cundall) with breakage"),
+      compute<ComputeBondParallel>("bond/parallel",
+                                   "intact/broken counts and per-bond values of parallel bonds"),
+      compute<ComputePipedomainPolygon>("pipedomain/polygon",
+                                        "pipe-domain network: domains, voids and pipes from bonds"),
+      fix<FixPipedomain>("pipedomain",
+                         "seepage through the pipe network, coupled to the particles"),
+      fix<FixDampingLocal>("damping/local", "PFC local damping of forces and moments"),
+      command<WritePipedomain>("write_pipedomain", "write the domain network as legacy VTK"),
+      command<CreateBondsContact>("create_bonds/contact",
+                                  "bond touching disks, types by atom type or region"),
+      // internal fixes: the network, the per-atom records, the pressure tables
+      fix<FixPipedomainNetwork>("PIPEDOMAIN/NETWORK", nullptr),
+      fix<FixPipedomainPolygonState>("PIPEDOMAIN/POLYGON/STATE", nullptr),
+      fix<FixPipedomainPressure>("PIPEDOMAIN/PRESSURE", nullptr),
+      fix<FixBondParallelState>("BOND/PARALLEL/STATE", nullptr),
   };
   return styles;
 }
 
+const char *StyleInfo::kind_name() const
+{
+  switch (kind) {
+    case BOND:
+      return "bond";
+    case FIX:
+      return "fix";
+    case COMPUTE:
+      return "compute";
+    case COMMAND:
+      return "command";
+  }
+  return "";
+}
+
 void register_styles(LAMMPS *lmp)
 {
-  (*lmp->force->bond_map)["parallel"] = &make_bond<BondParallel>;
-  (*lmp->modify->compute_map)["bond/parallel"] = &make_compute<ComputeBondParallel>;
-  (*lmp->modify->compute_map)["pipedomain/polygon"] = &make_compute<ComputePipedomainPolygon>;
-  (*lmp->modify->fix_map)["PIPEDOMAIN/NETWORK"] = &make_fix<FixPipedomainNetwork>;
-  (*lmp->modify->fix_map)["PIPEDOMAIN/POLYGON/STATE"] = &make_fix<FixPipedomainPolygonState>;
-  (*lmp->modify->fix_map)["pipedomain"] = &make_fix<FixPipedomain>;
-  (*lmp->modify->fix_map)["PIPEDOMAIN/PRESSURE"] = &make_fix<FixPipedomainPressure>;
-  (*lmp->modify->fix_map)["damping/local"] = &make_fix<FixDampingLocal>;
-  (*lmp->modify->fix_map)["BOND/PARALLEL/STATE"] = &make_fix<FixBondParallelState>;
-  (*lmp->input->command_map)["write_pipedomain"] = &make_command<WritePipedomain>;
-  (*lmp->input->command_map)["create_bonds/contact"] = &make_command<CreateBondsContact>;
+  for (const StyleInfo &s : package_styles()) {
+    switch (s.kind) {
+      case StyleInfo::BOND:
+        (*lmp->force->bond_map)[s.name] = s.create.bond;
+        break;
+      case StyleInfo::FIX:
+        (*lmp->modify->fix_map)[s.name] = s.create.fix;
+        break;
+      case StyleInfo::COMPUTE:
+        (*lmp->modify->compute_map)[s.name] = s.create.compute;
+        break;
+      case StyleInfo::COMMAND:
+        (*lmp->input->command_map)[s.name] = s.create.command;
+        break;
+    }
+  }
 }
 
 } // namespace pipedomain
