@@ -71,6 +71,19 @@ endif()
 add_executable(pipedomain_pack src/FIX_PIPEDOMAIN/main_pipedomain_pack.cpp)
 target_link_libraries(pipedomain_pack PRIVATE pipedomain_core)
 
+# cmake --install: the programs (or the plugin), the material files and the doc pages
+include(GNUInstallDirs)
+if(PIPEDOMAIN_LAMMPS_2025)
+  install(TARGETS pipedomainplugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lammps/plugins)
+else()
+  # Debian's libraries are on the system path: the programs need no run path
+  set_target_properties(lmp_pipedomain pipedomain_pack PROPERTIES BUILD_WITH_INSTALL_RPATH ON)
+  install(TARGETS lmp_pipedomain RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(TARGETS pipedomain_pack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY potentials/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pipedomain/potentials)
+install(DIRECTORY doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(PIPEDOMAIN_TESTS)
   enable_testing()
   add_subdirectory(tests)
