@@ -169,7 +169,6 @@ class FixPipedomain : public Fix {
   bool history2_valid = false;
   double last_estimate = -1.0; // -1: none (too little history)
   double dt_next = 0.0;
-  int substeps_rejected = 0;
   std::vector<double> substep_lengths; // the implicit solves of one update
   double steady_jumps = 0.0;           // stored volume set by steady solves, not by flow
 

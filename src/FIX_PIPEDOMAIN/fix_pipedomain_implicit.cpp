@@ -162,7 +162,7 @@ void FixPipedomain::adaptive_bdf2(double dtf, SolveReport &total)
   const bool history = history_valid && static_cast<int>(p_history.size()) == net->num_domains();
   double h = history && dt_next > 0.0 ? dt_next : dtf / 256.0;
   double rest = dtf;
-  int accepted = 0, rejected = 0;
+  int accepted = 0;
   while (rest > 1e-12 * dtf) {
     if (history_valid) h = std::min(h, 2.0 * dt_history);
     if (h >= rest)
@@ -176,7 +176,6 @@ void FixPipedomain::adaptive_bdf2(double dtf, SolveReport &total)
                          ? std::clamp(0.9 * std::cbrt(step_error / last_estimate), 0.2, 2.0)
                          : 2.0;
     if (!ok) {
-      ++rejected;
       h *= std::min(f, 0.9);
       continue;
     }
@@ -186,7 +185,6 @@ void FixPipedomain::adaptive_bdf2(double dtf, SolveReport &total)
   }
   dt_next = h;
   substeps = accepted;
-  substeps_rejected = rejected;
 }
 
 // The local error of the BDF2 sub-step just taken, relative to the largest pressure: the

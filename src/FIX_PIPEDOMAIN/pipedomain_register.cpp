@@ -17,76 +17,61 @@
 #include "lammps.h"
 #include "modify.h"
 
-using namespace LAMMPS_NS;
+#include <type_traits>
 
-namespace {
-template <class T> Bond *make_bond(LAMMPS *lmp)
-{
-  return new T(lmp);
-}
-template <class T> Fix *make_fix(LAMMPS *lmp, int narg, char **arg)
-{
-  return new T(lmp, narg, arg);
-}
-template <class T> Compute *make_compute(LAMMPS *lmp, int narg, char **arg)
-{
-  return new T(lmp, narg, arg);
-}
-template <class T> Command *make_command(LAMMPS *lmp)
-{
-  return new T(lmp);
-}
-} // namespace
+using namespace LAMMPS_NS;
 
 namespace pipedomain {
 
 namespace {
-  using Create = decltype(StyleInfo::create);
-  template <class T> StyleInfo bond(const char *name, const char *summary)
+  // a row of the table: the creator and the kind follow from the style's LAMMPS base class
+  template <class T> StyleInfo style(const char *name, const char *summary)
   {
-    Create c;
-    c.bond = &make_bond<T>;
-    return {StyleInfo::BOND, name, summary, c};
-  }
-  template <class T> StyleInfo fix(const char *name, const char *summary)
-  {
-    Create c;
-    c.fix = &make_fix<T>;
-    return {StyleInfo::FIX, name, summary, c};
-  }
-  template <class T> StyleInfo compute(const char *name, const char *summary)
-  {
-    Create c;
-    c.compute = &make_compute<T>;
-    return {StyleInfo::COMPUTE, name, summary, c};
-  }
-  template <class T> StyleInfo command(const char *name, const char *summary)
-  {
-    Create c;
-    c.command = &make_command<T>;
-    return {StyleInfo::COMMAND, name, summary, c};
+    decltype(StyleInfo::create) c;
+    if constexpr (std::is_base_of_v<Bond, T>) {
+      c.bond = [](LAMMPS *lmp) -> Bond * {
+        return new T(lmp);
+      };
+      return {StyleInfo::BOND, name, summary, c};
+    } else if constexpr (std::is_base_of_v<Fix, T>) {
+      c.fix = [](LAMMPS *lmp, int narg, char **arg) -> Fix * {
+        return new T(lmp, narg, arg);
+      };
+      return {StyleInfo::FIX, name, summary, c};
+    } else if constexpr (std::is_base_of_v<Compute, T>) {
+      c.compute = [](LAMMPS *lmp, int narg, char **arg) -> Compute * {
+        return new T(lmp, narg, arg);
+      };
+      return {StyleInfo::COMPUTE, name, summary, c};
+    } else {
+      static_assert(std::is_base_of_v<Command, T>, "a bond, fix, compute or command style");
+      c.command = [](LAMMPS *lmp) -> Command * {
+        return new T(lmp);
+      };
+      return {StyleInfo::COMMAND, name, summary, c};
+    }
   }
 } // namespace
 
 const std::vector<StyleInfo> &package_styles()
 {
   static const std::vector<StyleInfo> styles = {
-      bond<BondParallel>("parallel", "2D linear parallel bond (Potyondy & Cundall) with breakage"),
-      compute<ComputeBondParallel>("bond/parallel",
-                                   "intact/broken counts and per-bond values of parallel bonds"),
-      compute<ComputePipedomainPolygon>("pipedomain/polygon",
-                                        "pipe-domain network: domains, voids and pipes from bonds"),
-      fix<FixPipedomain>("pipedomain",
-                         "seepage through the pipe network, coupled to the particles"),
-      fix<FixDampingLocal>("damping/local", "PFC local damping of forces and moments"),
-      command<WritePipedomain>("write_pipedomain", "write the domain network as legacy VTK"),
-      command<CreateBondsContact>("create_bonds/contact",
-                                  "bond touching disks, types by atom type or region"),
+      style<BondParallel>("parallel", "2D linear parallel bond (Potyondy & Cundall) with breakage"),
+      style<ComputeBondParallel>("bond/parallel",
+                                 "intact/broken counts and per-bond values of parallel bonds"),
+      style<ComputePipedomainPolygon>("pipedomain/polygon",
+                                      "pipe-domain network: domains, voids and pipes from bonds"),
+      style<FixPipedomain>("pipedomain",
+                           "seepage through the pipe network, coupled to the particles"),
+      style<FixDampingLocal>("damping/local", "PFC local damping of forces and moments"),
+      style<WritePipedomain>("write_pipedomain", "write the domain network as legacy VTK"),
+      style<CreateBondsContact>("create_bonds/contact",
+                                "bond touching disks, types by atom type or region"),
       // internal fixes: the network, the per-atom records, the pressure tables
-      fix<FixPipedomainNetwork>("PIPEDOMAIN/NETWORK", nullptr),
-      fix<FixPipedomainPolygonState>("PIPEDOMAIN/POLYGON/STATE", nullptr),
-      fix<FixPipedomainPressure>("PIPEDOMAIN/PRESSURE", nullptr),
-      fix<FixBondParallelState>("BOND/PARALLEL/STATE", nullptr),
+      style<FixPipedomainNetwork>("PIPEDOMAIN/NETWORK", nullptr),
+      style<FixPipedomainPolygonState>("PIPEDOMAIN/POLYGON/STATE", nullptr),
+      style<FixPipedomainPressure>("PIPEDOMAIN/PRESSURE", nullptr),
+      style<FixBondParallelState>("BOND/PARALLEL/STATE", nullptr),
   };
   return styles;
 }
