@@ -322,8 +322,7 @@ void BondParallel::compute(int eflag, int vflag)
                  tag[i], tag[j]);
     // a bond without a record (new) gets one on the first evaluation after the list build
     bool fresh = false;
-    double *rec = first ? fix_state->record(i, m, fresh) : entries[n].rec;
-    entries[n].rec = rec;
+    double *rec = first ? (entries[n].rec = fix_state->record(i, m, fresh)) : entries[n].rec;
     ParallelBondState s;
     double d;
     if (fresh) {
