@@ -45,10 +45,11 @@ if(NOT PIPEDOMAIN_LAMMPS_2025)
                        "Shi, Zhang, Chen, Wang, Frontiers in Physics \\(2022\\)")
 else()
   # the plugin in LAMMPS 2025's own lmp: it loads every style and the citation reminder comes
-  add_test(NAME plugin_citation COMMAND ${LMP_BUILD}/lmp -var plugin $<TARGET_FILE:pipedomainplugin>
+  add_test(NAME plugin_citation COMMAND ${LMP_EXECUTABLE} -var plugin $<TARGET_FILE:pipedomainplugin>
            -var deck ${CMAKE_CURRENT_SOURCE_DIR}/in.citation -in ${CMAKE_CURRENT_SOURCE_DIR}/in.plugin -log none)
   set_tests_properties(plugin_citation PROPERTIES PASS_REGULAR_EXPRESSION
-                       "Loading plugin: 2D linear parallel bond.*Shi, Zhang, Chen, Wang, Frontiers in Physics \\(2022\\)")
+                       "Loading plugin: 2D linear parallel bond.*Shi, Zhang, Chen, Wang, Frontiers in Physics \\(2022\\)"
+                       ENVIRONMENT "LD_LIBRARY_PATH=${LMP_LIBRARY_DIR}:$ENV{LD_LIBRARY_PATH}")
 endif()
 # pipedomain_pack refuses what would hang or give a porosity above 1 (output regex; exit 2)
 add_test(NAME pack_refuses_tiny_radius COMMAND pipedomain_pack -o pack_refused.data --radius 1e-6 0.015)
