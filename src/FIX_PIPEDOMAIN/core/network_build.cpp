@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <string>
 
@@ -282,6 +283,7 @@ namespace {
         const auto ids =
             assign_face_ids(g.tag[v], params.slots, records.previous(g.tag[v]), now, partners);
         std::vector<AnchoredFace> rec;
+        const std::size_t first_owned = owned.size();
         for (std::size_t k = 0; k < list.size(); ++k) {
           list[k].id = ids[k];
           rec.push_back({list[k].key.target, list[k].key.hash, ids[k], list[k].cls});
@@ -290,6 +292,11 @@ namespace {
           else
             owned.push_back(list[k]);
         }
+        // anchors come in vertex order; one anchor's domains by id
+        std::sort(owned.begin() + static_cast<std::ptrdiff_t>(first_owned), owned.end(),
+                  [](const OwnedFace &p, const OwnedFace &q) {
+                    return p.id < q.id;
+                  });
         published.emplace_back(g.tag[v], std::move(rec));
       }
       records.replace(published);
@@ -297,10 +304,6 @@ namespace {
         ex.max(void_id.data(), static_cast<int>(void_id.size()));
         for (std::size_t v = 0; v < net.voids.size(); ++v) net.voids[v].id = void_id[v];
       }
-      std::sort(owned.begin(), owned.end(), [&](const OwnedFace &p, const OwnedFace &q) {
-        const int ap = owned_vertex(p.key.origin), aq = owned_vertex(q.key.origin);
-        return ap < aq || (ap == aq && p.id < q.id);
-      });
     }
 
     // the id of a traced face, from its anchor's records; -1 if it is not known here
