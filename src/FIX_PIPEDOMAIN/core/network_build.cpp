@@ -69,7 +69,9 @@ namespace {
     FaceRecordStore &records;
     RankNetwork net;
     std::unordered_map<std::int64_t, int> seed_of_tag;
-    std::unordered_map<int, ClosedFace> closed;               // classified faces, by traced face
+    std::vector<ClosedFace> closed;         // classified faces, by traced face (cls 0: not yet)
+    std::vector<std::int64_t> scratch_tags; // closed_face's buffers, reused
+    std::vector<double> scratch_x, scratch_y;
     std::unordered_map<std::uint64_t, int> void_of_half_edge; // (origin, target) tags -> void
     std::vector<FaceKey> void_keys;
     std::vector<OwnedFace> owned;
@@ -104,16 +106,19 @@ namespace {
       net.faces = trace_faces(*net.graph, g.complete, g.seed);
       net.face_class.assign(net.faces.num_faces(), 0);
       net.face_geometry.resize(net.faces.num_faces());
+      closed.assign(net.faces.num_faces(), ClosedFace{FaceKey{}, {}});
     }
 
     // a face closed here: its key (anchor, cycle hash) and class, computed once
-    const ClosedFace &closed_face(int f)
+    ClosedFace closed_face(int f)
     {
-      auto it = closed.find(f);
-      if (it != closed.end()) return it->second;
+      if (f < static_cast<int>(closed.size()) && closed[f].cls != 0) return closed[f];
       const int n = net.faces.size(f);
-      std::vector<std::int64_t> cyc(n);
-      std::vector<double> px(n), py(n);
+      std::vector<std::int64_t> &cyc = scratch_tags;
+      std::vector<double> &px = scratch_x, &py = scratch_y;
+      cyc.resize(n);
+      px.resize(n);
+      py.resize(n);
       for (int k = 0; k < n; ++k) {
         const int v = net.graph->origin(net.faces.cycle(f)[k]);
         cyc[k] = g.tag[v];
@@ -129,7 +134,9 @@ namespace {
       }
       net.face_class[f] = static_cast<char>(c.cls);
       net.face_geometry[f] = geo;
-      return closed.emplace(f, c).first->second;
+      if (f >= static_cast<int>(closed.size())) closed.resize(f + 1, ClosedFace{FaceKey{}, {}});
+      closed[f] = c;
+      return c;
     }
 
     // The open half-edges leaving the seeds: those on faces not closed here as domains.
@@ -234,26 +241,40 @@ namespace {
 
     // the faces anchored at each seed: closed domains once (periodic images trace a face
     // twice), and the voids
-    std::unordered_map<int, std::vector<OwnedFace>> faces_by_anchor()
+    // The faces anchored at each seed, grouped by anchor vertex (first[v] .. first[v+1]-1 of
+    // the list): closed domains once (periodic images trace a face twice), and the voids
+    struct AnchorGroups {
+      std::vector<int> first;
+      std::vector<OwnedFace> faces;
+    };
+    AnchorGroups faces_by_anchor()
     {
-      std::unordered_map<int, std::vector<OwnedFace>> by_anchor;
+      std::vector<std::pair<int, OwnedFace>> found;
       std::unordered_map<std::uint64_t, char> seen_key;
       for (int f = 0; f < net.faces.num_faces(); ++f) {
         if (!net.faces.closed[f]) continue;
-        const ClosedFace &c = closed_face(f);
+        const ClosedFace c = closed_face(f);
         if (c.cls != DOMAIN) continue;
         const int a = owned_vertex(c.key.origin);
         if (a < 0) continue;
         if (!seen_key.emplace(pair_key(c.key.origin, c.key.target), 1).second) continue;
-        by_anchor[a].push_back({f, -1, c.key, c.cls, -1});
+        found.push_back({a, {f, -1, c.key, c.cls, -1}});
       }
       for (std::size_t vi = 0; vi < net.voids.size(); ++vi) {
         const int a = owned_vertex(void_keys[vi].origin);
         if (a >= 0)
-          by_anchor[a].push_back({-1, static_cast<int>(vi), void_keys[vi],
-                                  static_cast<FaceClass>(net.voids[vi].face_class), -1});
+          found.push_back({a,
+                           {-1, static_cast<int>(vi), void_keys[vi],
+                            static_cast<FaceClass>(net.voids[vi].face_class), -1}});
       }
-      return by_anchor;
+      AnchorGroups groups; // a counting sort by anchor
+      groups.first.assign(g.num_vertices() + 1, 0);
+      for (const auto &fa : found) ++groups.first[fa.first + 1];
+      for (int v = 0; v < g.num_vertices(); ++v) groups.first[v + 1] += groups.first[v];
+      std::vector<int> fill(groups.first.begin(), groups.first.end() - 1);
+      groups.faces.resize(found.size());
+      for (const auto &fa : found) groups.faces[fill[fa.first]++] = fa.second;
+      return groups;
     }
 
     // Ids kept from the anchor's records while a face's cycle is unchanged (face_identity.h);
@@ -262,29 +283,30 @@ namespace {
     // per-step loops then walk the atom arrays nearly in order).
     void assign_ids()
     {
-      auto by_anchor = faces_by_anchor();
+      AnchorGroups groups = faces_by_anchor();
       std::vector<std::int64_t> void_id(net.voids.size(), -1);
       std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> published;
       for (int v = 0; v < g.num_vertices(); ++v) {
-        auto it = by_anchor.find(v);
-        if (it == by_anchor.end()) continue;
-        auto &list = it->second;
-        std::sort(list.begin(), list.end(), [](const OwnedFace &p, const OwnedFace &q) {
+        if (groups.first[v] == groups.first[v + 1]) continue;
+        OwnedFace *list = groups.faces.data() + groups.first[v];
+        const std::size_t nlist = groups.first[v + 1] - groups.first[v];
+        std::sort(list, list + nlist, [](const OwnedFace &p, const OwnedFace &q) {
           return p.key.target < q.key.target;
         });
-        if (static_cast<int>(list.size()) > params.slots)
+        if (static_cast<int>(nlist) > params.slots)
           throw NetworkBuildError("atom " + std::to_string(g.tag[v]) + " anchors more than " +
                                       std::to_string(params.slots) + " faces; raise maxpipes",
                                   false);
         std::vector<FaceRecord> now;
-        for (const auto &o : list) now.push_back({o.key.target, o.key.hash, -1});
+        for (std::size_t k = 0; k < nlist; ++k)
+          now.push_back({list[k].key.target, list[k].key.hash, -1});
         const std::vector<std::int64_t> partners(g.partners.begin() + g.partner_first[v],
                                                  g.partners.begin() + g.partner_first[v + 1]);
         const auto ids =
             assign_face_ids(g.tag[v], params.slots, records.previous(g.tag[v]), now, partners);
         std::vector<AnchoredFace> rec;
         const std::size_t first_owned = owned.size();
-        for (std::size_t k = 0; k < list.size(); ++k) {
+        for (std::size_t k = 0; k < nlist; ++k) {
           list[k].id = ids[k];
           rec.push_back({list[k].key.target, list[k].key.hash, ids[k], list[k].cls});
           if (list[k].void_index >= 0)
@@ -310,7 +332,7 @@ namespace {
     std::int64_t id_of_face(int f)
     {
       if (!net.faces.closed[f]) return -1;
-      const ClosedFace &c = closed_face(f);
+      const ClosedFace c = closed_face(f);
       return records.id_of(c.key.origin, c.key.target);
     }
 

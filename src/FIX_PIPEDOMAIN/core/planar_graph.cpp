@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <cstdint>
+#include <utility>
 
 namespace pipedomain {
 
@@ -59,9 +60,10 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   rep.kept.assign(ne, 1);
   rep.reason.assign(ne, PlanarityReport::KEPT);
 
-  // loops, zero length, then duplicates (best rank of each vertex pair survives)
-  std::vector<int> order;
-  order.reserve(ne);
+  // loops, zero length, then duplicates (best rank of each vertex pair survives): edges
+  // bucketed by their smaller vertex, each bucket (a vertex's few edges) sorted by the other
+  const int nv = static_cast<int>(x.size());
+  std::vector<int> first(nv + 1, 0);
   for (int k = 0; k < ne; ++k) {
     const auto &e = edges[k];
     if (e.u == e.v || (x[e.u] == x[e.v] && y[e.u] == y[e.v])) {
@@ -69,21 +71,27 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
       rep.reason[k] = PlanarityReport::DEGENERATE;
       ++rep.degenerate;
     } else {
-      order.push_back(k);
+      ++first[std::min(e.u, e.v) + 1];
     }
   }
-  std::sort(order.begin(), order.end(), [&](int p, int q) {
-    const auto ep = std::minmax(edges[p].u, edges[p].v), eq = std::minmax(edges[q].u, edges[q].v);
-    if (ep != eq) return ep < eq;
-    return rank[p] < rank[q];
-  });
-  for (std::size_t n = 1; n < order.size(); ++n) {
-    const auto &e = edges[order[n]], &f = edges[order[n - 1]];
-    if (std::minmax(e.u, e.v) == std::minmax(f.u, f.v)) {
-      rep.kept[order[n]] = 0;
-      rep.reason[order[n]] = PlanarityReport::DUPLICATE;
-      ++rep.duplicates;
-    }
+  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<int> order(first[nv]), fill(first.begin(), first.end() - 1);
+  for (int k = 0; k < ne; ++k)
+    if (rep.kept[k]) order[fill[std::min(edges[k].u, edges[k].v)]++] = k;
+  auto other = [&](int k) {
+    return std::max(edges[k].u, edges[k].v);
+  };
+  for (int v = 0; v < nv; ++v) {
+    const auto b = order.begin() + first[v], e = order.begin() + first[v + 1];
+    std::sort(b, e, [&](int p, int q) {
+      return other(p) != other(q) ? other(p) < other(q) : rank[p] < rank[q];
+    });
+    for (auto it = b + (b == e ? 0 : 1); it < e; ++it)
+      if (other(*it) == other(*(it - 1))) {
+        rep.kept[*it] = 0;
+        rep.reason[*it] = PlanarityReport::DUPLICATE;
+        ++rep.duplicates;
+      }
   }
 
   // conflicts on a grid of cells no smaller than the longest edge: an edge's bounding box
@@ -104,26 +112,46 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   auto cell_of = [&](double v, double lo) {
     return static_cast<std::int64_t>(std::floor((v - lo) / cell));
   };
-  auto key = [](std::int64_t cx, std::int64_t cy) {
-    return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
-  };
-  std::unordered_map<std::uint64_t, std::vector<int>> grid;
-  grid.reserve(live.size());
+  // (cell, edge) entries grouped by cell: each group is a list to test pairwise. A counting
+  // sort over the cells where the grid is not much larger than the entries, a sort otherwise.
+  std::vector<std::pair<std::uint64_t, int>> entries;
+  entries.reserve(2 * live.size());
+  std::int64_t ncx = 1, ncy = 1;
   for (int k : live) {
     const auto &e = edges[k];
     const auto cx0 = cell_of(std::min(x[e.u], x[e.v]), xmin),
                cx1 = cell_of(std::max(x[e.u], x[e.v]), xmin);
     const auto cy0 = cell_of(std::min(y[e.u], y[e.v]), ymin),
                cy1 = cell_of(std::max(y[e.u], y[e.v]), ymin);
+    ncx = std::max(ncx, cx1 + 1);
+    ncy = std::max(ncy, cy1 + 1);
     for (auto cx = cx0; cx <= cx1; ++cx)
-      for (auto cy = cy0; cy <= cy1; ++cy) grid[key(cx, cy)].push_back(k);
+      for (auto cy = cy0; cy <= cy1; ++cy)
+        entries.emplace_back(
+            (static_cast<std::uint64_t>(cx) << 32) | static_cast<std::uint64_t>(cy), k);
   }
+  const auto dense = [&](std::uint64_t key) {
+    return static_cast<std::size_t>((key >> 32) * static_cast<std::uint64_t>(ncy) +
+                                    (key & 0xffffffffu));
+  };
+  if (ncx * ncy <= 4 * static_cast<std::int64_t>(entries.size()) + 1024) {
+    std::vector<std::size_t> at(static_cast<std::size_t>(ncx * ncy) + 1, 0);
+    for (const auto &en : entries) ++at[dense(en.first) + 1];
+    for (std::size_t c = 1; c < at.size(); ++c) at[c] += at[c - 1];
+    std::vector<std::pair<std::uint64_t, int>> grouped(entries.size());
+    for (const auto &en : entries) grouped[at[dense(en.first)]++] = en;
+    entries.swap(grouped);
+  } else {
+    std::sort(entries.begin(), entries.end());
+  }
+  // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
+  // order of the tests
   std::vector<char> loses(ne, 0);
-  for (const auto &cellv : grid) {
-    const auto &list = cellv.second;
-    for (std::size_t p = 0; p < list.size(); ++p)
-      for (std::size_t q = p + 1; q < list.size(); ++q) {
-        const int e = list[p], f = list[q];
+  for (std::size_t first = 0, last = 0; first < entries.size(); first = last) {
+    while (last < entries.size() && entries[last].first == entries[first].first) ++last;
+    for (std::size_t p = first; p < last; ++p)
+      for (std::size_t q = p + 1; q < last; ++q) {
+        const int e = entries[p].second, f = entries[q].second;
         if (loses[e] && loses[f]) continue;
         if (!conflict(x, y, edges[e], edges[f])) continue;
         loses[rank[e] < rank[f] ? f : e] = 1;
