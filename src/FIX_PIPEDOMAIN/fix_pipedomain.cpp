@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <unordered_map>
 
 using namespace LAMMPS_NS;
@@ -524,8 +525,7 @@ double FixPipedomain::prepare_update()
 {
   apply_conditions();
   fill_loads();
-  update_conductances();
-  return update_bound();
+  return update_bound(update_conductances());
 }
 
 void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
@@ -624,10 +624,10 @@ void FixPipedomain::add_fluid_forces()
   }
 }
 
-// the stable explicit step over all ranks (doc/theory.md section 2), for the conductances now
-double FixPipedomain::update_bound()
+// the stable explicit step over all ranks (doc/theory.md section 2) from this rank's
+double FixPipedomain::update_bound(double here)
 {
-  double here = pipedomain::stable_dt(domain_set()), all = 0.0;
+  double all = 0.0;
   MPI_Allreduce(&here, &all, 1, MPI_DOUBLE, MPI_MIN, world);
   dt_bound = all;
   return all;
@@ -898,7 +898,9 @@ double FixPipedomain::bond_force(int i, int m) const
 
 // Apertures (Eqs. 3, 4) and conductances (Eq. 2) of every pipe from the current positions;
 // a pipe between two of this rank's domains is evaluated once and copied to its twin side.
-void FixPipedomain::update_conductances()
+// Returns this rank's stable explicit step (pipedomain::stable_dt of the domain set), summed
+// in the same pass and the same order.
+double FixPipedomain::update_conductances()
 {
   double **x = atom->x;
   double *radius = atom->radius;
@@ -929,9 +931,11 @@ void FixPipedomain::update_conductances()
   }
   const bool typed = !a0_type.empty();
   capped_here = 0.0;
+  double bound = std::numeric_limits<double>::infinity();
   for (int d = 0; d < nd; ++d) {
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
-    for (int k = k0; k < k1; ++k) {
+    double sum_cond = 0.0;
+    for (int k = k0; k < k1; sum_cond += cond[k], ++k) {
       if (net->side_void[k] && void_bc[k] < 0) {
         cond[k] = aperture[k] = 0.0; // impermeable
         continue;
@@ -962,7 +966,10 @@ void FixPipedomain::update_conductances()
           (net->side_void[k] || other_local[k] >= 0 || net->dom_id[d] < net->side_other[k]))
         capped_here += 1.0;
     }
+    if (!fixed[d])
+      bound = std::min(bound, pipedomain::stable_dt(net->dom_area[d], storage[d], sum_cond));
   }
+  return bound;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -243,7 +243,7 @@ class FixPipedomain : public Fix {
   void report_conditions();
   bool report_due = true; // the conditions' report of this run is still to come
   void fill_loads();
-  void update_conductances();
+  double update_conductances();
   void publish();
   void publish_by_tag();
   void publish_history();
@@ -271,7 +271,7 @@ class FixPipedomain : public Fix {
   pipedomain::DomainSet domain_set() const;
   double value_of(const Condition &c);
   void apply_conditions();
-  double update_bound();
+  double update_bound(double here);
   double table_lookup(int atom_index, std::int64_t id, int &hint) const;
   void fill_local();
 };
