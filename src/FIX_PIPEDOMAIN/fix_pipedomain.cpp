@@ -737,6 +737,7 @@ void FixPipedomain::sync_state()
       frac_next[k] = ru / (ru + rn);
     }
   }
+  list_pipes();
 }
 
 // Storage per domain (mean over its pipes' bond types), fixed-pressure and injection
@@ -896,18 +897,41 @@ double FixPipedomain::bond_force(int i, int m) const
   return f ? *f : 0.0;
 }
 
-// Apertures (Eqs. 3, 4) and conductances (Eq. 2) of every pipe from the current positions;
-// a pipe between two of this rank's domains is evaluated once and copied to its twin side.
-// Returns this rank's stable explicit step (pipedomain::stable_dt of the domain set), summed
-// in the same pass and the same order.
-double FixPipedomain::update_conductances()
+// The pipes this rank evaluates, once per network: every side but the impermeable ones and
+// those whose pipe the same rank already evaluates from the other domain (they copy it, in
+// domain order, as the twin it copies from may itself be a copy).
+void FixPipedomain::list_pipes()
 {
-  double **x = atom->x;
-  double *radius = atom->radius;
-  tagint *tag = atom->tag;
   const int nd = net->num_domains();
-  // the bond's normal force, stored on u (partner v) or on v (partner u): in the bond
-  // style's record where that atom is owned, in the loads table where it is a ghost
+  const bool typed = !a0_type.empty();
+  pipes = PipeList{};
+  for (int d = 0; d < nd; ++d) {
+    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
+    for (int k = k0; k < k1; ++k) {
+      if (net->side_void[k] && void_bc[k] < 0) continue; // impermeable: cond stays 0
+      const int tw = twin_side[k];
+      if (tw >= 0 && other_local[k] < d) {
+        pipes.copy_side.push_back(k);
+        pipes.copy_from.push_back(tw);
+        continue;
+      }
+      const int t = net->side_type[k];
+      pipes.side.push_back(k);
+      pipes.next.push_back(k + 1 < k1 ? k + 1 : k0);
+      pipes.law.push_back(typed && t > 0 && t < static_cast<int>(law_type.size()) ? t : 0);
+      // each pipe counted once: a void side, one evaluated here, or the lower id across ranks
+      pipes.counted.push_back(net->side_void[k] || other_local[k] >= 0 ||
+                              net->dom_id[d] < net->side_other[k]);
+    }
+  }
+}
+
+// The bond of the pipe of every side, once per re-mapping: its normal force stored on u
+// (partner v) or on v (partner u), in the bond style's record where that atom is owned, in
+// the loads table where it is a ghost.
+void FixPipedomain::find_pipe_loads()
+{
+  tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   auto find_bond = [&](int i, tagint partner) -> const double * {
     const double *row = loads[i];
@@ -919,55 +943,56 @@ double FixPipedomain::update_conductances()
       }
     return nullptr;
   };
-  if (built_for.loads != net->mapping_version()) {
-    for (int d = 0; d < nd; ++d)
-      for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
-        const int u = net->side_atom[k],
-                  v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
-        const double *p = find_bond(u, tag[v]);
-        load_ptr[k] = p ? p : find_bond(v, tag[u]);
-      }
-    built_for.loads = net->mapping_version();
-  }
-  const bool typed = !a0_type.empty();
-  capped_here = 0.0;
-  double bound = std::numeric_limits<double>::infinity();
-  for (int d = 0; d < nd; ++d) {
-    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
-    double sum_cond = 0.0;
-    for (int k = k0; k < k1; sum_cond += cond[k], ++k) {
-      if (net->side_void[k] && void_bc[k] < 0) {
-        cond[k] = aperture[k] = 0.0; // impermeable
-        continue;
-      }
-      const int tw = twin_side[k];
-      if (tw >= 0 && other_local[k] < d) { // done from the other domain already
-        cond[k] = cond[tw];
-        aperture[k] = aperture[tw];
-        continue;
-      }
-      const double fb = load_ptr[k] ? std::max(0.0, -*load_ptr[k]) : 0.0; // compression
-      const int t = net->side_type[k];
-      const ApertureLaw &law_k =
-          typed && t > 0 && t < static_cast<int>(law_type.size()) ? law_type[t] : aperture_law;
-      double a;
-      if (fb > 0.0 && contact_kn == 0.0) {
-        a = law_k.aperture(fb, 0.0); // compressed bond (Eq. 3): no distance needed
-      } else {
-        const int u = net->side_atom[k], v = net->side_atom[k + 1 < k1 ? k + 1 : k0];
-        const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
-        const double dist = std::sqrt(dx * dx + dy * dy), L = radius[u] + radius[v];
-        a = law_k.aperture(fb + contact_kn * std::max(0.0, L - dist), dist - L);
-      }
-      aperture[k] = a;
-      cond[k] = a * a * a * cond_factor[k]; // Eq. 2 with L = R1 + R2
-      // each pipe once: a void side, the side evaluated here, or the lower id across ranks
-      if (a >= law_k.amax &&
-          (net->side_void[k] || other_local[k] >= 0 || net->dom_id[d] < net->side_other[k]))
-        capped_here += 1.0;
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      const int u = net->side_atom[k],
+                v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
+      const double *p = find_bond(u, tag[v]);
+      load_ptr[k] = p ? p : find_bond(v, tag[u]);
     }
-    if (!fixed[d])
-      bound = std::min(bound, pipedomain::stable_dt(net->dom_area[d], storage[d], sum_cond));
+  built_for.loads = net->mapping_version();
+}
+
+// Apertures (Eqs. 3, 4) and conductances (Eq. 2) of every pipe from the current positions,
+// each pipe evaluated once (list_pipes). Returns this rank's stable explicit step
+// (pipedomain::stable_dt of the domain set: the sides' conductances summed in side order).
+double FixPipedomain::update_conductances()
+{
+  if (built_for.loads != net->mapping_version()) find_pipe_loads();
+  double **x = atom->x;
+  double *radius = atom->radius;
+  const int *vat = net->side_atom.data();
+  const int np = static_cast<int>(pipes.side.size());
+  capped_here = 0.0;
+  for (int p = 0; p < np; ++p) {
+    const int k = pipes.side[p];
+    const double fb = load_ptr[k] ? std::max(0.0, -*load_ptr[k]) : 0.0; // compression
+    const ApertureLaw &law_k = pipes.law[p] > 0 ? law_type[pipes.law[p]] : aperture_law;
+    double a;
+    if (fb > 0.0 && contact_kn == 0.0) {
+      a = law_k.aperture(fb, 0.0); // compressed bond (Eq. 3): no distance needed
+    } else {
+      const int u = vat[k], v = vat[pipes.next[p]];
+      const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
+      const double dist = std::sqrt(dx * dx + dy * dy), L = radius[u] + radius[v];
+      a = law_k.aperture(fb + contact_kn * std::max(0.0, L - dist), dist - L);
+    }
+    aperture[k] = a;
+    cond[k] = a * a * a * cond_factor[k]; // Eq. 2 with L = R1 + R2
+    if (a >= law_k.amax && pipes.counted[p]) capped_here += 1.0;
+  }
+  for (std::size_t c = 0; c < pipes.copy_side.size(); ++c) {
+    cond[pipes.copy_side[c]] = cond[pipes.copy_from[c]];
+    aperture[pipes.copy_side[c]] = aperture[pipes.copy_from[c]];
+  }
+  double bound = std::numeric_limits<double>::infinity();
+  const int nd = net->num_domains();
+  for (int d = 0; d < nd; ++d) {
+    if (fixed[d]) continue;
+    double sum_cond = 0.0;
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) sum_cond += cond[k];
+    bound = std::min(bound, pipedomain::stable_dt(net->dom_area[d], storage[d], sum_cond));
   }
   return bound;
 }
@@ -1182,14 +1207,20 @@ void FixPipedomain::pre_reverse_forces()
   for (int d = 0; d < nd; ++d) {
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
     const double p = pressure[d];
+    // walk the cycle with its previous, current and next vertex
+    const double *xw = x[vat[k1 - 1]], *xu = x[vat[k0]];
     for (int k = k0; k < k1; ++k) {
-      const int w = vat[k == k0 ? k1 - 1 : k - 1], u = vat[k], v = vat[k + 1 == k1 ? k0 : k + 1];
+      const int u = vat[k];
+      const double *xv = x[vat[k + 1 == k1 ? k0 : k + 1]];
       double fu[2] = {0.0, 0.0};
-      corner_force_at(p, x[w], x[u], x[v], frac_prev[k], frac_next[k], fu);
-      out[u][0] += p;
-      out[u][1] += 1.0;
-      out[u][2] += fu[0];
-      out[u][3] += fu[1];
+      corner_force_at(p, xw, xu, xv, frac_prev[k], frac_next[k], fu);
+      double *o = out[u];
+      o[0] += p;
+      o[1] += 1.0;
+      o[2] += fu[0];
+      o[3] += fu[1];
+      xw = xu;
+      xu = xv;
     }
   }
   // a void at a boundary pressure pushes the particles on its rim (the mean of its two pipes)

@@ -201,9 +201,17 @@ class FixPipedomain : public Fix {
   std::vector<int> other_local;         // per side: the other domain if it is ours, else -1
   std::vector<int> twin_side;           // per side: the same pipe in that domain, else -1
   std::vector<const double *> load_ptr; // per side: the bond's force in loads, or null
-  bool tables_complete;                 // every domain's pressure is in the tables
-  int load_width;                       // 1 + 2 x most bonds stored on one atom
-  bool tables_fresh;                    // owned tables hold exactly the current domains
+  // the pipes this rank evaluates (list_pipes): their side, the next side of the same domain
+  // (the pipe's other end), aperture law (0: the default, else the bond type), whether a
+  // capped aperture is counted here; and the sides that copy a twin evaluated here
+  struct PipeList {
+    std::vector<int> side, next, law;
+    std::vector<char> counted;
+    std::vector<int> copy_side, copy_from;
+  } pipes;
+  bool tables_complete; // every domain's pressure is in the tables
+  int load_width;       // 1 + 2 x most bonds stored on one atom
+  bool tables_fresh;    // owned tables hold exactly the current domains
   // the domain halo (domain_halo.h): the domains of other ranks read across pipes, built
   // at the first update after each rebuild; every solver exchanges through it
   MPI_Comm halo_comm;
@@ -244,6 +252,8 @@ class FixPipedomain : public Fix {
   bool report_due = true; // the conditions' report of this run is still to come
   void fill_loads();
   double update_conductances();
+  void list_pipes();
+  void find_pipe_loads();
   void publish();
   void publish_by_tag();
   void publish_history();

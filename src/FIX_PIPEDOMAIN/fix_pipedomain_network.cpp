@@ -327,6 +327,16 @@ void FixPipedomainNetwork::remap()
 // perimeters only when something reads them (local output, VTK).
 void FixPipedomainNetwork::geometry(bool full)
 {
+  if (full)
+    shoelace<true>();
+  else
+    shoelace<false>();
+}
+
+// the sums of geometry(); without centroids and perimeters (FULL false) the per-step loop
+// is the area's alone
+template <bool FULL> void FixPipedomainNetwork::shoelace()
+{
   double **x = atom->x;
   const int nd = num_domains();
   const int *vat = side_atom.data();
@@ -339,7 +349,7 @@ void FixPipedomainNetwork::geometry(bool full)
       const double qx = q[0] - x0, qy = q[1] - y0;
       const double cr = px * qy - qx * py;
       a2 += cr;
-      if (full) {
+      if (FULL) {
         sx += (px + qx) * cr;
         sy += (py + qy) * cr;
         per += std::sqrt((qx - px) * (qx - px) + (qy - py) * (qy - py));
@@ -348,7 +358,7 @@ void FixPipedomainNetwork::geometry(bool full)
       py = qy;
     }
     dom_area[d] = 0.5 * a2;
-    if (full) {
+    if (FULL) {
       dom_cx[d] = a2 != 0.0 ? x0 + sx / (3.0 * a2) : x0;
       dom_cy[d] = a2 != 0.0 ? y0 + sy / (3.0 * a2) : y0;
       dom_perimeter[d] = per;

@@ -105,6 +105,7 @@ class FixPipedomainNetwork : public Fix {
   double global[NOUTPUT];
 
  private:
+  template <bool FULL> void shoelace();
   enum CommMode { COMM_STORED, COMM_FULL, COMM_RECORDS };
   std::string compute_id; // the compute users name in their input (and in our errors)
   pipedomain::VoidRule rule;
