@@ -1060,6 +1060,15 @@ void FixPipedomain::build_halo()
   }
   halo_pressure.assign(wanted.size(), 0.0);
   halo_value.assign(wanted.size(), 0.0);
+  // where each side reads the pressure across (measure_flows): a domain here, a halo slot,
+  // a boundary value, or (an impermeable void side, conductance 0) its own domain
+  const int nw = static_cast<int>(wanted.size());
+  side_source.assign(nside, 0);
+  for (int d = 0; d < nd; ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+      side_source[k] = net->side_void[k]     ? (void_bc[k] >= 0 ? nd + nw + void_bc[k] : d)
+                       : other_local[k] >= 0 ? other_local[k]
+                                             : nd + side_halo[k];
   built_for.halo = net->topology_version();
 }
 
@@ -1137,18 +1146,19 @@ double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
 // net inflow of every domain, and per condition the rate into the sample (sums[b]).
 void FixPipedomain::measure_flows(std::vector<double> &sums)
 {
-  const int nd = net->num_domains();
+  const int nd = net->num_domains(), nw = static_cast<int>(halo_pressure.size());
+  // every pressure a side can see, in one array: this rank's domains, the halo's, the
+  // boundary values (side_source indexes it)
+  p_seen.resize(nd + nw + conditions.size());
+  std::copy(pressure.begin(), pressure.end(), p_seen.begin());
+  std::copy(halo_pressure.begin(), halo_pressure.end(), p_seen.begin() + nd);
+  for (std::size_t b = 0; b < conditions.size(); ++b) p_seen[nd + nw + b] = conditions[b].current;
+  const int *src = side_source.data();
   for (int d = 0; d < nd; ++d) {
     const double pd = pressure[d];
     double q = 0.0;
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
-      double po;
-      if (net->side_void[k])
-        po = void_bc[k] >= 0 ? conditions[void_bc[k]].current : pd;
-      else if (other_local[k] >= 0)
-        po = pressure[other_local[k]];
-      else
-        po = halo_pressure[side_halo[k]];
+      const double po = p_seen[src[k]];
       p_other[k] = po;
       const double dq = cond[k] * (po - pd);
       q += dq;
@@ -1520,6 +1530,6 @@ double FixPipedomain::memory_usage()
   bytes += vector_bytes(cond, aperture, p_other, void_bc, cond_factor, frac_prev, frac_next,
                         own_slot, other_local, twin_side, load_ptr, side_halo, side_row, side_value,
                         side_known, side_diag);
-  bytes += vector_bytes(halo_pressure, halo_value, corner_bc);
+  bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
   return bytes;
 }

@@ -218,6 +218,8 @@ class FixPipedomain : public Fix {
   pipedomain::DomainHalo halo;
   std::vector<int> side_halo;        // per side: halo slot of the remote domain across, or -1
   std::vector<double> halo_pressure; // per slot: pressure, as the last sub-step or solve read it
+  std::vector<int> side_source;      // per side: index of the pressure across in p_seen
+  std::vector<double> p_seen;        // measure_flows: own, halo and boundary pressures
   std::vector<double> halo_value;    // per slot: any other value exchanged (rows, diagonals)
 
   // global bookkeeping (restart_global)
