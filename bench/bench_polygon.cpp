@@ -150,9 +150,10 @@ int main(int argc, char **argv)
   if (me == 0) std::printf("rebuilds in all: %.0f\n", net->global[FixPipedomainNetwork::REBUILDS]);
 
   // memory per disk, summed over the ranks: the network (its fix, the face records), the
-  // fluid (fix pipedomain, its pressure tables), the bond states
+  // fluid (fix pipedomain, its pressure tables), the bond states; after one step, so that
+  // what the first fluid update makes (the domain halo) is there
   cmd(flow);
-  cmd("run 0");
+  cmd("run 1");
   double mem[3] = {0.0, 0.0, 0.0}, all[3];
   for (int i = 0; i < lmp->modify->nfix; ++i) {
     Fix *f = lmp->modify->fix[i];

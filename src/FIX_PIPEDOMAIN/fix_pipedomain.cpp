@@ -1531,5 +1531,7 @@ double FixPipedomain::memory_usage()
                         own_slot, other_local, twin_side, load_ptr, side_halo, side_row, side_value,
                         side_known, side_diag);
   bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
+  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.copy_side,
+                        pipes.copy_from);
   return bytes;
 }
