@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 
 using namespace pipedomain;
@@ -269,6 +271,65 @@ TEST(DomainNetwork, CrossingEdgesDropTheWorseRanked)
   const auto m = t.network();
   EXPECT_EQ(m.planarity.conflicts, 1);
   EXPECT_FALSE(m.planarity.kept[0]);
+}
+
+// The planarity rule against all pairs: random segments (with repeated vertex pairs) in one
+// cluster, and in two clusters 1e4 apart (a grid far larger than the edges: the sorted
+// cell list instead of the dense one). An independent crossing test suffices: with random
+// coordinates no three points are collinear.
+TEST(DomainNetwork, PlanarityRuleMatchesAllPairs)
+{
+  auto crosses = [](const Graph &g, const GraphEdge &e, const GraphEdge &f) {
+    if (e.u == f.u || e.u == f.v || e.v == f.u || e.v == f.v) return false;
+    auto side = [&](int a, int b, int c) {
+      return (g.x[b] - g.x[a]) * (g.y[c] - g.y[a]) - (g.y[b] - g.y[a]) * (g.x[c] - g.x[a]) > 0;
+    };
+    return side(e.u, e.v, f.u) != side(e.u, e.v, f.v) && side(f.u, f.v, e.u) != side(f.u, f.v, e.v);
+  };
+  for (double gap : {0.0, 1e4}) {
+    std::srand(7);
+    auto uniform = [] {
+      return std::rand() / (RAND_MAX + 1.0);
+    };
+    Graph g;
+    const int nv = 120;
+    for (int v = 0; v < nv; ++v) g.add_vertex(uniform() + (v % 2 ? gap : 0.0), uniform());
+    for (int k = 0; k < 400; ++k) {
+      const int u = static_cast<int>(uniform() * nv);
+      int v = u;
+      // short edges within one cluster (same parity), some vertex pairs twice
+      while (v == u || (v - u) % 2 != 0 || std::hypot(g.x[v] - g.x[u], g.y[v] - g.y[u]) > 0.3)
+        v = static_cast<int>(uniform() * nv);
+      g.add_edge(u, v);
+      g.rank.back().priority = uniform();
+      if (k % 10 == 0) {
+        g.add_edge(v, u);
+        g.rank.back().priority = uniform();
+      }
+    }
+    const auto rep = make_planar(g.x, g.y, g.edges, g.rank);
+    const int ne = static_cast<int>(g.edges.size());
+    // duplicates: the best-ranked edge of each vertex pair survives
+    std::vector<char> live(ne, 1);
+    for (int e = 0; e < ne; ++e)
+      for (int f = 0; f < ne; ++f)
+        if (e != f &&
+            std::minmax(g.edges[e].u, g.edges[e].v) == std::minmax(g.edges[f].u, g.edges[f].v) &&
+            (g.rank[f] < g.rank[e] || (!(g.rank[e] < g.rank[f]) && f < e)))
+          live[e] = 0;
+    int expected_conflicts = 0;
+    for (int e = 0; e < ne; ++e) {
+      bool loses = false;
+      for (int f = 0; f < ne && live[e] && !loses; ++f)
+        loses = live[f] && g.rank[f] < g.rank[e] && crosses(g, g.edges[e], g.edges[f]);
+      const bool kept = live[e] && !loses;
+      expected_conflicts += loses;
+      EXPECT_EQ(static_cast<bool>(rep.kept[e]), kept) << "edge " << e << " gap " << gap;
+    }
+    EXPECT_EQ(rep.conflicts, expected_conflicts);
+    EXPECT_GT(rep.conflicts, 10); // the test has crossings to decide
+    EXPECT_GT(rep.duplicates, 10);
+  }
 }
 
 TEST(FaceIdentity, RotationInvariantAndDiscriminating)

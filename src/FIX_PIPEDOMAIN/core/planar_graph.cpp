@@ -84,7 +84,9 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   for (int v = 0; v < nv; ++v) {
     const auto b = order.begin() + first[v], e = order.begin() + first[v + 1];
     std::sort(b, e, [&](int p, int q) {
-      return other(p) != other(q) ? other(p) < other(q) : rank[p] < rank[q];
+      if (other(p) != other(q)) return other(p) < other(q);
+      if (rank[p] < rank[q] || rank[q] < rank[p]) return rank[p] < rank[q];
+      return p < q; // of equal rank the first is kept
     });
     for (auto it = b + (b == e ? 0 : 1); it < e; ++it)
       if (other(*it) == other(*(it - 1))) {
