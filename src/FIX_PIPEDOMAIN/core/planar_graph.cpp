@@ -50,6 +50,97 @@ namespace {
     return false;
   }
 
+  // Loops and zero-length edges, then duplicates: the best rank of each vertex pair survives.
+  // Edges are bucketed by their smaller vertex and each bucket (a vertex's few edges) sorted
+  // by the other vertex.
+  void drop_degenerate_and_duplicates(const std::vector<double> &x, const std::vector<double> &y,
+                                      const std::vector<GraphEdge> &edges,
+                                      const std::vector<EdgeRank> &rank, PlanarityReport &rep)
+  {
+    const int ne = static_cast<int>(edges.size()), nv = static_cast<int>(x.size());
+    std::vector<int> first(nv + 1, 0);
+    for (int k = 0; k < ne; ++k) {
+      const auto &e = edges[k];
+      if (e.u == e.v || (x[e.u] == x[e.v] && y[e.u] == y[e.v])) {
+        rep.kept[k] = 0;
+        rep.reason[k] = PlanarityReport::DEGENERATE;
+        ++rep.degenerate;
+      } else {
+        ++first[std::min(e.u, e.v) + 1];
+      }
+    }
+    for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
+    std::vector<int> order(first[nv]), fill(first.begin(), first.end() - 1);
+    for (int k = 0; k < ne; ++k)
+      if (rep.kept[k]) order[fill[std::min(edges[k].u, edges[k].v)]++] = k;
+    auto other = [&](int k) {
+      return std::max(edges[k].u, edges[k].v);
+    };
+    for (int v = 0; v < nv; ++v) {
+      const auto b = order.begin() + first[v], e = order.begin() + first[v + 1];
+      std::sort(b, e, [&](int p, int q) {
+        if (other(p) != other(q)) return other(p) < other(q);
+        if (rank[p] < rank[q] || rank[q] < rank[p]) return rank[p] < rank[q];
+        return p < q; // of equal rank the first is kept
+      });
+      for (auto it = b + (b == e ? 0 : 1); it < e; ++it)
+        if (other(*it) == other(*(it - 1))) {
+          rep.kept[*it] = 0;
+          rep.reason[*it] = PlanarityReport::DUPLICATE;
+          ++rep.duplicates;
+        }
+    }
+  }
+
+  // The cells (no smaller than the longest edge) that each edge's bounding box covers, as
+  // (cell, edge) entries grouped by cell: an edge covers at most 2 x 2 cells, and any edge it
+  // meets shares one of them. A counting sort where the grid is not much larger than the
+  // entries, a sort otherwise (two clusters far apart).
+  std::vector<std::pair<std::uint64_t, int>> cell_entries(const std::vector<double> &x,
+                                                          const std::vector<double> &y,
+                                                          const std::vector<GraphEdge> &edges,
+                                                          const std::vector<int> &live)
+  {
+    double cell = 0.0, xmin = INFINITY, ymin = INFINITY;
+    for (int k : live) {
+      const auto &e = edges[k];
+      cell = std::max(cell, std::hypot(x[e.v] - x[e.u], y[e.v] - y[e.u]));
+      xmin = std::min({xmin, x[e.u], x[e.v]});
+      ymin = std::min({ymin, y[e.u], y[e.v]});
+    }
+    auto cell_of = [&](double v, double lo) {
+      return static_cast<std::uint64_t>(std::floor((v - lo) / cell));
+    };
+    std::vector<std::pair<std::uint64_t, int>> entries;
+    entries.reserve(2 * live.size());
+    std::uint64_t ncx = 1, ncy = 1;
+    for (int k : live) {
+      const auto &e = edges[k];
+      const auto cx0 = cell_of(std::min(x[e.u], x[e.v]), xmin),
+                 cx1 = cell_of(std::max(x[e.u], x[e.v]), xmin);
+      const auto cy0 = cell_of(std::min(y[e.u], y[e.v]), ymin),
+                 cy1 = cell_of(std::max(y[e.u], y[e.v]), ymin);
+      ncx = std::max(ncx, cx1 + 1);
+      ncy = std::max(ncy, cy1 + 1);
+      for (auto cx = cx0; cx <= cx1; ++cx)
+        for (auto cy = cy0; cy <= cy1; ++cy) entries.emplace_back((cx << 32) | cy, k);
+    }
+    // the product in double: the extents over the cell size may be large
+    if (static_cast<double>(ncx) * static_cast<double>(ncy) > 4.0 * entries.size() + 1024.0) {
+      std::sort(entries.begin(), entries.end());
+      return entries;
+    }
+    auto dense = [&](std::uint64_t key) {
+      return (key >> 32) * ncy + (key & 0xffffffffu);
+    };
+    std::vector<std::size_t> at(ncx * ncy + 1, 0);
+    for (const auto &en : entries) ++at[dense(en.first) + 1];
+    for (std::size_t c = 1; c < at.size(); ++c) at[c] += at[c - 1];
+    std::vector<std::pair<std::uint64_t, int>> grouped(entries.size());
+    for (const auto &en : entries) grouped[at[dense(en.first)]++] = en;
+    return grouped;
+  }
+
 } // namespace
 
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
@@ -59,100 +150,19 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   PlanarityReport rep;
   rep.kept.assign(ne, 1);
   rep.reason.assign(ne, PlanarityReport::KEPT);
-
-  // loops, zero length, then duplicates (best rank of each vertex pair survives): edges
-  // bucketed by their smaller vertex, each bucket (a vertex's few edges) sorted by the other
-  const int nv = static_cast<int>(x.size());
-  std::vector<int> first(nv + 1, 0);
-  for (int k = 0; k < ne; ++k) {
-    const auto &e = edges[k];
-    if (e.u == e.v || (x[e.u] == x[e.v] && y[e.u] == y[e.v])) {
-      rep.kept[k] = 0;
-      rep.reason[k] = PlanarityReport::DEGENERATE;
-      ++rep.degenerate;
-    } else {
-      ++first[std::min(e.u, e.v) + 1];
-    }
-  }
-  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
-  std::vector<int> order(first[nv]), fill(first.begin(), first.end() - 1);
-  for (int k = 0; k < ne; ++k)
-    if (rep.kept[k]) order[fill[std::min(edges[k].u, edges[k].v)]++] = k;
-  auto other = [&](int k) {
-    return std::max(edges[k].u, edges[k].v);
-  };
-  for (int v = 0; v < nv; ++v) {
-    const auto b = order.begin() + first[v], e = order.begin() + first[v + 1];
-    std::sort(b, e, [&](int p, int q) {
-      if (other(p) != other(q)) return other(p) < other(q);
-      if (rank[p] < rank[q] || rank[q] < rank[p]) return rank[p] < rank[q];
-      return p < q; // of equal rank the first is kept
-    });
-    for (auto it = b + (b == e ? 0 : 1); it < e; ++it)
-      if (other(*it) == other(*(it - 1))) {
-        rep.kept[*it] = 0;
-        rep.reason[*it] = PlanarityReport::DUPLICATE;
-        ++rep.duplicates;
-      }
-  }
-
-  // conflicts on a grid of cells no smaller than the longest edge: an edge's bounding box
-  // covers at most 2 x 2 cells, and any edge it meets shares one of them
+  drop_degenerate_and_duplicates(x, y, edges, rank, rep);
   std::vector<int> live;
-  double lmax = 0.0, xmin = 0.0, ymin = 0.0;
-  for (int k = 0; k < ne; ++k) {
-    if (!rep.kept[k]) continue;
-    const auto &e = edges[k];
-    lmax = std::max(lmax, std::hypot(x[e.v] - x[e.u], y[e.v] - y[e.u]));
-    const double ex = std::min(x[e.u], x[e.v]), ey = std::min(y[e.u], y[e.v]);
-    if (live.empty() || ex < xmin) xmin = ex;
-    if (live.empty() || ey < ymin) ymin = ey;
-    live.push_back(k);
-  }
+  for (int k = 0; k < ne; ++k)
+    if (rep.kept[k]) live.push_back(k);
   if (live.size() < 2) return rep;
-  const double cell = lmax;
-  auto cell_of = [&](double v, double lo) {
-    return static_cast<std::int64_t>(std::floor((v - lo) / cell));
-  };
-  // (cell, edge) entries grouped by cell: each group is a list to test pairwise. A counting
-  // sort over the cells where the grid is not much larger than the entries, a sort otherwise.
-  std::vector<std::pair<std::uint64_t, int>> entries;
-  entries.reserve(2 * live.size());
-  std::int64_t ncx = 1, ncy = 1;
-  for (int k : live) {
-    const auto &e = edges[k];
-    const auto cx0 = cell_of(std::min(x[e.u], x[e.v]), xmin),
-               cx1 = cell_of(std::max(x[e.u], x[e.v]), xmin);
-    const auto cy0 = cell_of(std::min(y[e.u], y[e.v]), ymin),
-               cy1 = cell_of(std::max(y[e.u], y[e.v]), ymin);
-    ncx = std::max(ncx, cx1 + 1);
-    ncy = std::max(ncy, cy1 + 1);
-    for (auto cx = cx0; cx <= cx1; ++cx)
-      for (auto cy = cy0; cy <= cy1; ++cy)
-        entries.emplace_back(
-            (static_cast<std::uint64_t>(cx) << 32) | static_cast<std::uint64_t>(cy), k);
-  }
-  const auto dense = [&](std::uint64_t key) {
-    return static_cast<std::size_t>((key >> 32) * static_cast<std::uint64_t>(ncy) +
-                                    (key & 0xffffffffu));
-  };
-  if (ncx * ncy <= 4 * static_cast<std::int64_t>(entries.size()) + 1024) {
-    std::vector<std::size_t> at(static_cast<std::size_t>(ncx * ncy) + 1, 0);
-    for (const auto &en : entries) ++at[dense(en.first) + 1];
-    for (std::size_t c = 1; c < at.size(); ++c) at[c] += at[c - 1];
-    std::vector<std::pair<std::uint64_t, int>> grouped(entries.size());
-    for (const auto &en : entries) grouped[at[dense(en.first)]++] = en;
-    entries.swap(grouped);
-  } else {
-    std::sort(entries.begin(), entries.end());
-  }
   // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
   // order of the tests
+  const auto entries = cell_entries(x, y, edges, live);
   std::vector<char> loses(ne, 0);
-  for (std::size_t first = 0, last = 0; first < entries.size(); first = last) {
-    while (last < entries.size() && entries[last].first == entries[first].first) ++last;
-    for (std::size_t p = first; p < last; ++p)
-      for (std::size_t q = p + 1; q < last; ++q) {
+  for (std::size_t g0 = 0, g1 = 0; g0 < entries.size(); g0 = g1) {
+    while (g1 < entries.size() && entries[g1].first == entries[g0].first) ++g1;
+    for (std::size_t p = g0; p < g1; ++p)
+      for (std::size_t q = p + 1; q < g1; ++q) {
         const int e = entries[p].second, f = entries[q].second;
         if (loses[e] && loses[f]) continue;
         if (!conflict(x, y, edges[e], edges[f])) continue;
