@@ -239,8 +239,6 @@ namespace {
                               true);
     }
 
-    // the faces anchored at each seed: closed domains once (periodic images trace a face
-    // twice), and the voids
     // The faces anchored at each seed, grouped by anchor vertex (first[v] .. first[v+1]-1 of
     // the list): closed domains once (periodic images trace a face twice), and the voids
     struct AnchorGroups {
