@@ -13,12 +13,10 @@ namespace LAMMPS_NS {
 
 class BondLoadSource {
  public:
-  // compressive normal force (>= 0, N per metre) of bond slot m of owned atom i at its last
-  // evaluation; 0 for a broken bond or a slot without state
-  virtual double compressive_force(int i, int m) const = 0;
-  // where the style keeps that bond's normal force (tension positive, N per metre; 0 once
-  // broken), updated at every evaluation: valid until the atoms are exchanged or sorted
-  // (re-neighbouring) or the run ends; null for a slot without state or a bond turned off
+  // where the style keeps the normal force of bond slot m of owned atom i (tension positive,
+  // N per metre; 0 once broken), updated at every evaluation: valid until the atoms are
+  // exchanged or sorted (re-neighbouring) or the run ends; null for a slot without state or
+  // a bond turned off
   virtual const double *normal_force(int i, int m) const = 0;
   // the material type of bond slot m of atom i: the original type of a broken bond, 0 if
   // unknown

@@ -478,13 +478,6 @@ static const double *record_of(FixBondParallelState *st, const Atom *atom, int i
                                                                                           : nullptr;
 }
 
-double BondParallel::compressive_force(int i, int m) const
-{
-  if (atom->bond_type[i][m] <= 0) return 0.0;
-  const double *rec = record_of(fix_state, atom, i, m);
-  return rec ? std::max(0.0, -rec[FixBondParallelState::FN]) : 0.0;
-}
-
 const double *BondParallel::normal_force(int i, int m) const
 {
   if (atom->bond_type[i][m] < 0) return nullptr; // turned off: not evaluated

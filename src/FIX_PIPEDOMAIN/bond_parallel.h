@@ -47,7 +47,6 @@ class BondParallel : public Bond, public BondLoadSource {
   // the parameters of a bond type as bond_coeff set them
   const pipedomain::ParallelBondParams &params(int type) const { return coeffs[type]; }
   // BondLoadSource: read from the per-bond state record of the slot
-  double compressive_force(int i, int m) const override;
   const double *normal_force(int i, int m) const override;
   int original_type(int i, int m) const override;
 

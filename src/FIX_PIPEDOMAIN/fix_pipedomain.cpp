@@ -624,7 +624,7 @@ void FixPipedomain::add_fluid_forces()
   }
 }
 
-// the stable explicit step over all ranks (doc/theory.md section 2) from this rank's
+// the stable explicit step over all ranks (doc/theory.md section 2), from each rank's
 double FixPipedomain::update_bound(double here)
 {
   double all = 0.0;
@@ -678,7 +678,6 @@ void FixPipedomain::sync_state()
     for (int d = 0; d < nd; ++d) local_of[net->dom_id[d]] = d;
     other_local.assign(nside, -1);
     twin_side.assign(nside, -1);
-    load_ptr.assign(nside, nullptr);
     built_for.loads = -1;
     for (int d = 0; d < nd; ++d)
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
@@ -852,8 +851,6 @@ void FixPipedomain::report_conditions()
 
 /* ---------------------------------------------------------------------- */
 
-// Compressive normal force of every intact bond, from the atom that stores it, sent to
-// ghosts so that both sides of a pipe read the same value.
 // The bonds' normal forces where the fluid reads them. A pipe's bond stored on an owned atom
 // is read in the bond style's own record; one stored on a ghost in the loads table, whose
 // rows (partner tag, force) per bond the owners send: the whole rows when the atoms were
@@ -926,7 +923,7 @@ void FixPipedomain::list_pipes()
   }
 }
 
-// The bond of the pipe of every side, once per re-mapping: its normal force stored on u
+// The bond of every evaluated pipe, once per re-mapping: its normal force stored on u
 // (partner v) or on v (partner u), in the bond style's record where that atom is owned, in
 // the loads table where it is a ghost.
 void FixPipedomain::find_pipe_loads()
@@ -943,14 +940,13 @@ void FixPipedomain::find_pipe_loads()
       }
     return nullptr;
   };
-  const int nd = net->num_domains();
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
-      const int u = net->side_atom[k],
-                v = net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]];
-      const double *p = find_bond(u, tag[v]);
-      load_ptr[k] = p ? p : find_bond(v, tag[u]);
-    }
+  const int *vat = net->side_atom.data();
+  pipes.load.resize(pipes.side.size());
+  for (std::size_t p = 0; p < pipes.side.size(); ++p) {
+    const int u = vat[pipes.side[p]], v = vat[pipes.next[p]];
+    const double *f = find_bond(u, tag[v]);
+    pipes.load[p] = f ? f : find_bond(v, tag[u]);
+  }
   built_for.loads = net->mapping_version();
 }
 
@@ -967,7 +963,8 @@ double FixPipedomain::update_conductances()
   capped_here = 0.0;
   for (int p = 0; p < np; ++p) {
     const int k = pipes.side[p];
-    const double fb = load_ptr[k] ? std::max(0.0, -*load_ptr[k]) : 0.0; // compression
+    const double *load = pipes.load[p];
+    const double fb = load ? std::max(0.0, -*load) : 0.0; // compression
     const ApertureLaw &law_k = pipes.law[p] > 0 ? law_type[pipes.law[p]] : aperture_law;
     double a;
     if (fb > 0.0 && contact_kn == 0.0) {
@@ -1527,11 +1524,11 @@ double FixPipedomain::memory_usage()
   bytes += vector_bytes(pressure, volume_prev, storage, inflow, dvolume, fixed, fixed_by, inject_by,
                         inject_share, p_history, p_history2, dom_row, anchored, steady_row, diag,
                         source, dom_value, p_before, p_start);
-  bytes += vector_bytes(cond, aperture, p_other, void_bc, cond_factor, frac_prev, frac_next,
-                        own_slot, other_local, twin_side, load_ptr, side_halo, side_row, side_value,
-                        side_known, side_diag);
+  bytes +=
+      vector_bytes(cond, aperture, p_other, void_bc, cond_factor, frac_prev, frac_next, own_slot,
+                   other_local, twin_side, side_halo, side_row, side_value, side_known, side_diag);
   bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
-  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.copy_side,
-                        pipes.copy_from);
+  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load,
+                        pipes.copy_side, pipes.copy_from);
   return bytes;
 }

@@ -71,24 +71,7 @@ double shear_strength(const ParallelBondType &t, double sigma_n)
 }
 
 namespace {
-  ParallelBondResult evaluate_along(const ParallelBondType &t, double r1, double r2,
-                                    const ParallelBondState &s, double d, double nx, double ny);
-}
-
-ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2,
-                                 const ParallelBondState &s, double dx, double dy)
-{
-  const double d = std::sqrt(dx * dx + dy * dy);
-  return evaluate_along(t, r1, r2, s, d, dx / d, dy / d);
-}
-
-ParallelBondResult evaluate_bond_at(const ParallelBondType &t, double r1, double r2,
-                                    const ParallelBondState &s, double d)
-{
-  return evaluate_along(t, r1, r2, s, d, s.nx, s.ny);
-}
-
-namespace {
+  // the law along the unit direction (nx, ny) at length d
   ParallelBondResult evaluate_along(const ParallelBondType &t, double r1, double r2,
                                     const ParallelBondState &s, double d, double nx, double ny)
   {
@@ -134,5 +117,18 @@ namespace {
     return r;
   }
 } // namespace
+
+ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2,
+                                 const ParallelBondState &s, double dx, double dy)
+{
+  const double d = std::sqrt(dx * dx + dy * dy);
+  return evaluate_along(t, r1, r2, s, d, dx / d, dy / d);
+}
+
+ParallelBondResult evaluate_bond_at(const ParallelBondType &t, double r1, double r2,
+                                    const ParallelBondState &s, double d)
+{
+  return evaluate_along(t, r1, r2, s, d, s.nx, s.ny);
+}
 
 } // namespace pipedomain
