@@ -4,6 +4,7 @@
 
 #include "atom.h"
 #include "bond_parallel.h"
+#include "fix_bond_parallel_state.h"
 #include "force.h"
 
 #include <gtest/gtest.h>
@@ -272,4 +273,65 @@ TEST(BondParallel, SplitRunsEqualOneRunBitwise)
   int differ = 0;
   for (std::size_t k = 0; k < one.size(); ++k) differ += one[k] != split[k];
   EXPECT_EQ(differ, 0);
+}
+
+// What the seepage styles read (BondLoadSource::normal_force) is the force of that very
+// bond: the compact per-entry copy must match the slot's own state record for every bond,
+// through atom sorts, re-neighbouring, set-ups and breaks.
+TEST(BondParallel, NormalForceReadsTheSlotsOwnBond)
+{
+  LammpsSession s;
+  s.cmds({"units si",
+          "dimension 2",
+          "boundary s s p",
+          "atom_style hybrid sphere bond",
+          "newton on",
+          "comm_modify vel yes",
+          "atom_modify sort 7 0.01",
+          "region box block 0 0.5 0 0.5 -0.01 0.01",
+          "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20",
+          "lattice hex 0.025",
+          "create_atoms 1 region box",
+          "set atom * diameter 0.025",
+          "set atom * density/disc 2500",
+          "mass * 1.0",
+          "pair_style zero 0.03",
+          "pair_coeff * *",
+          "bond_style parallel",
+          "bond_coeff 1 20e9 2.5 1 1 2e6 1e6 30",
+          "create_bonds/contact all btype 1 tol 1e-6",
+          "special_bonds lj/coul 1 1 1",
+          "compute bp all bond/parallel",
+          "thermo_style custom step c_bp[1] c_bp[2]",
+          "velocity all create 1.5e21 4928 dist gaussian",
+          "fix integrate all nve/sphere disc",
+          "fix plane all enforce2d",
+          "timestep 1e-6",
+          "neighbor 0.0005 bin",
+          "neigh_modify every 1 delay 0 check yes"});
+  auto *bond = dynamic_cast<LAMMPS_NS::BondParallel *>(s.lmp->force->bond);
+  auto *state = bond->state_fix();
+  for (const char *run : {"run 0", "run 40", "run 0 post no", "run 60"}) {
+    s.cmd(run);
+    int checked = 0, wrong = 0, nonzero = 0;
+    LAMMPS_NS::Atom *atom = s.lmp->atom;
+    for (int i = 0; i < atom->nlocal; ++i)
+      for (int m = 0; m < atom->num_bond[i]; ++m) {
+        const double *f = bond->normal_force(i, m);
+        ASSERT_NE(f, nullptr);
+        const double *rec = state->raw(i, m);
+        if (rec[LAMMPS_NS::FixBondParallelState::PARTNER] !=
+            static_cast<double>(atom->bond_atom[i][m]))
+          continue;
+        ++checked;
+        wrong += *f != rec[LAMMPS_NS::FixBondParallelState::FN];
+        nonzero += *f != 0.0;
+      }
+    EXPECT_GT(checked, 500) << run;
+    if (std::string(run) != "run 0") { // at rest every force is 0
+      EXPECT_GT(nonzero, checked / 2) << run;
+    }
+    EXPECT_EQ(wrong, 0) << run;
+  }
+  EXPECT_GT(s.eval("c_bp[2]"), 0.0); // some bonds broke on the way
 }

@@ -266,7 +266,7 @@ TEST(PipedomainPolygonDeath, DomainLargerThanGhostShell)
         LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
         start(s, scene);
       },
-      "a domain of .*vertices .* spans .* use comm_modify cutoff 0.2");
+      "a domain .* does not fit in the ghost shell .* use comm_modify cutoff 0.2");
 }
 
 TEST(PipedomainPolygon, ContactsKeywordMakesTouchingPairsPipes)

@@ -2,7 +2,14 @@
 """Broken bonds and inflow of the 20 MPa tunnel on 1 and 2 ranks, per seed, at the picture
 times, from ranks/series.s<seed>.np<ranks>.dat (run_ranks.sh writes them).
 
-    compare_ranks.py 1 2 3      (from examples/tunnel/ranks)"""
+    compare_ranks.py 1 2 3      (from examples/tunnel/ranks)
+
+With several seeds it also tests whether the rank count shifts the results: the paired
+differences of log(value) (2 ranks against 1, per seed) against an exact sign-flip
+permutation test (no distribution assumed), and it sets the rank-to-rank difference beside
+the seed-to-seed scatter of each rank count."""
+import itertools
+import math
 import statistics
 import sys
 
@@ -55,3 +62,39 @@ for t in TIMES:
     v = ratio[t]
     if v:
         print(f"  t={t:g} s: " + ", ".join(f"{x:.2f}" for x in v) + f"  (median {statistics.median(v):.2f})")
+
+
+def sign_flip_p(d):
+    """two-sided p of the mean of d under random signs (exact: every sign pattern)"""
+    obs = abs(sum(d))
+    hits = sum(1 for signs in itertools.product((1, -1), repeat=len(d))
+               if abs(sum(x * g for x, g in zip(d, signs))) >= obs - 1e-12)
+    return hits / 2 ** len(d)
+
+
+def log_stats(name, pick):
+    """paired log-differences of one quantity over the seeds, at each picture time"""
+    print(f"\n{name}: log(2 ranks / 1 rank) per seed, and the seeds' own scatter")
+    print(f"{'t (s)':>8} {'median ratio':>13} {'p (sign flip)':>14} "
+          f"{'sd of log, seeds, 1 rank':>25} {'2 ranks':>8} {'rank pairs':>11}")
+    for t in TIMES:
+        v1, v2 = [], []
+        for s in seeds:
+            a, b = pick(at(runs_of[s][1], t)), pick(at(runs_of[s][2], t))
+            if a > 0 and b > 0:
+                v1.append(math.log(a))
+                v2.append(math.log(b))
+        if len(v1) < 3:
+            continue
+        d = [b - a for a, b in zip(v1, v2)]
+        print(f"{t:8g} {math.exp(statistics.median(d)):13.2f} {sign_flip_p(d):14.2f} "
+              f"{statistics.stdev(v1):25.2f} {statistics.stdev(v2):8.2f} "
+              f"{statistics.stdev(d) / math.sqrt(2):11.2f}")
+
+
+runs_of = {s: {n: series(f"series.s{s}.np{n}.dat") for n in (1, 2)} for s in seeds}
+if len(seeds) >= 3:
+    log_stats("broken bonds", lambda r: r[1])
+    log_stats("inflow", lambda r: r[2])
+    print("(p: the chance of a mean shift at least this large if the rank count changed nothing;"
+          "\n rank pairs: the spread of one run's log value that the pairs' differences imply)")

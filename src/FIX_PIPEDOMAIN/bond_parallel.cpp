@@ -346,12 +346,14 @@ void BondParallel::compute(int eflag, int vflag)
       rec[Rec::BREAK_Y] = x[i][1] + li * dy / d;
       rec[Rec::BOND_TYPE] = type;
       rec[Rec::FN] = 0.0;
+      entry_fn[n] = 0.0;
       atom->bond_type[i][m] = 0;
       bondlist[n][2] = 0;
       continue;
     }
 
     rec[Rec::FN] = r.fn;
+    entry_fn[n] = r.fn;
     f[i][0] -= r.fx;
     f[i][1] -= r.fy;
     f[j][0] += r.fx;
@@ -369,6 +371,9 @@ void BondParallel::refresh_entries(int nbondlist)
   int **bondlist = neighbor->bondlist;
   tagint *tag = atom->tag;
   entries.assign(nbondlist, {-1, nullptr});
+  entry_fn.assign(nbondlist, 0.0);
+  slot_stride = atom->bond_per_atom;
+  slot_entry.assign(static_cast<std::size_t>(atom->nlocal) * slot_stride, -1);
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
@@ -377,6 +382,7 @@ void BondParallel::refresh_entries(int nbondlist)
     if (entries[n].slot < 0)
       error->one(FLERR, "Bond style parallel: bond {}-{} not stored on atom {}", tag[i], tag[j],
                  tag[i]);
+    slot_entry[static_cast<std::size_t>(i) * slot_stride + entries[n].slot] = n;
   }
 }
 
@@ -481,6 +487,9 @@ static const double *record_of(FixBondParallelState *st, const Atom *atom, int i
 const double *BondParallel::normal_force(int i, int m) const
 {
   if (atom->bond_type[i][m] < 0) return nullptr; // turned off: not evaluated
+  const std::size_t at = static_cast<std::size_t>(i) * slot_stride + m;
+  if (m < slot_stride && at < slot_entry.size() && slot_entry[at] >= 0)
+    return &entry_fn[slot_entry[at]];
   const double *rec = record_of(fix_state, atom, i, m);
   return rec ? rec + FixBondParallelState::FN : nullptr;
 }

@@ -46,7 +46,8 @@ class BondParallel : public Bond, public BondLoadSource {
   class FixBondParallelState *state_fix() const { return fix_state; }
   // the parameters of a bond type as bond_coeff set them
   const pipedomain::ParallelBondParams &params(int type) const { return coeffs[type]; }
-  // BondLoadSource: read from the per-bond state record of the slot
+  // BondLoadSource: the normal force from the compact per-entry array while the slot is in
+  // the bond list of this rank's last build, else from the slot's state record
   const double *normal_force(int i, int m) const override;
   int original_type(int i, int m) const override;
 
@@ -64,6 +65,13 @@ class BondParallel : public Bond, public BondLoadSource {
     double *rec;
   };
   std::vector<BondEntry> entries;
+  // the normal force of every bond-list entry, written at each evaluation, and the entry of
+  // each owned atom's slot (nlocal x slot_stride, -1: none). The fluid reads one force per
+  // pipe per update; read from the ~100-byte state records they were a cache miss each
+  // (the records of 1e5 disks are ~100 MB), from this array they stay in cache.
+  std::vector<double> entry_fn;
+  std::vector<int> slot_entry;
+  int slot_stride = 0;
 
   void allocate();
   void refresh_entries(int nbondlist);

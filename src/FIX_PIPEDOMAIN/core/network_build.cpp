@@ -229,13 +229,19 @@ namespace {
       // a broken chain is only a piece of the face: its span says little, double the shell
       const double need =
           std::max(span + 3.0 * sh.edge_max + 2.0 * sh.skin, s.closed ? 0.0 : 2.0 * sh.cutoff);
-      const std::string least = s.closed ? "" : "at least ";
-      throw NetworkBuildError("a domain of " + least + std::to_string(s.members.size()) +
+      const std::string advice =
+          "; use comm_modify cutoff " + fmt_g(need) + " or more, or lower void/vertices";
+      const std::string shell = "the ghost shell (cutoff " + fmt_g(sh.cutoff) + ")";
+      if (!s.closed)
+        throw NetworkBuildError("a domain near atom " + std::to_string(first.origin) +
+                                    " does not fit in " + shell + ": only a piece of it (" +
+                                    std::to_string(s.members.size()) + " vertices spanning " +
+                                    fmt_g(span) + ") is held here" + advice,
+                                true);
+      throw NetworkBuildError("a domain of " + std::to_string(s.members.size()) +
                                   " vertices near atom " + std::to_string(first.origin) +
-                                  " spans " + least + fmt_g(span) +
-                                  ", more than the ghost shell (cutoff " + fmt_g(sh.cutoff) +
-                                  ") can hold; use comm_modify cutoff " + fmt_g(need) +
-                                  " or more, or lower void/vertices",
+                                  " spans " + fmt_g(span) + ", more than " + shell + " can hold" +
+                                  advice,
                               true);
     }
 
