@@ -8,7 +8,9 @@
 #include "pipedomain_register.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "fix.h"
+#include "force.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
@@ -150,8 +152,8 @@ int main(int argc, char **argv)
   if (me == 0) std::printf("rebuilds in all: %.0f\n", net->global[FixPipedomainNetwork::REBUILDS]);
 
   // memory per disk, summed over the ranks: the network (its fix, the face records), the
-  // fluid (fix pipedomain, its pressure tables), the bond states; after one step, so that
-  // what the first fluid update makes (the domain halo) is there
+  // fluid (fix pipedomain, its pressure tables), the bond states and the bond style's caches;
+  // after one step, so that what the first fluid update makes (the domain halo) is there
   cmd(flow);
   cmd("run 1");
   double mem[3] = {0.0, 0.0, 0.0}, all[3];
@@ -164,6 +166,7 @@ int main(int argc, char **argv)
                                                                                           : -1;
     if (part >= 0) mem[part] += f->memory_usage();
   }
+  mem[2] += lmp->force->bond->memory_usage(); // its per-entry caches
   MPI_Allreduce(mem, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   const double n = static_cast<double>(lmp->atom->natoms);
   if (me == 0)

@@ -364,6 +364,14 @@ void BondParallel::compute(int eflag, int vflag)
   }
 }
 
+// LAMMPS's per-atom energy and virial, and the per-entry caches (the states are counted by
+// fix BOND/PARALLEL/STATE)
+double BondParallel::memory_usage()
+{
+  return Bond::memory_usage() + sizeof(BondEntry) * entries.capacity() +
+         sizeof(double) * entry_fn.capacity() + sizeof(int) * slot_entry.capacity();
+}
+
 // The slot of every bond-list entry on its storing atom; the records follow on the first
 // evaluation (which creates those of new bonds).
 void BondParallel::refresh_entries(int nbondlist)

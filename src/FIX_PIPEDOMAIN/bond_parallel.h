@@ -38,6 +38,7 @@ class BondParallel : public Bond, public BondLoadSource {
   void read_restart_settings(FILE *) override;
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
+  double memory_usage() override;
 
   // For computes and later styles: forces and stresses of intact slot m of owned atom i,
   // evaluated from the stored state at the current positions. False if the partner is not
