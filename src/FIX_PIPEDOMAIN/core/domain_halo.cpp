@@ -52,8 +52,11 @@ DomainHalo::DomainHalo(MPI_Comm comm_in, const std::vector<std::int64_t> &owned_
   }
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
 
+  // where each id asked of this rank is (no map where nobody asks: one rank, or no rank
+  // boundary crosses a pipe)
   std::unordered_map<std::int64_t, int> local_of;
-  for (std::size_t d = 0; d < owned_ids.size(); ++d) local_of[owned_ids[d]] = static_cast<int>(d);
+  if (nsend > 0)
+    for (std::size_t d = 0; d < owned_ids.size(); ++d) local_of[owned_ids[d]] = static_cast<int>(d);
   send_index.resize(nsend);
   for (int s = 0; s < nsend; ++s) {
     auto it = local_of.find(ids_of_me[s]);

@@ -21,20 +21,22 @@ namespace {
     return std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
-  // The system as an Eigen matrix (symmetric: the rows are its columns too).
+  // The system as an Eigen matrix, filled straight from its compressed rows: the matrix is
+  // symmetric, so row r of the system (columns sorted) is column r of the compressed-column
+  // Eigen matrix, entry for entry.
   Matrix to_eigen(const PressureSystem &sys)
   {
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(sys.val.size());
-    for (int r = 0; r < sys.n; ++r)
-      for (int e = sys.ptr[r]; e < sys.ptr[r + 1]; ++e) {
-        const std::int64_t c = sys.col[e] - sys.row0;
-        if (c < 0 || c >= sys.n)
-          throw std::invalid_argument("eigen solver: a column on another rank");
-        t.emplace_back(static_cast<int>(c), r, sys.val[e]);
-      }
+    const int nnz = sys.ptr[sys.n];
     Matrix m(sys.n, sys.n);
-    m.setFromTriplets(t.begin(), t.end());
+    m.resizeNonZeros(nnz);
+    std::copy(sys.ptr.begin(), sys.ptr.begin() + sys.n + 1, m.outerIndexPtr());
+    for (int e = 0; e < nnz; ++e) {
+      const std::int64_t c = sys.col[e] - sys.row0;
+      if (c < 0 || c >= sys.n)
+        throw std::invalid_argument("eigen solver: a column on another rank");
+      m.innerIndexPtr()[e] = static_cast<int>(c);
+    }
+    std::copy(sys.val.begin(), sys.val.begin() + nnz, m.valuePtr());
     return m;
   }
 
