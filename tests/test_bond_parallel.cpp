@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
 namespace {
 constexpr double R = 0.0125; // both disks
@@ -35,6 +36,41 @@ void two_disks(LammpsSession &s, double phi)
 double kn()
 {
   return EB / (2 * R);
+}
+
+// A bonded hexagonal lattice of 0.025 m disks moving at random (temperature, seed), sorted
+// every `sort` steps and re-neighboured often: the bond style's per-entry caches meet every
+// kind of refresh. bond_coeff's strengths (tensile, cohesion) set how many bonds break.
+void moving_lattice(LammpsSession &s, const std::string &size, int sort,
+                    const std::string &strengths, const std::string &temperature,
+                    const std::string &seed)
+{
+  s.cmds({"units si",
+          "dimension 2",
+          "boundary s s p",
+          "atom_style hybrid sphere bond",
+          "newton on",
+          "comm_modify vel yes",
+          "atom_modify sort " + std::to_string(sort) + " 0.01",
+          "region box block 0 " + size + " 0 " + size + " -0.01 0.01",
+          "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20",
+          "lattice hex 0.025",
+          "create_atoms 1 region box",
+          "set atom * diameter 0.025",
+          "set atom * density/disc 2500",
+          "mass * 1.0",
+          "pair_style zero 0.03",
+          "pair_coeff * *",
+          "bond_style parallel",
+          "bond_coeff 1 20e9 2.5 1 1 " + strengths + " 30",
+          "create_bonds/contact all btype 1 tol 1e-6",
+          "special_bonds lj/coul 1 1 1",
+          "velocity all create " + temperature + " " + seed + " dist gaussian",
+          "fix integrate all nve/sphere disc",
+          "fix plane all enforce2d",
+          "timestep 1e-6",
+          "neighbor 0.0005 bin",
+          "neigh_modify every 1 delay 0 check yes"});
 }
 } // namespace
 
@@ -233,32 +269,7 @@ TEST(BondParallel, SplitRunsEqualOneRunBitwise)
 {
   auto positions = [](const std::vector<std::string> &runs) {
     LammpsSession s;
-    s.cmds({"units si",
-            "dimension 2",
-            "boundary s s p",
-            "atom_style hybrid sphere bond",
-            "newton on",
-            "comm_modify vel yes",
-            "atom_modify sort 10 0.01",
-            "region box block 0 0.6 0 0.6 -0.01 0.01",
-            "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20",
-            "lattice hex 0.025",
-            "create_atoms 1 region box",
-            "set atom * diameter 0.025",
-            "set atom * density/disc 2500",
-            "mass * 1.0",
-            "pair_style zero 0.03",
-            "pair_coeff * *",
-            "bond_style parallel",
-            "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 30",
-            "create_bonds/contact all btype 1 tol 1e-6",
-            "special_bonds lj/coul 1 1 1",
-            "velocity all create 1e26 87287 dist gaussian",
-            "fix integrate all nve/sphere disc",
-            "fix plane all enforce2d",
-            "timestep 1e-6",
-            "neighbor 0.0005 bin",
-            "neigh_modify every 1 delay 0 check yes"});
+    moving_lattice(s, "0.6", 10, "2e8 1e8", "1e26", "87287");
     s.cmds(runs);
     std::vector<double> out(3 * s.lmp->atom->natoms, 0.0);
     for (int i = 0; i < s.lmp->atom->nlocal; ++i)
@@ -281,34 +292,8 @@ TEST(BondParallel, SplitRunsEqualOneRunBitwise)
 TEST(BondParallel, NormalForceReadsTheSlotsOwnBond)
 {
   LammpsSession s;
-  s.cmds({"units si",
-          "dimension 2",
-          "boundary s s p",
-          "atom_style hybrid sphere bond",
-          "newton on",
-          "comm_modify vel yes",
-          "atom_modify sort 7 0.01",
-          "region box block 0 0.5 0 0.5 -0.01 0.01",
-          "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20",
-          "lattice hex 0.025",
-          "create_atoms 1 region box",
-          "set atom * diameter 0.025",
-          "set atom * density/disc 2500",
-          "mass * 1.0",
-          "pair_style zero 0.03",
-          "pair_coeff * *",
-          "bond_style parallel",
-          "bond_coeff 1 20e9 2.5 1 1 2e6 1e6 30",
-          "create_bonds/contact all btype 1 tol 1e-6",
-          "special_bonds lj/coul 1 1 1",
-          "compute bp all bond/parallel",
-          "thermo_style custom step c_bp[1] c_bp[2]",
-          "velocity all create 1.5e21 4928 dist gaussian",
-          "fix integrate all nve/sphere disc",
-          "fix plane all enforce2d",
-          "timestep 1e-6",
-          "neighbor 0.0005 bin",
-          "neigh_modify every 1 delay 0 check yes"});
+  moving_lattice(s, "0.5", 7, "2e6 1e6", "1.5e21", "4928");
+  s.cmds({"compute bp all bond/parallel", "thermo_style custom step c_bp[1] c_bp[2]"});
   auto *bond = dynamic_cast<LAMMPS_NS::BondParallel *>(s.lmp->force->bond);
   auto *state = bond->state_fix();
   for (const char *run : {"run 0", "run 40", "run 0 post no", "run 60"}) {
