@@ -288,6 +288,19 @@ static void store(const ParallelBondState &s, double *rec)
   rec[Rec::ALPHA_J] = s.alpha_j;
 }
 
+// bonds ahead whose state record the loop asks the memory for (see compute); 16 measured a
+// little better than 8 (doc/speed.md)
+static constexpr int PREFETCH_AHEAD = 16;
+
+static inline void prefetch_for_write(const void *p)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(p, 1);
+#else
+  (void)p;
+#endif
+}
+
 void BondParallel::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -309,6 +322,10 @@ void BondParallel::compute(int eflag, int vflag)
   if (first) refresh_entries(nbondlist);
 
   for (int n = 0; n < nbondlist; n++) {
+    // the state records are spread over per-atom rows sized for every slot: ask for the
+    // record a few bonds ahead, so that its cache miss overlaps this bond's arithmetic
+    if (!first && n + PREFETCH_AHEAD < nbondlist && entries[n + PREFETCH_AHEAD].rec)
+      prefetch_for_write(entries[n + PREFETCH_AHEAD].rec);
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
