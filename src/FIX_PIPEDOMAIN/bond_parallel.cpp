@@ -4,6 +4,8 @@
 #include "lammps_compat.h"
 #include "pipedomain_citation.h"
 
+#include "prefetch.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -288,19 +290,6 @@ static void store(const ParallelBondState &s, double *rec)
   rec[Rec::ALPHA_J] = s.alpha_j;
 }
 
-// bonds ahead whose state record the loop asks the memory for (see compute); 16 measured a
-// little better than 8 (doc/speed.md)
-static constexpr int PREFETCH_AHEAD = 16;
-
-static inline void prefetch_for_write(const void *p)
-{
-#if defined(__GNUC__)
-  __builtin_prefetch(p, 1);
-#else
-  (void)p;
-#endif
-}
-
 void BondParallel::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -324,8 +313,9 @@ void BondParallel::compute(int eflag, int vflag)
   for (int n = 0; n < nbondlist; n++) {
     // the state records are spread over per-atom rows sized for every slot: ask for the
     // record a few bonds ahead, so that its cache miss overlaps this bond's arithmetic
-    if (!first && n + PREFETCH_AHEAD < nbondlist && entries[n + PREFETCH_AHEAD].rec)
-      prefetch_for_write(entries[n + PREFETCH_AHEAD].rec);
+    if (!first && n + pipedomain::PREFETCH_AHEAD < nbondlist &&
+        entries[n + pipedomain::PREFETCH_AHEAD].rec)
+      pipedomain::prefetch_write(entries[n + pipedomain::PREFETCH_AHEAD].rec);
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];

@@ -368,8 +368,6 @@ template <bool FULL> void FixPipedomainNetwork::shoelace()
 
 /* ---------------------------------------------------------------------- */
 
-/* ---------------------------------------------------------------------- */
-
 int FixPipedomainNetwork::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
                                             int * /*pbc*/)
 {
