@@ -47,9 +47,10 @@ seeds = sys.argv[1:] or ["1", "2", "3"]
 print("broken bonds (tensile + shear) and inflow into the tunnel (m^2/s) at fluid time t, 20 MPa")
 print(f"{'seed':>4} {'ranks':>5} {'first break (s)':>16} " +
       " ".join(f"{'t=' + format(t, 'g'):>14}" for t in TIMES))
+runs_of = {s: {n: series(f"series.s{s}.np{n}.dat") for n in (1, 2)} for s in seeds}
 ratio = {t: [] for t in TIMES}
 for s in seeds:
-    runs = {n: series(f"series.s{s}.np{n}.dat") for n in (1, 2)}
+    runs = runs_of[s]
     for n, rows in runs.items():
         cells = " ".join(f"{at(rows, t)[1]:6.0f} {at(rows, t)[2]:7.2e}" for t in TIMES)
         print(f"{s:>4} {n:>5} {first_break(rows):16.4g} {cells}")
@@ -92,7 +93,6 @@ def log_stats(name, pick):
               f"{statistics.stdev(d) / math.sqrt(2):11.2f}")
 
 
-runs_of = {s: {n: series(f"series.s{s}.np{n}.dat") for n in (1, 2)} for s in seeds}
 if len(seeds) >= 3:
     log_stats("broken bonds", lambda r: r[1])
     log_stats("inflow", lambda r: r[2])

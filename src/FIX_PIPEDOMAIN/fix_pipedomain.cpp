@@ -852,9 +852,10 @@ void FixPipedomain::report_conditions()
 /* ---------------------------------------------------------------------- */
 
 // The bonds' normal forces where the fluid reads them. A pipe's bond stored on an owned atom
-// is read in the bond style's own record; one stored on a ghost in the loads table, whose
-// rows (partner tag, force) per bond the owners send: the whole rows when the atoms were
-// re-mapped, the forces alone otherwise, read straight from the bond style as they are packed.
+// is read where the bond style keeps it (BondLoadSource::normal_force); one stored on a
+// ghost in the loads table, whose rows (partner tag, force) per bond the owners send: the
+// whole rows when the atoms were re-mapped, the forces alone otherwise, read straight from
+// the bond style as they are packed.
 void FixPipedomain::fill_loads()
 {
   const int nlocal = atom->nlocal;
@@ -924,7 +925,7 @@ void FixPipedomain::list_pipes()
 }
 
 // The bond of every evaluated pipe, once per re-mapping: its normal force stored on u
-// (partner v) or on v (partner u), in the bond style's record where that atom is owned, in
+// (partner v) or on v (partner u), where the bond style keeps it if that atom is owned, in
 // the loads table where it is a ghost.
 void FixPipedomain::find_pipe_loads()
 {
