@@ -1,6 +1,7 @@
 // bond_style parallel inside LAMMPS: single-bond failure, rigid motion, conservation,
 // elastic constants of the bonded hexagonal lattice.
 #include "lammps_session.h"
+#include "pipedomain_flow_scenes.h" // tmp()
 
 #include "atom.h"
 #include "bond_parallel.h"
@@ -319,4 +320,64 @@ TEST(BondParallel, NormalForceReadsTheSlotsOwnBond)
     EXPECT_EQ(wrong, 0) << run;
   }
   EXPECT_GT(s.eval("c_bp[2]"), 0.0); // some bonds broke on the way
+}
+
+// Between neighbour-list builds the evolving bond states live in bond-list order; whatever
+// reads the state records then (here compute bond/local through BondParallel::single) must
+// see this step's states: the records' energies sum to the step's own ebond. Stale records
+// (the states of the last build, 37 steps back) would miss the rotations since.
+TEST(BondParallel, RecordsReadBetweenNeighbourBuildsAreCurrent)
+{
+  LammpsSession s;
+  moving_lattice(s, "0.5", 0, "2e12 1e12", "1e26", "5117");
+  s.cmds({"neigh_modify every 1000 delay 0 check no", "neighbor 0.01 bin",
+          "compute bl all bond/local engpot", "compute esum all reduce sum c_bl",
+          "thermo_style custom step ebond c_esum", "thermo 37", "run 37"});
+  const double ebond = s.eval("ebond"), from_records = s.eval("c_esum");
+  EXPECT_GT(ebond, 0.0);
+  EXPECT_NEAR(from_records, ebond, 1e-12 * ebond);
+}
+
+// A restart file written during a run, 37 steps after the last neighbour-list build, holds
+// the states of its own step: the run continued from it follows the uninterrupted run (to
+// round-off: the atoms are stored in another order after reading).
+TEST(BondParallel, RestartWrittenBetweenNeighbourBuildsContinuesTheRun)
+{
+  const std::string file = flow_scene::tmp("bonds.restart.*");
+  auto state = [](LammpsSession &s) {
+    std::vector<double> out(2 * s.lmp->atom->natoms, 0.0);
+    for (int i = 0; i < s.lmp->atom->nlocal; ++i)
+      for (int d = 0; d < 2; ++d) out[2 * (s.lmp->atom->tag[i] - 1) + d] = s.lmp->atom->x[i][d];
+    return out;
+  };
+  std::vector<double> at37, at80, restarted;
+  {
+    LammpsSession s;
+    moving_lattice(s, "0.5", 0, "2e12 1e12", "1e26", "5117");
+    s.cmds({"neigh_modify every 1000 delay 0 check no", "neighbor 0.01 bin", "run 37 post no"});
+    at37 = state(s);
+  }
+  {
+    LammpsSession s;
+    moving_lattice(s, "0.5", 0, "2e12 1e12", "1e26", "5117");
+    s.cmds({"neigh_modify every 1000 delay 0 check no", "neighbor 0.01 bin", "restart 37 " + file,
+            "run 80 post no"});
+    at80 = state(s);
+  }
+  {
+    LammpsSession s;
+    s.cmds({"comm_modify vel yes", "read_restart " + flow_scene::tmp("bonds.restart.37"),
+            "pair_style zero 0.03", "pair_coeff * *", "special_bonds lj/coul 1 1 1",
+            "fix integrate all nve/sphere disc", "fix plane all enforce2d", "timestep 1e-6",
+            "neighbor 0.01 bin", "neigh_modify every 1000 delay 0 check no", "run 43 post no"});
+    restarted = state(s);
+  }
+  ASSERT_EQ(at80.size(), restarted.size());
+  double moved = 0.0, worst = 0.0; // positions
+  for (std::size_t k = 0; k < at80.size(); ++k) {
+    moved = std::max(moved, std::fabs(at80[k] - at37[k]));
+    worst = std::max(worst, std::fabs(restarted[k] - at80[k]));
+  }
+  EXPECT_GT(moved, 0.0);
+  EXPECT_LT(worst, 1e-9 * moved);
 }

@@ -151,6 +151,48 @@ TEST(ParallelBondLaw, ForcesAreTheGradientOfTheEnergy)
   EXPECT_NEAR(x * r.fy - y * r.fx + r.torque_i + r.torque_j, 0.0, 1e-9 * fscale * d0);
 }
 
+// The time-stepping path keeps each bond's constants and asks only for the outputs it needs:
+// what it gets must be evaluate_bond's numbers to the bit, over stretched, compressed, turned
+// and bent bonds of mixed radii, intact and failing.
+TEST(ParallelBondLaw, KeptConstantsGiveTheFullEvaluationsNumbers)
+{
+  const ParallelBondType t(rock(30.0));
+  unsigned seed = 12345;
+  auto uniform = [&seed](double lo, double hi) {
+    seed = seed * 1103515245u + 12345u;
+    return lo + (hi - lo) * ((seed >> 8) & 0xffffff) / double(0x1000000);
+  };
+  int failing = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double r1 = uniform(0.008, 0.016), r2 = uniform(0.008, 0.016);
+    const double th0 = uniform(-3.1, 3.1), d0 = (r1 + r2) * uniform(0.98, 1.02);
+    ParallelBondState s = initial_state(d0 * std::cos(th0), d0 * std::sin(th0));
+    const double strain = uniform(-0.01, 0.01), th = th0 + uniform(-1e-3, 1e-3);
+    const double dx = d0 * (1 + strain) * std::cos(th), dy = d0 * (1 + strain) * std::sin(th);
+    const double d = advance_state(s, dx, dy, uniform(-1e-3, 1e-3), uniform(-1e-3, 1e-3));
+    const ParallelBondResult full = evaluate_bond(t, r1, r2, s, dx, dy);
+    const BondConstants c = bond_constants(t.params, r1, r2, s.d0);
+    for (unsigned outputs : {unsigned(FORCES), unsigned(ENERGY), unsigned(ALL_OUTPUTS)}) {
+      const ParallelBondResult kept = evaluate_bond_at(t, c, s, d, outputs);
+      ASSERT_EQ(kept.fn, full.fn) << k;
+      ASSERT_EQ(kept.fs, full.fs) << k;
+      ASSERT_EQ(kept.moment, full.moment) << k;
+      ASSERT_EQ(kept.fx, full.fx) << k;
+      ASSERT_EQ(kept.fy, full.fy) << k;
+      ASSERT_EQ(kept.torque_i, full.torque_i) << k;
+      ASSERT_EQ(kept.torque_j, full.torque_j) << k;
+      ASSERT_EQ(kept.sigma, full.sigma) << k;
+      ASSERT_EQ(kept.tau, full.tau) << k;
+      ASSERT_EQ(kept.failure, full.failure) << k;
+      ASSERT_EQ(kept.energy, (outputs & ENERGY) ? full.energy : 0.0) << k;
+      ASSERT_EQ(kept.strength_ratio, (outputs & STRENGTH_RATIO) ? full.strength_ratio : 0.0) << k;
+    }
+    failing += full.failure != BondFailure::none;
+  }
+  EXPECT_GT(failing, 100); // both branches met
+  EXPECT_LT(failing, 1900);
+}
+
 TEST(ParallelBondLaw, ValidateNamesTheProblem)
 {
   ParallelBondParams p = rock();

@@ -4,8 +4,6 @@
 #include "lammps_compat.h"
 #include "pipedomain_citation.h"
 
-#include "prefetch.h"
-
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -43,7 +41,10 @@ BondParallel::BondParallel(LAMMPS *lmp) :
 BondParallel::~BondParallel()
 {
   if (allocated) memory->destroy(setflag);
-  if (fix_state && modify->find_fix(STATE_FIX_ID) >= 0) modify->delete_fix(STATE_FIX_ID);
+  if (fix_state && modify->find_fix(STATE_FIX_ID) >= 0) {
+    fix_state->set_cache(nullptr);
+    modify->delete_fix(STATE_FIX_ID);
+  }
 }
 
 void BondParallel::allocate()
@@ -195,6 +196,15 @@ void BondParallel::init_style()
   fix_state = dynamic_cast<FixBondParallelState *>(modify->fix[ifix]);
   if (!fix_state)
     error->all(FLERR, "Bond style parallel: fix {} has the wrong style", STATE_FIX_ID);
+  fix_state->set_cache(this);
+  // each bond's section is taken from the radii when the bond list is built
+  for (int k = 0; k < modify->nfix; ++k)
+    if (utils::strmatch(modify->fix[k]->style, "^adapt") && comm->me == 0)
+      error->warning(FLERR,
+                     "Bond style parallel takes each bond's section from the radii at the "
+                     "neighbour-list builds: radii that fix {} changes reach the bonds at the "
+                     "next build",
+                     modify->fix[k]->id);
 
   types.assign(coeffs.begin(), coeffs.end());
   check_bond_reach();
@@ -303,19 +313,18 @@ void BondParallel::compute(int eflag, int vflag)
   // so that splitting a run into several run commands changes nothing
   const bool moving = !update->setupflag;
   const double dt = update->dt;
+  const unsigned outputs = (eflag_global || eflag_atom) ? pipedomain::ENERGY : pipedomain::FORCES;
 
   // the bond list is built with the neighbour lists (this step, if ago is 0) and at every
   // set-up; between builds it and the atoms' storage stay as they are
   const bool first = update->setupflag || neighbor->ago == 0 ||
                      static_cast<int>(entries.size()) != nbondlist;
-  if (first) refresh_entries(nbondlist);
+  if (first) {
+    write_back();
+    refresh_entries(nbondlist);
+  }
 
   for (int n = 0; n < nbondlist; n++) {
-    // the state records are spread over per-atom rows sized for every slot: ask for the
-    // record a few bonds ahead, so that its cache miss overlaps this bond's arithmetic
-    if (!first && n + pipedomain::PREFETCH_AHEAD < nbondlist &&
-        entries[n + pipedomain::PREFETCH_AHEAD].rec)
-      pipedomain::prefetch_write(entries[n + pipedomain::PREFETCH_AHEAD].rec);
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
@@ -327,26 +336,33 @@ void BondParallel::compute(int eflag, int vflag)
                  "Bond style parallel: bond {}-{} has zero length (the two atoms coincide: "
                  "duplicate atoms in the data file?)",
                  tag[i], tag[j]);
-    // a bond without a record (new) gets one on the first evaluation after the list build
-    bool fresh = false;
-    double *rec = first ? (entries[n].rec = fix_state->record(i, m, fresh)) : entries[n].rec;
-    ParallelBondState s;
+    ParallelBondState &s = entry_state[n];
+    const double dtheta_i = moving ? omega[i][2] * dt : 0.0;
+    const double dtheta_j = moving ? omega[j][2] * dt : 0.0;
     double d;
-    if (fresh) {
-      s = pipedomain::initial_state(dx, dy);
-      d = s.d0;
+    if (first) {
+      // the state from the record; a bond without one (new) starts stress-free here
+      bool fresh = false;
+      const double *rec = entries[n].rec = fix_state->record(i, m, fresh);
+      if (fresh) {
+        s = pipedomain::initial_state(dx, dy);
+        d = s.d0;
+      } else {
+        s = load(rec);
+        d = pipedomain::advance_state(s, dx, dy, dtheta_i, dtheta_j);
+      }
+      entry_const[n] = pipedomain::bond_constants(types[type].params, radius[i], radius[j], s.d0);
     } else {
-      s = load(rec);
-      d = pipedomain::advance_state(s, dx, dy, moving ? omega[i][2] * dt : 0.0,
-                                    moving ? omega[j][2] * dt : 0.0);
+      d = pipedomain::advance_state(s, dx, dy, dtheta_i, dtheta_j);
     }
-    store(s, rec);
 
     const ParallelBondResult r =
-        pipedomain::evaluate_bond_at(types[type], radius[i], radius[j], s, d);
+        pipedomain::evaluate_bond_at(types[type], entry_const[n], s, d, outputs);
 
     if (breakflag && moving && r.failure != BondFailure::none) {
+      double *rec = entries[n].rec;
       const double li = radius[i] + 0.5 * (d - radius[i] - radius[j]);
+      store(s, rec);
       rec[Rec::STATUS] = static_cast<double>(r.failure);
       rec[Rec::BREAK_STEP] = static_cast<double>(update->ntimestep);
       rec[Rec::BREAK_X] = x[i][0] + li * dx / d;
@@ -359,7 +375,6 @@ void BondParallel::compute(int eflag, int vflag)
       continue;
     }
 
-    rec[Rec::FN] = r.fn;
     entry_fn[n] = r.fn;
     f[i][0] -= r.fx;
     f[i][1] -= r.fy;
@@ -369,6 +384,22 @@ void BondParallel::compute(int eflag, int vflag)
     torque[j][2] += r.torque_j;
     if (evflag) tally(i, j, nlocal, r.energy, dx, dy, r.fx, r.fy);
   }
+  states_ahead = true;
+}
+
+// The states and normal forces of the entries go to their records. The entries' record
+// pointers hold: every path that moves records (grow, copy, exchange) asks for this first,
+// and the entries are refreshed after each neighbour-list build.
+void BondParallel::write_back()
+{
+  if (!states_ahead) return;
+  states_ahead = false;
+  for (std::size_t n = 0; n < entries.size(); ++n) {
+    double *rec = entries[n].rec;
+    if (!rec) continue;
+    store(entry_state[n], rec);
+    rec[Rec::FN] = entry_fn[n];
+  }
 }
 
 // LAMMPS's per-atom energy and virial, and the per-entry caches (the states are counted by
@@ -376,6 +407,8 @@ void BondParallel::compute(int eflag, int vflag)
 double BondParallel::memory_usage()
 {
   return Bond::memory_usage() + sizeof(BondEntry) * entries.capacity() +
+         sizeof(ParallelBondState) * entry_state.capacity() +
+         sizeof(pipedomain::BondConstants) * entry_const.capacity() +
          sizeof(double) * entry_fn.capacity() + sizeof(int) * slot_entry.capacity();
 }
 
@@ -386,6 +419,8 @@ void BondParallel::refresh_entries(int nbondlist)
   int **bondlist = neighbor->bondlist;
   tagint *tag = atom->tag;
   entries.assign(nbondlist, {-1, nullptr});
+  entry_state.assign(nbondlist, ParallelBondState());
+  entry_const.assign(nbondlist, pipedomain::BondConstants());
   entry_fn.assign(nbondlist, 0.0);
   slot_stride = atom->bond_per_atom;
   slot_entry.assign(static_cast<std::size_t>(atom->nlocal) * slot_stride, -1);
@@ -494,7 +529,7 @@ void BondParallel::write_data(FILE *fp)
 static const double *record_of(FixBondParallelState *st, const Atom *atom, int i, int m)
 {
   if (!st) return nullptr;
-  const double *rec = st->raw(i, m);
+  const double *rec = st->peek(i, m);
   return static_cast<tagint>(rec[FixBondParallelState::PARTNER]) == atom->bond_atom[i][m] ? rec
                                                                                           : nullptr;
 }

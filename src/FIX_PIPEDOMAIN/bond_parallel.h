@@ -16,6 +16,7 @@ BondStyle(parallel,BondParallel);
 
 #include "bond.h"
 #include "bond_load_source.h"
+#include "fix_bond_parallel_state.h"
 #include "parallel_bond_law.h"
 
 #include <cstdio>
@@ -23,7 +24,7 @@ BondStyle(parallel,BondParallel);
 
 namespace LAMMPS_NS {
 
-class BondParallel : public Bond, public BondLoadSource {
+class BondParallel : public Bond, public BondLoadSource, public FixBondParallelState::Cache {
  public:
   BondParallel(class LAMMPS *);
   ~BondParallel() override;
@@ -51,6 +52,8 @@ class BondParallel : public Bond, public BondLoadSource {
   // the bond list of this rank's last build, else from the slot's state record
   const double *normal_force(int i, int m) const override;
   int original_type(int i, int m) const override;
+  // Cache: the states evolved since the last write-back go to their records
+  void write_back() override;
 
  protected:
   std::vector<pipedomain::ParallelBondParams> coeffs;
@@ -66,6 +69,14 @@ class BondParallel : public Bond, public BondLoadSource {
     double *rec;
   };
   std::vector<BondEntry> entries;
+  // per entry, between builds: the bond's evolving state and its constants (section, lever
+  // arms). The state records are spread over per-atom rows sized for every slot (~1 kB per
+  // disk), so reading and writing them every step was a cache miss per bond; in bond-list
+  // order they stream. The records get the states back through write_back (the state fix
+  // asks before they are read, move or are written to a restart file).
+  std::vector<pipedomain::ParallelBondState> entry_state;
+  std::vector<pipedomain::BondConstants> entry_const;
+  bool states_ahead = false; // entry_state is newer than the records
   // the normal force of every bond-list entry, written at each evaluation, and the entry of
   // each owned atom's slot (nlocal x slot_stride, -1: none). The fluid reads one force per
   // pipe per update; read from the ~100-byte state records they were a cache miss each

@@ -25,8 +25,14 @@ FixBondParallelState::FixBondParallelState(LAMMPS *lmp, int narg, char **arg) :
 {
 }
 
+int FixBondParallelState::setmask()
+{
+  return POST_RUN;
+}
+
 double *FixBondParallelState::record(int i, int m, bool &fresh)
 {
+  sync_records();
   const tagint partner = atom->bond_atom[i][m];
   double *rec = data[i] + m * NFIELD;
   fresh = false;

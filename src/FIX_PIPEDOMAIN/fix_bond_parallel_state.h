@@ -6,6 +6,9 @@
    the atom that stores the bond (newton_bond on) and is written to restart files.
    A record names its partner; a slot whose record names another atom (a new bond, or slots
    shifted by another command) is re-matched by partner or started fresh.
+   Between neighbour-list builds the bond style keeps the evolving state of the bonds in its
+   list in bond-list order (a Cache) and writes it back before the records are read, move
+   with their atoms, are written to a restart file, or the run ends.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -42,16 +45,41 @@ class FixBondParallelState : public PerAtomRecordFix {
     NFIELD
   };
 
+  // Newer values of some records, held elsewhere, written back on request.
+  class Cache {
+   public:
+    virtual ~Cache() = default;
+    virtual void write_back() = 0;
+  };
+
   FixBondParallelState(class LAMMPS *, int, char **);
+  int setmask() override;
+  void post_run() override { sync_records(); }
+  void set_cache(Cache *c) { cache = c; }
 
   // Record of slot m of owned atom i, matched to its partner. fresh is set when the record
   // had to be started (the caller initialises the geometry).
   double *record(int i, int m, bool &fresh);
-  // Record of slot m without matching (for reading broken bonds).
-  double *raw(int i, int m) { return data[i] + m * NFIELD; }
+  // Record of slot m without matching (for reading broken bonds), up to date.
+  double *raw(int i, int m)
+  {
+    sync_records();
+    return data[i] + m * NFIELD;
+  }
+  // The same as stored, without a write-back: for the fields that only a bond's creation and
+  // breakage write (PARTNER, STATUS, BREAK_*, BOND_TYPE), and for slots that are not in the
+  // bond list (never cached).
+  const double *peek(int i, int m) const { return data[i] + m * NFIELD; }
+
+ protected:
+  void sync_records() override
+  {
+    if (cache) cache->write_back();
+  }
 
  private:
   int nslot; // bond slots per atom (atom->bond_per_atom)
+  Cache *cache = nullptr;
 };
 
 } // namespace LAMMPS_NS

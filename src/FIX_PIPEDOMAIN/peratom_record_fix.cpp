@@ -41,11 +41,13 @@ int PerAtomRecordFix::slots_argument(LAMMPS *lmp, int narg, char **arg)
 
 void PerAtomRecordFix::grow_arrays(int nmax)
 {
+  sync_records();
   memory->grow(data, nmax, nwidth, "pipedomain:records");
 }
 
 void PerAtomRecordFix::copy_arrays(int i, int j, int /*delflag*/)
 {
+  sync_records();
   memcpy(data[j], data[i], sizeof(double) * nwidth);
 }
 
@@ -56,6 +58,7 @@ void PerAtomRecordFix::set_arrays(int i)
 
 int PerAtomRecordFix::pack_exchange(int i, double *buf)
 {
+  sync_records();
   memcpy(buf, data[i], sizeof(double) * nwidth);
   return nwidth;
 }
@@ -68,6 +71,7 @@ int PerAtomRecordFix::unpack_exchange(int nlocal, double *buf)
 
 int PerAtomRecordFix::pack_restart(int i, double *buf)
 {
+  sync_records();
   buf[0] = nwidth + 1;
   memcpy(buf + 1, data[i], sizeof(double) * nwidth);
   return nwidth + 1;

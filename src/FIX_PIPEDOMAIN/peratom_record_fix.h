@@ -39,6 +39,10 @@ class PerAtomRecordFix : public Fix {
   double memory_usage() override;
 
  protected:
+  // Called before the records move (grow, copy, exchange) or are written to a restart file:
+  // a subclass whose records have newer values held elsewhere has them written back here.
+  virtual void sync_records() {}
+
   int nwidth, nfields;
   double **data; // [nmax][nwidth]
   const char *what, *slot_name;

@@ -70,45 +70,59 @@ double shear_strength(const ParallelBondType &t, double sigma_n)
   return t.params.cohesion - sigma_n * t.tan_friction;
 }
 
+BondConstants bond_constants(const ParallelBondParams &p, double r1, double r2, double d0)
+{
+  const BondSection b = bond_section(p, r1, r2);
+  BondConstants c;
+  const double gap0 = d0 - r1 - r2;
+  c.li = r1 + 0.5 * gap0;
+  c.lj = r2 + 0.5 * gap0;
+  c.kn_a = b.kn * b.area;
+  c.ks_a = b.ks * b.area;
+  c.kn_i = b.kn * b.inertia;
+  c.area = b.area;
+  c.radius = b.radius;
+  c.inertia = b.inertia;
+  return c;
+}
+
 namespace {
   // the law along the unit direction (nx, ny) at length d
-  ParallelBondResult evaluate_along(const ParallelBondType &t, double r1, double r2,
-                                    const ParallelBondState &s, double d, double nx, double ny)
+  ParallelBondResult evaluate_along(const ParallelBondType &t, const BondConstants &c,
+                                    const ParallelBondState &s, double d, double nx, double ny,
+                                    unsigned outputs)
   {
     const ParallelBondParams &p = t.params;
-    const BondSection b = bond_section(p, r1, r2);
     const double tx = -ny, ty = nx;
-
-    const double gap0 = s.d0 - r1 - r2;
-    const double li = r1 + 0.5 * gap0, lj = r2 + 0.5 * gap0;
-    const double ds = -(li * s.alpha_i + lj * s.alpha_j);
+    const double ds = -(c.li * s.alpha_i + c.lj * s.alpha_j);
     const double rot = s.alpha_j - s.alpha_i;
 
-    const double kn_a = b.kn * b.area, ks_a = b.ks * b.area, kn_i = b.kn * b.inertia;
-
     ParallelBondResult r;
-    r.fn = kn_a * (d - s.d0);
-    r.fs = -ks_a * ds;
-    r.moment = -kn_i * rot;
+    r.fn = c.kn_a * (d - s.d0);
+    r.fs = -c.ks_a * ds;
+    r.moment = -c.kn_i * rot;
 
     // dU/dphi = ks A ds d0 and dphi/dx_j = t / d: the shear force on the centres carries d0/d
     const double ft = r.fs * s.d0 / d;
     r.fx = -r.fn * nx + ft * tx;
     r.fy = -r.fn * ny + ft * ty;
-    r.torque_i = -r.fs * li - r.moment;
-    r.torque_j = -r.fs * lj + r.moment;
+    r.torque_i = -r.fs * c.li - r.moment;
+    r.torque_j = -r.fs * c.lj + r.moment;
 
-    r.energy = 0.5 * (r.fn * r.fn / kn_a + r.fs * r.fs / ks_a + r.moment * r.moment / kn_i);
+    if (outputs & ENERGY)
+      r.energy = 0.5 * (r.fn * r.fn / c.kn_a + r.fs * r.fs / c.ks_a + r.moment * r.moment / c.kn_i);
 
-    const double sigma_n = r.fn / b.area;
-    r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * b.radius / b.inertia;
-    r.tau = std::fabs(r.fs) / b.area;
+    const double sigma_n = r.fn / c.area;
+    r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * c.radius / c.inertia;
+    r.tau = std::fabs(r.fs) / c.area;
     r.shear_strength = shear_strength(t, sigma_n);
-    // With a large friction angle tension can drive tau_c to zero or below (doc/theory.md
-    // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
-    const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength
-                                                      : 1.0 - r.shear_strength / p.cohesion;
-    r.strength_ratio = std::max(r.sigma / p.tensile_strength, shear_ratio);
+    if (outputs & STRENGTH_RATIO) {
+      // With a large friction angle tension can drive tau_c to zero or below (doc/theory.md
+      // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
+      const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength
+                                                        : 1.0 - r.shear_strength / p.cohesion;
+      r.strength_ratio = std::max(r.sigma / p.tensile_strength, shear_ratio);
+    }
     // PFC's order: tension first, then Mohr-Coulomb shear
     if (r.sigma >= p.tensile_strength)
       r.failure = BondFailure::tensile;
@@ -122,13 +136,14 @@ ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2
                                  const ParallelBondState &s, double dx, double dy)
 {
   const double d = std::sqrt(dx * dx + dy * dy);
-  return evaluate_along(t, r1, r2, s, d, dx / d, dy / d);
+  return evaluate_along(t, bond_constants(t.params, r1, r2, s.d0), s, d, dx / d, dy / d,
+                        ALL_OUTPUTS);
 }
 
-ParallelBondResult evaluate_bond_at(const ParallelBondType &t, double r1, double r2,
-                                    const ParallelBondState &s, double d)
+ParallelBondResult evaluate_bond_at(const ParallelBondType &t, const BondConstants &c,
+                                    const ParallelBondState &s, double d, unsigned outputs)
 {
-  return evaluate_along(t, r1, r2, s, d, s.nx, s.ny);
+  return evaluate_along(t, c, s, d, s.nx, s.ny, outputs);
 }
 
 } // namespace pipedomain

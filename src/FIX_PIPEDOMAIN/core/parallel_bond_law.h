@@ -69,7 +69,22 @@ ParallelBondState initial_state(double dx, double dy);
 // the bond's length; the state then holds its direction.
 double advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j);
 
+// What the law takes from a bond's radii and reference length: fixed while the bond lives,
+// so a caller that evaluates the bond every step can keep it (bond_style parallel does, per
+// bond-list entry) instead of deriving it, with four divisions, on every call. The same
+// expressions as evaluate_bond's: results are equal to the bit.
+struct BondConstants {
+  double li = 0.0, lj = 0.0;                      // lever arms l_i, l_j
+  double kn_a = 0.0, ks_a = 0.0, kn_i = 0.0;      // kn A, ks A, kn I
+  double area = 0.0, radius = 0.0, inertia = 0.0; // of the section
+};
+BondConstants bond_constants(const ParallelBondParams &p, double r1, double r2, double d0);
+
 enum class BondFailure { none = 0, tensile = 1, shear = 2 };
+
+// The outputs beyond forces and failure, each a few divisions per bond: the time-stepping
+// loop asks for the energy only when LAMMPS tallies it, and never for the strength ratio.
+enum BondOutputs : unsigned { FORCES = 0, ENERGY = 1, STRENGTH_RATIO = 2, ALL_OUTPUTS = 3 };
 
 struct ParallelBondResult {
   double fn = 0.0;     // normal force, tension positive (N per unit thickness)
@@ -79,23 +94,25 @@ struct ParallelBondResult {
   double fy = 0.0;
   double torque_i = 0.0; // z torques on the two ends
   double torque_j = 0.0;
-  double energy = 0.0;         // stored elastic energy
+  double energy = 0.0;         // stored elastic energy (if asked for: BondOutputs)
   double sigma = 0.0;          // max tensile stress Fn/A + beta |M| Rb / I
   double tau = 0.0;            // shear stress |Fs| / A
   double shear_strength = 0.0; // Mohr-Coulomb c - (Fn/A) tan(phi), may be <= 0
-  double strength_ratio = 0.0; // max(sigma/sigma_c, tau/tau_c); >= 1 means failure
+  double strength_ratio = 0.0; // max(sigma/sigma_c, tau/tau_c), >= 1 at failure (if asked)
   BondFailure failure = BondFailure::none;
 };
 
-// Forces and failure state for a state already advanced to the geometry dx, dy.
+// Forces, failure state and every output for a state already advanced to the geometry
+// dx, dy.
 ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2,
                                  const ParallelBondState &s, double dx, double dy);
 
 // The same for a state that holds the current direction (after initial_state or
-// advance_state), at the length d they give (s.d0 of a fresh state): no second square root.
-// Equal to evaluate_bond to the bit.
-ParallelBondResult evaluate_bond_at(const ParallelBondType &t, double r1, double r2,
-                                    const ParallelBondState &s, double d);
+// advance_state), at the length d they give (s.d0 of a fresh state): no second square root;
+// the bond's constants given (bond_constants of its radii and s.d0), and only the outputs
+// asked for. What it computes is equal to evaluate_bond's to the bit.
+ParallelBondResult evaluate_bond_at(const ParallelBondType &t, const BondConstants &c,
+                                    const ParallelBondState &s, double d, unsigned outputs);
 
 // Mohr-Coulomb shear strength c - sigma_n tan(phi), sigma_n = Fn / A (tension positive).
 // evaluate_bond applies PFC's rule: tensile failure if sigma >= sigma_c, otherwise shear
