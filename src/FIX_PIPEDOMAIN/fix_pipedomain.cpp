@@ -943,10 +943,12 @@ void FixPipedomain::find_pipe_loads()
   };
   const int *vat = net->side_atom.data();
   pipes.load.resize(pipes.side.size());
+  pipes.length.resize(pipes.side.size());
   for (std::size_t p = 0; p < pipes.side.size(); ++p) {
     const int u = vat[pipes.side[p]], v = vat[pipes.next[p]];
     const double *f = find_bond(u, tag[v]);
     pipes.load[p] = f ? f : find_bond(v, tag[u]);
+    pipes.length[p] = atom->radius[u] + atom->radius[v];
   }
   built_for.loads = net->mapping_version();
 }
@@ -957,9 +959,7 @@ void FixPipedomain::find_pipe_loads()
 double FixPipedomain::update_conductances()
 {
   if (built_for.loads != net->mapping_version()) find_pipe_loads();
-  double **x = atom->x;
-  double *radius = atom->radius;
-  const int *vat = net->side_atom.data();
+  const double *xy = net->side_xy.data(); // this step's positions (geometry() came first)
   const int np = static_cast<int>(pipes.side.size());
   capped_here = 0.0;
   for (int p = 0; p < np; ++p) {
@@ -971,9 +971,9 @@ double FixPipedomain::update_conductances()
     if (fb > 0.0 && contact_kn == 0.0) {
       a = law_k.aperture(fb, 0.0); // compressed bond (Eq. 3): no distance needed
     } else {
-      const int u = vat[k], v = vat[pipes.next[p]];
-      const double dx = x[v][0] - x[u][0], dy = x[v][1] - x[u][1];
-      const double dist = std::sqrt(dx * dx + dy * dy), L = radius[u] + radius[v];
+      const double *xu = xy + 2 * k, *xv = xy + 2 * pipes.next[p];
+      const double dx = xv[0] - xu[0], dy = xv[1] - xu[1];
+      const double dist = std::sqrt(dx * dx + dy * dy), L = pipes.length[p];
       a = law_k.aperture(fb + contact_kn * std::max(0.0, L - dist), dist - L);
     }
     aperture[k] = a;
@@ -1212,14 +1212,15 @@ void FixPipedomain::pre_reverse_forces()
   double *radius = atom->radius;
   const int nd = net->num_domains();
   const int *vat = net->side_atom.data();
+  const double *xy = net->side_xy.data(); // this step's positions (geometry() came first)
   for (int d = 0; d < nd; ++d) {
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
     const double p = pressure[d];
     // walk the cycle with its previous, current and next vertex
-    const double *xw = x[vat[k1 - 1]], *xu = x[vat[k0]];
+    const double *xw = xy + 2 * (k1 - 1), *xu = xy + 2 * k0;
     for (int k = k0; k < k1; ++k) {
       const int u = vat[k];
-      const double *xv = x[vat[k + 1 == k1 ? k0 : k + 1]];
+      const double *xv = xy + 2 * (k + 1 == k1 ? k0 : k + 1);
       double fu[2] = {0.0, 0.0};
       corner_force_at(p, xw, xu, xv, frac_prev[k], frac_next[k], fu);
       double *o = out[u];
@@ -1529,7 +1530,7 @@ double FixPipedomain::memory_usage()
       vector_bytes(cond, aperture, p_other, void_bc, cond_factor, frac_prev, frac_next, own_slot,
                    other_local, twin_side, side_halo, side_row, side_value, side_known, side_diag);
   bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
-  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load,
+  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load, pipes.length,
                         pipes.copy_side, pipes.copy_from);
   return bytes;
 }

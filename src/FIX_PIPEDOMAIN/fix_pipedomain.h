@@ -202,12 +202,14 @@ class FixPipedomain : public Fix {
   std::vector<int> twin_side;   // per side: the same pipe in that domain, else -1
   // the pipes this rank evaluates (list_pipes): their side, the next side of the same domain
   // (the pipe's other end), aperture law (0: the default, else the bond type), whether a
-  // capped aperture is counted here, where the bond's normal force is read (find_pipe_loads,
-  // per re-mapping; null: no bond); and the sides that copy a twin evaluated here
+  // capped aperture is counted here, where the bond's normal force is read and R_u + R_v
+  // (find_pipe_loads, per re-mapping; null: no bond); and the sides that copy a twin
+  // evaluated here
   struct PipeList {
     std::vector<int> side, next, law;
     std::vector<char> counted;
     std::vector<const double *> load;
+    std::vector<double> length;
     std::vector<int> copy_side, copy_from;
   } pipes;
   bool tables_complete; // every domain's pressure is in the tables

@@ -340,12 +340,20 @@ template <bool FULL> void FixPipedomainNetwork::shoelace()
   double **x = atom->x;
   const int nd = num_domains();
   const int *vat = side_atom.data();
+  side_xy.resize(2 * side_atom.size());
+  double *xy = side_xy.data();
   for (int d = 0; d < nd; ++d) {
     const int k0 = dom_first[d], k1 = dom_first[d + 1];
     const double x0 = x[vat[k0]][0], y0 = x[vat[k0]][1];
+    xy[2 * k0] = x0;
+    xy[2 * k0 + 1] = y0;
     double a2 = 0.0, sx = 0.0, sy = 0.0, per = 0.0, px = 0.0, py = 0.0;
     for (int k = k0 + 1; k <= k1; ++k) {
       const double *q = x[vat[k < k1 ? k : k0]];
+      if (k < k1) {
+        xy[2 * k] = q[0];
+        xy[2 * k + 1] = q[1];
+      }
       const double qx = q[0] - x0, qy = q[1] - y0;
       const double cr = px * qy - qx * py;
       a2 += cr;
@@ -412,7 +420,8 @@ void FixPipedomainNetwork::unpack_forward_comm(int n, int first, double *buf)
 double FixPipedomainNetwork::memory_usage()
 {
   double bytes = 2.0 * nmax_lists * (1 + 2 * maxslot) * sizeof(double);
-  bytes += side_tag.size() * (2 * sizeof(std::int64_t) + sizeof(int) * 2 + 1);
+  bytes += side_tag.size() * (2 * sizeof(std::int64_t) + sizeof(int) * 2 + 1) +
+           side_xy.capacity() * sizeof(double);
   bytes += dom_id.size() * (sizeof(std::int64_t) + 4 * sizeof(double) + sizeof(int));
   return bytes;
 }

@@ -77,7 +77,7 @@ class FixPipedomainNetwork : public Fix {
   bigint mapping_version() const { return mapping; }
   bool built() const { return topology > 0; }
   // areas of the owned domains from the current positions; with full also their centroids
-  // and perimeters
+  // and perimeters. Either way side_xy gets the positions of the sides' vertices.
   void geometry(bool full);
   // for benchmarks: a full rebuild now (collective)
   void rebuild_now() { rebuild(); }
@@ -88,9 +88,12 @@ class FixPipedomainNetwork : public Fix {
   int max_pipes() const { return maxslot; }
   std::vector<std::int64_t> dom_id;
   std::vector<double> dom_area, dom_cx, dom_cy, dom_perimeter;
-  std::vector<int> dom_first;           // CSR offsets into the per-side arrays
-  std::vector<std::int64_t> side_tag;   // vertex tag (origin of the side's pipe)
-  std::vector<int> side_atom;           // its local index (the image closest along the cycle)
+  std::vector<int> dom_first;         // CSR offsets into the per-side arrays
+  std::vector<std::int64_t> side_tag; // vertex tag (origin of the side's pipe)
+  std::vector<int> side_atom;         // its local index (the image closest along the cycle)
+  // its position (x, y) at the last geometry(): the per-update passes over the sides read
+  // positions in side order from here, one stream instead of a gather from the atom arrays
+  std::vector<double> side_xy;
   std::vector<std::int64_t> side_other; // id of the face across the pipe
   std::vector<char> side_void;          // 1 if that face is a void
   std::vector<int> side_type;           // pipe material: bond type (original type of a broken
