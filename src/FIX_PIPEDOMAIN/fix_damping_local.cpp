@@ -12,11 +12,13 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+// f - alpha |f| sign(v), sign(0) = 0. Without a branch: the signs of the velocities are
+// random, and a mispredicted branch per component cost more than the arithmetic. The same
+// value to the bit as the branches (x - (-y) is x + y, x - 0 is x) for finite forces.
 static double damp(double force, double velocity, double alpha)
 {
-  if (velocity > 0.0) return force - alpha * std::fabs(force);
-  if (velocity < 0.0) return force + alpha * std::fabs(force);
-  return force;
+  const double sign = static_cast<double>((velocity > 0.0) - (velocity < 0.0));
+  return force - sign * alpha * std::fabs(force);
 }
 
 FixDampingLocal::FixDampingLocal(LAMMPS *lmp, int narg, char **arg) :
