@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is needed (Debian 12, as root), builds, runs the main example and plots it.
 # The main example is the paper's seepage column (examples/column); then the compression test
-# and the domain network. The tunnel (examples/tunnel/run.sh, ~6 min) runs on its own.
+# and the domain network. The tunnel (examples/tunnel/run.sh, ~4 min) runs on its own.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup-debian.sh

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The paper's tunnel (Fig. 4) at coarse resolution, on a laptop: the specimen, two coupled
 # runs side by side (the paper's 10 MPa, and 20 MPa where the liner breaks), their figures and
-# results, then the rock-only check against a continuum solve. ~6 minutes on 2 cores (5 min 51 s measured).
+# results, then the rock-only check against a continuum solve. ~4 minutes on 2 cores (4 min 8 s measured, 17 Dec 2026).
 #   ./run.sh            (from examples/tunnel, after a build into ../../build)
 set -euo pipefail
 cd "$(dirname "$0")"
