@@ -332,6 +332,51 @@ TEST(DomainNetwork, PlanarityRuleMatchesAllPairs)
   }
 }
 
+// The rotation system orders each vertex's half-edges by angle as atan2 does, on (-pi, pi]:
+// a star of 24 directions at every 15 degrees around vertex 0 (both ends of the x axis and
+// of the y axis among them, integer coordinates so that they are exact), plus random stars;
+// the order is computed independently here by sorting atan2's values.
+TEST(PlanarGraph, RotationOrderIsAtan2Order)
+{
+  auto check_star = [](const std::vector<double> &px, const std::vector<double> &py) {
+    std::vector<double> x{0.0}, y{0.0};
+    std::vector<GraphEdge> edges;
+    for (std::size_t k = 0; k < px.size(); ++k) {
+      x.push_back(px[k]);
+      y.push_back(py[k]);
+      edges.push_back({0, static_cast<int>(k + 1)});
+    }
+    const HalfEdgeGraph he(x, y, edges);
+    std::vector<int> expected(px.size());
+    for (std::size_t k = 0; k < px.size(); ++k) expected[k] = static_cast<int>(2 * k);
+    std::sort(expected.begin(), expected.end(), [&](int a, int b) {
+      return std::atan2(py[a / 2], px[a / 2]) < std::atan2(py[b / 2], px[b / 2]);
+    });
+    ASSERT_EQ(he.degree(0), static_cast<int>(px.size()));
+    for (std::size_t k = 0; k < px.size(); ++k) EXPECT_EQ(he.outgoing(0)[k], expected[k]) << k;
+  };
+  std::vector<double> px, py;
+  for (int k = 0; k < 24; ++k) {
+    const double a = k * M_PI / 12;
+    const double c = std::round(std::cos(a) * 1e6), s = std::round(std::sin(a) * 1e6);
+    px.push_back(c);
+    py.push_back(s);
+  }
+  check_star(px, py);
+  unsigned seed = 99;
+  for (int round = 0; round < 50; ++round) {
+    px.clear();
+    py.clear();
+    for (int k = 0; k < 7; ++k) {
+      seed = seed * 1103515245u + 12345u;
+      const double a = -M_PI + 2 * M_PI * ((seed >> 8) & 0xffffff) / double(0x1000000);
+      px.push_back(std::cos(a));
+      py.push_back(std::sin(a));
+    }
+    check_star(px, py);
+  }
+}
+
 TEST(FaceIdentity, RotationInvariantAndDiscriminating)
 {
   const std::int64_t a[] = {7, 3, 9, 12}, b[] = {9, 12, 7, 3}, c[] = {7, 3, 12, 9};

@@ -92,34 +92,40 @@ namespace {
     }
   }
 
-  // The cells (no smaller than the longest edge) that each edge's bounding box covers, as
-  // (cell, edge) entries grouped by cell: an edge covers at most 2 x 2 cells, and any edge it
-  // meets shares one of them. A counting sort where the grid is not much larger than the
-  // entries, a sort otherwise (two clusters far apart).
-  std::vector<std::pair<std::uint64_t, int>> cell_entries(const std::vector<double> &x,
-                                                          const std::vector<double> &y,
-                                                          const std::vector<GraphEdge> &edges,
-                                                          const std::vector<int> &live)
-  {
+  // A grid of square cells no smaller than the longest edge: an edge's bounding box covers at
+  // most 2 x 2 of them, and any edge it meets shares one.
+  struct CellGrid {
     double cell = 0.0, xmin = INFINITY, ymin = INFINITY;
+    // v >= lo (lo is the minimum): truncation is the floor, without a call to floor()
+    std::uint64_t of(double v, double lo) const
+    {
+      return static_cast<std::uint64_t>((v - lo) / cell);
+    }
+    std::uint64_t key(double px, double py) const { return (of(px, xmin) << 32) | of(py, ymin); }
+  };
+
+  // The (cell, edge) entries of the cells each edge's bounding box covers, grouped by cell.
+  // A counting sort where the grid is not much larger than the entries, a sort otherwise
+  // (two clusters far apart).
+  std::vector<std::pair<std::uint64_t, int>>
+  cell_entries(const std::vector<double> &x, const std::vector<double> &y,
+               const std::vector<GraphEdge> &edges, const std::vector<int> &live, CellGrid &grid)
+  {
     for (int k : live) {
       const auto &e = edges[k];
-      cell = std::max(cell, std::hypot(x[e.v] - x[e.u], y[e.v] - y[e.u]));
-      xmin = std::min({xmin, x[e.u], x[e.v]});
-      ymin = std::min({ymin, y[e.u], y[e.v]});
+      grid.cell = std::max(grid.cell, std::hypot(x[e.v] - x[e.u], y[e.v] - y[e.u]));
+      grid.xmin = std::min({grid.xmin, x[e.u], x[e.v]});
+      grid.ymin = std::min({grid.ymin, y[e.u], y[e.v]});
     }
-    auto cell_of = [&](double v, double lo) {
-      return static_cast<std::uint64_t>(std::floor((v - lo) / cell));
-    };
     std::vector<std::pair<std::uint64_t, int>> entries;
     entries.reserve(2 * live.size());
     std::uint64_t ncx = 1, ncy = 1;
     for (int k : live) {
       const auto &e = edges[k];
-      const auto cx0 = cell_of(std::min(x[e.u], x[e.v]), xmin),
-                 cx1 = cell_of(std::max(x[e.u], x[e.v]), xmin);
-      const auto cy0 = cell_of(std::min(y[e.u], y[e.v]), ymin),
-                 cy1 = cell_of(std::max(y[e.u], y[e.v]), ymin);
+      const auto cx0 = grid.of(std::min(x[e.u], x[e.v]), grid.xmin),
+                 cx1 = grid.of(std::max(x[e.u], x[e.v]), grid.xmin);
+      const auto cy0 = grid.of(std::min(y[e.u], y[e.v]), grid.ymin),
+                 cy1 = grid.of(std::max(y[e.u], y[e.v]), grid.ymin);
       ncx = std::max(ncx, cx1 + 1);
       ncy = std::max(ncy, cy1 + 1);
       for (auto cx = cx0; cx <= cx1; ++cx)
@@ -157,7 +163,18 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   if (live.size() < 2) return rep;
   // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
   // order of the tests
-  const auto entries = cell_entries(x, y, edges, live);
+  CellGrid grid;
+  const auto entries = cell_entries(x, y, edges, live, grid);
+  // per edge its bounding box: two edges can meet only where their boxes overlap, and the
+  // pair is tested once, in the cell of the overlap's lower-left corner
+  std::vector<double> box(4 * ne);
+  for (int k : live) {
+    const auto &e = edges[k];
+    box[4 * k] = std::min(x[e.u], x[e.v]);
+    box[4 * k + 1] = std::max(x[e.u], x[e.v]);
+    box[4 * k + 2] = std::min(y[e.u], y[e.v]);
+    box[4 * k + 3] = std::max(y[e.u], y[e.v]);
+  }
   std::vector<char> loses(ne, 0);
   for (std::size_t g0 = 0, g1 = 0; g0 < entries.size(); g0 = g1) {
     while (g1 < entries.size() && entries[g1].first == entries[g0].first) ++g1;
@@ -165,6 +182,10 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
       for (std::size_t q = p + 1; q < g1; ++q) {
         const int e = entries[p].second, f = entries[q].second;
         if (loses[e] && loses[f]) continue;
+        const double *be = &box[4 * e], *bf = &box[4 * f];
+        const double lox = std::max(be[0], bf[0]), loy = std::max(be[2], bf[2]);
+        if (lox > std::min(be[1], bf[1]) || loy > std::min(be[3], bf[3])) continue;
+        if (grid.key(lox, loy) != entries[g0].first) continue;
         if (!conflict(x, y, edges[e], edges[f])) continue;
         loses[rank[e] < rank[f] ? f : e] = 1;
       }
@@ -195,16 +216,32 @@ HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<dou
   rotation_.resize(nh);
   std::vector<int> fill(first_.begin(), first_.end() - 1);
   for (int h = 0; h < nh; ++h) rotation_[fill[target_[h ^ 1]]++] = h;
-  std::vector<double> angle(nh);
+  // each vertex's half-edges by angle in (-pi, pi], in atan2's order but without it: by the
+  // class of the direction (-pi; below the x axis; along +x; above; pi), then within the
+  // open half-planes counter-clockwise (cross product); equal angles by index, as before
+  std::vector<double> dx(nh), dy(nh);
+  std::vector<char> cls(nh);
   for (int h = 0; h < nh; ++h) {
     const int u = target_[h ^ 1], v = target_[h];
-    angle[h] = std::atan2(y[v] - y[u], x[v] - x[u]);
+    dx[h] = x[v] - x[u];
+    dy[h] = y[v] - y[u];
+    if (dy[h] < 0.0)
+      cls[h] = 1;
+    else if (dy[h] > 0.0)
+      cls[h] = 3;
+    else if (dx[h] > 0.0)
+      cls[h] = 2; // atan2 gives +0 or -0, which compare equal
+    else
+      cls[h] = std::signbit(dy[h]) ? 0 : 4; // -pi or pi
   }
+  auto before = [&](int a, int b) {
+    if (cls[a] != cls[b]) return cls[a] < cls[b];
+    const double cross = cls[a] == 1 || cls[a] == 3 ? dx[a] * dy[b] - dy[a] * dx[b] : 0.0;
+    return cross > 0.0 || (cross == 0.0 && a < b);
+  };
   slot_.resize(nh);
   for (int v = 0; v < nv; ++v) {
-    std::sort(rotation_.begin() + first_[v], rotation_.begin() + first_[v + 1], [&](int a, int b) {
-      return angle[a] < angle[b] || (angle[a] == angle[b] && a < b);
-    });
+    std::sort(rotation_.begin() + first_[v], rotation_.begin() + first_[v + 1], before);
     for (int s = first_[v]; s < first_[v + 1]; ++s) slot_[rotation_[s]] = s - first_[v];
   }
 }
