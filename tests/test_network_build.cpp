@@ -92,13 +92,13 @@ RankGraph rank_graph(const Packing &p, double lo, double hi, double shell)
 // Records every rank can read (what forward communication gives the LAMMPS build)
 class SharedRecords : public FaceRecordStore {
  public:
-  std::vector<FaceRecord> previous(std::int64_t) override { return {}; }
-  void
-  replace(const std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> &faces) override
+  void previous(std::int64_t, std::vector<FaceRecord> &out) override { out.clear(); }
+  void replace(const AnchoredFaceLists &faces) override
   {
     std::vector<std::int64_t> mine; // anchor, target, id
-    for (const auto &[tag, list] : faces)
-      for (const auto &a : list) mine.insert(mine.end(), {tag, a.target, a.id});
+    for (std::size_t n = 0; n < faces.size(); ++n)
+      for (int k = faces.first[n]; k < faces.first[n + 1]; ++k)
+        mine.insert(mine.end(), {faces.tag[n], faces.faces[k].target, faces.faces[k].id});
     int np = 1, n = static_cast<int>(mine.size());
     MPI_Comm_size(MPI_COMM_WORLD, &np);
     std::vector<int> counts(np), displs(np, 0);

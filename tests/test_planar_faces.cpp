@@ -433,13 +433,14 @@ TEST(FaceIdentity, IdsKeptForUnchangedCyclesAndFreshOnesIndependentOfHistory)
   const std::vector<std::int64_t> partners = {11, 20, 35};
   // fresh: slot = rank of the target among the partners
   const std::vector<FaceRecord> faces = {{11, 0xa, -1}, {20, 0xb, -1}, {35, 0xc, -1}};
-  const auto fresh = assign_face_ids(7, 12, {}, faces, partners);
+  std::vector<std::int64_t> fresh, next;
+  assign_face_ids(7, 12, {}, faces, partners.data(), partners.size(), fresh);
   EXPECT_EQ(fresh, (std::vector<std::int64_t>{84, 85, 86}));
   // the face at 20 changed its cycle (new hash) and an old record holds slot 1 for another
   // target: kept ids stay, the changed face gets a free slot
   const std::vector<FaceRecord> old = {{11, 0xa, 84}, {35, 0xc, 85}};
-  const auto next =
-      assign_face_ids(7, 12, old, {{11, 0xa, -1}, {20, 0xd, -1}, {35, 0xc, -1}}, partners);
+  assign_face_ids(7, 12, old, {{11, 0xa, -1}, {20, 0xd, -1}, {35, 0xc, -1}}, partners.data(),
+                  partners.size(), next);
   EXPECT_EQ(next[0], 84);
   EXPECT_EQ(next[2], 85);
   EXPECT_EQ(next[1], 86); // slot 1 is taken by the kept face at 35

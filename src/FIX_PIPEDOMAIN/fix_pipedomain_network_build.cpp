@@ -50,9 +50,9 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
  public:
   explicit AtomFaceRecords(FixPipedomainNetwork &fix) : fix(fix) {}
 
-  std::vector<FaceRecord> previous(std::int64_t tag) override
+  void previous(std::int64_t tag, std::vector<FaceRecord> &out) override
   {
-    std::vector<FaceRecord> out;
+    out.clear();
     const double *row = fix.state->row(fix.atom->map(static_cast<tagint>(tag)));
     for (int k = 0; k < fix.maxslot; ++k) {
       const double *r = row + k * State::NFIELD;
@@ -60,23 +60,22 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
         out.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
                        static_cast<std::int64_t>(r[State::ID]) - 1});
     }
-    return out;
   }
 
-  void
-  replace(const std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> &faces) override
+  void replace(const AnchoredFaceLists &faces) override
   {
     const int nall = fix.atom->nlocal + fix.atom->nghost;
     const std::size_t width = sizeof(double) * fix.state->width();
     for (int i = 0; i < nall; ++i) std::memset(fix.state->row(i), 0, width);
-    for (const auto &[tag, list] : faces) {
-      double *row = fix.state->row(fix.atom->map(static_cast<tagint>(tag)));
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        double *r = row + k * State::NFIELD;
-        r[State::ID] = static_cast<double>(list[k].id + 1);
-        r[State::TARGET] = static_cast<double>(list[k].target);
-        r[State::HASH] = hash_as_double(list[k].hash);
-        r[State::CLASS] = list[k].cls;
+    for (std::size_t n = 0; n < faces.size(); ++n) {
+      double *row = fix.state->row(fix.atom->map(static_cast<tagint>(faces.tag[n])));
+      for (int k = faces.first[n]; k < faces.first[n + 1]; ++k) {
+        const AnchoredFace &a = faces.faces[k];
+        double *r = row + (k - faces.first[n]) * State::NFIELD;
+        r[State::ID] = static_cast<double>(a.id + 1);
+        r[State::TARGET] = static_cast<double>(a.target);
+        r[State::HASH] = hash_as_double(a.hash);
+        r[State::CLASS] = a.cls;
       }
     }
     fix.comm_mode = COMM_RECORDS;

@@ -36,30 +36,32 @@ FaceKey face_key(int n, const std::int64_t *tags)
   return key;
 }
 
-std::vector<std::int64_t> assign_face_ids(std::int64_t anchor, int slots,
-                                          const std::vector<FaceRecord> &old,
-                                          const std::vector<FaceRecord> &faces,
-                                          const std::vector<std::int64_t> &sorted_partners)
+void assign_face_ids(std::int64_t anchor, int slots, const std::vector<FaceRecord> &old,
+                     const std::vector<FaceRecord> &faces, const std::int64_t *sorted_partners,
+                     std::size_t npartners, std::vector<std::int64_t> &ids)
 {
-  std::vector<std::int64_t> ids(faces.size(), -1);
-  std::vector<char> used(slots, 0);
+  ids.assign(faces.size(), -1);
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (const auto &r : old)
       if (r.id >= 0 && r.target == faces[f].target && r.hash == faces[f].hash) {
         ids[f] = r.id;
-        used[r.id % slots] = 1;
         break;
       }
+  // a slot is taken when an id given so far (kept, or fresh) ends in it; an atom anchors a
+  // handful of faces, so the scan is shorter than a table of slots would be to clear
+  auto taken = [&](int s) {
+    for (std::int64_t id : ids)
+      if (id >= 0 && id % slots == s) return true;
+    return false;
+  };
   for (std::size_t f = 0; f < faces.size(); ++f) {
     if (ids[f] >= 0) continue;
     const auto pos =
-        std::lower_bound(sorted_partners.begin(), sorted_partners.end(), faces[f].target);
-    int s = static_cast<int>(pos - sorted_partners.begin()) % slots;
-    while (used[s]) s = (s + 1) % slots;
-    used[s] = 1;
+        std::lower_bound(sorted_partners, sorted_partners + npartners, faces[f].target);
+    int s = static_cast<int>(pos - sorted_partners) % slots;
+    while (taken(s)) s = (s + 1) % slots;
     ids[f] = anchor * slots + s;
   }
-  return ids;
 }
 
 std::uint64_t pair_signature(std::int64_t a, std::int64_t b)

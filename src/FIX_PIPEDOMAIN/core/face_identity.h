@@ -8,6 +8,7 @@
 #ifndef PIPEDOMAIN_FACE_IDENTITY_H
 #define PIPEDOMAIN_FACE_IDENTITY_H
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -35,11 +36,12 @@ struct FaceRecord {
 // - A new face gets anchor * slots + s. Here s is the rank of its target among the
 //   anchor's partners (sorted tags), or the next free slot. So a fresh build gives the same
 //   ids on any number of ranks.
-// Needs faces.size() <= slots (an atom anchors at most one face per pipe).
-std::vector<std::int64_t> assign_face_ids(std::int64_t anchor, int slots,
-                                          const std::vector<FaceRecord> &old,
-                                          const std::vector<FaceRecord> &faces,
-                                          const std::vector<std::int64_t> &sorted_partners);
+// Needs faces.size() <= slots (an atom anchors at most one face per pipe). The partners are
+// npartners sorted tags; ids gets one id per face (a buffer the caller reuses: a rebuild
+// calls this once per anchor).
+void assign_face_ids(std::int64_t anchor, int slots, const std::vector<FaceRecord> &old,
+                     const std::vector<FaceRecord> &faces, const std::int64_t *sorted_partners,
+                     std::size_t npartners, std::vector<std::int64_t> &ids);
 
 // Order-independent signature of a set of undirected pairs: sum of a mixed hash of each
 // pair, modulo 2^64, so partial sums from MPI ranks add up to the same value in any order.

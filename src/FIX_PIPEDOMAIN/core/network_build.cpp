@@ -50,7 +50,8 @@ namespace {
         params(p), ex(ex), records(rec)
     {
       for (int v = 0; v < g.num_vertices(); ++v)
-        if (g.seed[v]) seed_of_tag.emplace(g.tag[v], v);
+        if (g.seed[v]) seed_of_tag.push_back({g.tag[v], v});
+      std::sort(seed_of_tag.begin(), seed_of_tag.end());
     }
     RankNetwork run()
     {
@@ -68,7 +69,7 @@ namespace {
     RankExchange &ex;
     FaceRecordStore &records;
     RankNetwork net;
-    std::unordered_map<std::int64_t, int> seed_of_tag;
+    std::vector<std::pair<std::int64_t, int>> seed_of_tag; // sorted by tag
     std::vector<ClosedFace> closed;         // classified faces, by traced face (cls 0: not yet)
     std::vector<std::int64_t> scratch_tags; // closed_face's buffers, reused
     std::vector<double> scratch_x, scratch_y;
@@ -80,8 +81,8 @@ namespace {
 
     int owned_vertex(std::int64_t tag) const
     {
-      auto it = seed_of_tag.find(tag);
-      return it == seed_of_tag.end() ? -1 : it->second;
+      auto it = std::lower_bound(seed_of_tag.begin(), seed_of_tag.end(), std::make_pair(tag, -1));
+      return it == seed_of_tag.end() || it->first != tag ? -1 : it->second;
     }
 
     // Crossing pipes dropped, the planar graph of the rest and the faces traced from the
@@ -254,15 +255,12 @@ namespace {
     AnchorGroups faces_by_anchor()
     {
       std::vector<std::pair<int, OwnedFace>> found;
-      std::unordered_map<std::uint64_t, char> seen_key;
       for (int f = 0; f < net.faces.num_faces(); ++f) {
         if (!net.faces.closed[f]) continue;
         const ClosedFace c = closed_face(f);
         if (c.cls != DOMAIN) continue;
         const int a = owned_vertex(c.key.origin);
-        if (a < 0) continue;
-        if (!seen_key.emplace(pair_key(c.key.origin, c.key.target), 1).second) continue;
-        found.push_back({a, {f, -1, c.key, c.cls, -1}});
+        if (a >= 0) found.push_back({a, {f, -1, c.key, c.cls, -1}});
       }
       for (std::size_t vi = 0; vi < net.voids.size(); ++vi) {
         const int a = owned_vertex(void_keys[vi].origin);
@@ -271,13 +269,26 @@ namespace {
                            {-1, static_cast<int>(vi), void_keys[vi],
                             static_cast<FaceClass>(net.voids[vi].face_class), -1}});
       }
-      AnchorGroups groups; // a counting sort by anchor
-      groups.first.assign(g.num_vertices() + 1, 0);
-      for (const auto &fa : found) ++groups.first[fa.first + 1];
-      for (int v = 0; v < g.num_vertices(); ++v) groups.first[v + 1] += groups.first[v];
-      std::vector<int> fill(groups.first.begin(), groups.first.end() - 1);
-      groups.faces.resize(found.size());
-      for (const auto &fa : found) groups.faces[fill[fa.first]++] = fa.second;
+      // a counting sort by anchor (stable: faces in the order found)
+      std::vector<int> at(g.num_vertices() + 1, 0);
+      for (const auto &fa : found) ++at[fa.first + 1];
+      for (int v = 0; v < g.num_vertices(); ++v) at[v + 1] += at[v];
+      std::vector<int> fill(at.begin(), at.end() - 1);
+      std::vector<OwnedFace> sorted(found.size());
+      for (const auto &fa : found) sorted[fill[fa.first]++] = fa.second;
+      // periodic images trace a face twice: the first traced of each (anchor, target) stays
+      AnchorGroups groups;
+      groups.first.assign(1, 0);
+      groups.faces.reserve(sorted.size());
+      for (int v = 0; v < g.num_vertices(); ++v) {
+        for (int k = at[v]; k < at[v + 1]; ++k) {
+          bool twice = false;
+          for (std::size_t q = groups.first.back(); q < groups.faces.size() && !twice; ++q)
+            twice = groups.faces[q].key.target == sorted[k].key.target;
+          if (!twice) groups.faces.push_back(sorted[k]);
+        }
+        groups.first.push_back(static_cast<int>(groups.faces.size()));
+      }
       return groups;
     }
 
@@ -289,7 +300,9 @@ namespace {
     {
       AnchorGroups groups = faces_by_anchor();
       std::vector<std::int64_t> void_id(net.voids.size(), -1);
-      std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> published;
+      AnchoredFaceLists published;
+      std::vector<FaceRecord> now, before; // per anchor; buffers reused over the anchors
+      std::vector<std::int64_t> ids;
       for (int v = 0; v < g.num_vertices(); ++v) {
         if (groups.first[v] == groups.first[v + 1]) continue;
         OwnedFace *list = groups.faces.data() + groups.first[v];
@@ -301,29 +314,29 @@ namespace {
           throw NetworkBuildError("atom " + std::to_string(g.tag[v]) + " anchors more than " +
                                       std::to_string(params.slots) + " faces; raise maxpipes",
                                   false);
-        std::vector<FaceRecord> now;
+        now.clear();
         for (std::size_t k = 0; k < nlist; ++k)
           now.push_back({list[k].key.target, list[k].key.hash, -1});
-        const std::vector<std::int64_t> partners(g.partners.begin() + g.partner_first[v],
-                                                 g.partners.begin() + g.partner_first[v + 1]);
-        const auto ids =
-            assign_face_ids(g.tag[v], params.slots, records.previous(g.tag[v]), now, partners);
-        std::vector<AnchoredFace> rec;
+        records.previous(g.tag[v], before);
+        const std::int64_t *partners = g.partners.data() + g.partner_first[v];
+        assign_face_ids(g.tag[v], params.slots, before, now, partners,
+                        g.partner_first[v + 1] - g.partner_first[v], ids);
         const std::size_t first_owned = owned.size();
+        published.tag.push_back(g.tag[v]);
         for (std::size_t k = 0; k < nlist; ++k) {
           list[k].id = ids[k];
-          rec.push_back({list[k].key.target, list[k].key.hash, ids[k], list[k].cls});
+          published.faces.push_back({list[k].key.target, list[k].key.hash, ids[k], list[k].cls});
           if (list[k].void_index >= 0)
             void_id[list[k].void_index] = ids[k];
           else
             owned.push_back(list[k]);
         }
+        published.first.push_back(static_cast<int>(published.faces.size()));
         // anchors come in vertex order; one anchor's domains by id
         std::sort(owned.begin() + static_cast<std::ptrdiff_t>(first_owned), owned.end(),
                   [](const OwnedFace &p, const OwnedFace &q) {
                     return p.id < q.id;
                   });
-        published.emplace_back(g.tag[v], std::move(rec));
       }
       records.replace(published);
       if (!net.voids.empty()) {
@@ -421,20 +434,20 @@ RankNetwork build_rank_network(const RankGraph &g, const NetworkBuildParams &par
 
 // ---- records in memory ----
 
-std::vector<FaceRecord> MemoryFaceRecords::previous(std::int64_t tag)
+void MemoryFaceRecords::previous(std::int64_t tag, std::vector<FaceRecord> &out)
 {
-  std::vector<FaceRecord> out;
+  out.clear();
   auto it = by_tag.find(tag);
   if (it != by_tag.end())
     for (const auto &a : it->second) out.push_back({a.target, a.hash, a.id});
-  return out;
 }
 
-void MemoryFaceRecords::replace(
-    const std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> &faces)
+void MemoryFaceRecords::replace(const AnchoredFaceLists &faces)
 {
   by_tag.clear();
-  for (const auto &[tag, list] : faces) by_tag[tag] = list;
+  for (std::size_t n = 0; n < faces.size(); ++n)
+    by_tag[faces.tag[n]].assign(faces.faces.begin() + faces.first[n],
+                                faces.faces.begin() + faces.first[n + 1]);
 }
 
 std::int64_t MemoryFaceRecords::id_of(std::int64_t origin, std::int64_t target) const

@@ -89,15 +89,24 @@ struct AnchoredFace {
   FaceClass cls;
 };
 
+// The faces each seed anchors, flat: the seeds' tags (in vertex order; a seed not named
+// anchors none) and, for the n-th, faces[first[n]] .. faces[first[n + 1] - 1].
+struct AnchoredFaceLists {
+  std::vector<std::int64_t> tag;
+  std::vector<int> first{0};
+  std::vector<AnchoredFace> faces;
+  std::size_t size() const { return tag.size(); }
+};
+
 class FaceRecordStore {
  public:
   virtual ~FaceRecordStore() = default;
-  // the faces the seed with this tag anchored at the last build
-  virtual std::vector<FaceRecord> previous(std::int64_t tag) = 0;
-  // this build's faces of every seed, by tag (in vertex order; a seed not named anchors
-  // none), afterwards visible on every rank that holds the vertex. Collective.
-  virtual void
-  replace(const std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> &faces) = 0;
+  // the faces the seed with this tag anchored at the last build, into out (a buffer the
+  // caller reuses)
+  virtual void previous(std::int64_t tag, std::vector<FaceRecord> &out) = 0;
+  // this build's faces of every seed, afterwards visible on every rank that holds the
+  // vertex. Collective.
+  virtual void replace(const AnchoredFaceLists &faces) = 0;
   // the id of the face anchored at (origin, target) as held here after replace; -1: unknown
   virtual std::int64_t id_of(std::int64_t origin, std::int64_t target) const = 0;
 };
@@ -105,9 +114,8 @@ class FaceRecordStore {
 // Records by tag in memory: a serial build, or a test.
 class MemoryFaceRecords : public FaceRecordStore {
  public:
-  std::vector<FaceRecord> previous(std::int64_t tag) override;
-  void
-  replace(const std::vector<std::pair<std::int64_t, std::vector<AnchoredFace>>> &faces) override;
+  void previous(std::int64_t tag, std::vector<FaceRecord> &out) override;
+  void replace(const AnchoredFaceLists &faces) override;
   std::int64_t id_of(std::int64_t origin, std::int64_t target) const override;
 
  private:
