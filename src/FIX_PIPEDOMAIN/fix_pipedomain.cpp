@@ -984,15 +984,7 @@ double FixPipedomain::update_conductances()
     cond[pipes.copy_side[c]] = cond[pipes.copy_from[c]];
     aperture[pipes.copy_side[c]] = aperture[pipes.copy_from[c]];
   }
-  double bound = std::numeric_limits<double>::infinity();
-  const int nd = net->num_domains();
-  for (int d = 0; d < nd; ++d) {
-    if (fixed[d]) continue;
-    double sum_cond = 0.0;
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) sum_cond += cond[k];
-    bound = std::min(bound, pipedomain::stable_dt(net->dom_area[d], storage[d], sum_cond));
-  }
-  return bound;
+  return pipedomain::stable_dt(domain_set());
 }
 
 /* ---------------------------------------------------------------------- */

@@ -5,6 +5,8 @@
 #ifndef PIPEDOMAIN_SEEPAGE_LAW_H
 #define PIPEDOMAIN_SEEPAGE_LAW_H
 
+#include <limits>
+
 namespace pipedomain {
 
 // Eq. 3 (compression F > 0): a = a0 F0 / (F + F0); Eq. 4 (F <= 0): a = a0 + lambda (d - R1 - R2).
@@ -62,7 +64,12 @@ inline double pressure_increment(UpdateLaw law, double storage, double volume, d
 
 // Forward Euler is monotone for dt <= V S / sum C over all the domain's pipes (boundary
 // pipes included); doc/theory.md section 2. Returns +inf for a domain without pipes.
-double stable_dt(double volume, double storage, double sum_conductance);
+// Inline: the fluid update evaluates it for every domain.
+inline double stable_dt(double volume, double storage, double sum_conductance)
+{
+  if (sum_conductance <= 0.0) return std::numeric_limits<double>::infinity();
+  return volume * storage / sum_conductance;
+}
 
 } // namespace pipedomain
 
