@@ -4,6 +4,7 @@
 #include "pipedomain_flow_scenes.h" // tmp()
 
 #include "atom.h"
+#include "bond.h"
 #include "bond_parallel.h"
 #include "fix_bond_parallel_state.h"
 #include "force.h"
@@ -323,17 +324,27 @@ TEST(BondParallel, NormalForceReadsTheSlotsOwnBond)
 }
 
 // Between neighbour-list builds the evolving bond states live in bond-list order; whatever
-// reads the state records then (here compute bond/local through BondParallel::single) must
-// see this step's states: the records' energies sum to the step's own ebond. Stale records
-// (the states of the last build, 37 steps back) would miss the rotations since.
+// reads the state records then (here BondParallel::single, as compute bond/local calls it)
+// must see this step's states: the records' energies sum to the step's own ebond. Stale
+// records (the states of the last build, 37 steps back) would miss the rotations since.
 TEST(BondParallel, RecordsReadBetweenNeighbourBuildsAreCurrent)
 {
   LammpsSession s;
   moving_lattice(s, "0.5", 0, "2e12 1e12", "1e26", "5117");
   s.cmds({"neigh_modify every 1000 delay 0 check no", "neighbor 0.01 bin",
-          "compute bl all bond/local engpot", "compute esum all reduce sum c_bl",
-          "thermo_style custom step ebond c_esum", "thermo 37", "run 37"});
-  const double ebond = s.eval("ebond"), from_records = s.eval("c_esum");
+          "thermo_style custom step ebond", "thermo 37", "run 37"});
+  const double ebond = s.eval("ebond");
+  LAMMPS_NS::Atom *atom = s.lmp->atom;
+  auto *bond = s.lmp->force->bond;
+  double from_records = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int m = 0; m < atom->num_bond[i]; ++m) {
+      const int j = atom->map(atom->bond_atom[i][m]);
+      ASSERT_GE(j, 0);
+      const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
+      double fforce = 0.0;
+      from_records += bond->single(atom->bond_type[i][m], dx * dx + dy * dy, i, j, fforce);
+    }
   EXPECT_GT(ebond, 0.0);
   EXPECT_NEAR(from_records, ebond, 1e-12 * ebond);
 }

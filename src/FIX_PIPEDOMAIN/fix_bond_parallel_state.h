@@ -48,8 +48,12 @@ class FixBondParallelState : public PerAtomRecordFix {
   // Newer values of some records, held elsewhere, written back on request.
   class Cache {
    public:
-    virtual ~Cache() = default;
     virtual void write_back() = 0;
+
+   protected:
+    // never deleted through this interface: the holder is a LAMMPS style (whose destructors
+    // may throw in LAMMPS 2025, which a virtual one here would forbid)
+    ~Cache() = default;
   };
 
   FixBondParallelState(class LAMMPS *, int, char **);
