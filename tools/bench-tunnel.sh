@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Cost of the tunnel deck for budgeting a cluster run (a benchmark, not a test): the coarse and
 # the paper's resolution, on 1 and 2 ranks: mechanical steps with the fluid coupled, and the
-# fluid updates (implicit BDF2 solve, Eigen on 1 rank, hypre on 2). ~4 minutes on 2 cores.
+# fluid updates (implicit BDF2 solve, Eigen on 1 rank, hypre on 2). ~1 minute on 2 cores.
 #   tools/bench-tunnel.sh
 set -euo pipefail
 cd "$(dirname "$0")/../examples/tunnel"
