@@ -269,14 +269,19 @@ namespace {
                            {-1, static_cast<int>(vi), void_keys[vi],
                             static_cast<FaceClass>(net.voids[vi].face_class), -1}});
       }
-      // a counting sort by anchor (stable: faces in the order found)
+      return group_by_anchor(found);
+    }
+
+    // found as groups by anchor, each in the order found (a counting sort); periodic images
+    // trace a face twice: the first traced of each (anchor, target) stays
+    AnchorGroups group_by_anchor(const std::vector<std::pair<int, OwnedFace>> &found) const
+    {
       std::vector<int> at(g.num_vertices() + 1, 0);
       for (const auto &fa : found) ++at[fa.first + 1];
       for (int v = 0; v < g.num_vertices(); ++v) at[v + 1] += at[v];
       std::vector<int> fill(at.begin(), at.end() - 1);
       std::vector<OwnedFace> sorted(found.size());
       for (const auto &fa : found) sorted[fill[fa.first]++] = fa.second;
-      // periodic images trace a face twice: the first traced of each (anchor, target) stays
       AnchorGroups groups;
       groups.first.assign(1, 0);
       groups.faces.reserve(sorted.size());
