@@ -305,7 +305,6 @@ void BondParallel::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
 
   double **x = atom->x, **f = atom->f, **torque = atom->torque, **omega = atom->omega;
-  double *radius = atom->radius;
   tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist, nlocal = atom->nlocal;
@@ -328,7 +327,6 @@ void BondParallel::compute(int eflag, int vflag)
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
-    const int m = entries[n].slot;
 
     const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
     if (dx == 0.0 && dy == 0.0)
@@ -339,39 +337,14 @@ void BondParallel::compute(int eflag, int vflag)
     ParallelBondState &s = entry_state[n];
     const double dtheta_i = moving ? omega[i][2] * dt : 0.0;
     const double dtheta_j = moving ? omega[j][2] * dt : 0.0;
-    double d;
-    if (first) {
-      // the state from the record; a bond without one (new) starts stress-free here
-      bool fresh = false;
-      const double *rec = entries[n].rec = fix_state->record(i, m, fresh);
-      if (fresh) {
-        s = pipedomain::initial_state(dx, dy);
-        d = s.d0;
-      } else {
-        s = load(rec);
-        d = pipedomain::advance_state(s, dx, dy, dtheta_i, dtheta_j);
-      }
-      entry_const[n] = pipedomain::bond_constants(types[type].params, radius[i], radius[j], s.d0);
-    } else {
-      d = pipedomain::advance_state(s, dx, dy, dtheta_i, dtheta_j);
-    }
+    const double d = first ? start_entry(n, i, j, type, dx, dy, dtheta_i, dtheta_j)
+                           : pipedomain::advance_state(s, dx, dy, dtheta_i, dtheta_j);
 
     const ParallelBondResult r =
         pipedomain::evaluate_bond_at(types[type], entry_const[n], s, d, outputs);
 
     if (breakflag && moving && r.failure != BondFailure::none) {
-      double *rec = entries[n].rec;
-      const double li = radius[i] + 0.5 * (d - radius[i] - radius[j]);
-      store(s, rec);
-      rec[Rec::STATUS] = static_cast<double>(r.failure);
-      rec[Rec::BREAK_STEP] = static_cast<double>(update->ntimestep);
-      rec[Rec::BREAK_X] = x[i][0] + li * dx / d;
-      rec[Rec::BREAK_Y] = x[i][1] + li * dy / d;
-      rec[Rec::BOND_TYPE] = type;
-      rec[Rec::FN] = 0.0;
-      entry_fn[n] = 0.0;
-      atom->bond_type[i][m] = 0;
-      bondlist[n][2] = 0;
+      break_entry(n, r.failure, d, dx, dy);
       continue;
     }
 
@@ -385,6 +358,49 @@ void BondParallel::compute(int eflag, int vflag)
     if (evflag) tally(i, j, nlocal, r.energy, dx, dy, r.fx, r.fy);
   }
   states_ahead = true;
+}
+
+// The first evaluation of entry n after a build: its state from the record (a bond without
+// one, new, starts stress-free here), brought to this step, and its constants. Returns the
+// bond's length.
+double BondParallel::start_entry(int n, int i, int j, int type, double dx, double dy,
+                                 double dtheta_i, double dtheta_j)
+{
+  ParallelBondState &s = entry_state[n];
+  bool fresh = false;
+  const double *rec = entries[n].rec = fix_state->record(i, entries[n].slot, fresh);
+  double d;
+  if (fresh) {
+    s = pipedomain::initial_state(dx, dy);
+    d = s.d0;
+  } else {
+    s = load(rec);
+    d = pipedomain::advance_state(s, dx, dy, dtheta_i, dtheta_j);
+  }
+  entry_const[n] =
+      pipedomain::bond_constants(types[type].params, atom->radius[i], atom->radius[j], s.d0);
+  return d;
+}
+
+// Entry n fails at this step: its record gets the state and the break (mode, step, place),
+// and the bond turns into type 0 (broken) in the atom's slot and in the bond list.
+void BondParallel::break_entry(int n, BondFailure mode, double d, double dx, double dy)
+{
+  int **bondlist = neighbor->bondlist;
+  const int i = bondlist[n][0], j = bondlist[n][1], type = bondlist[n][2];
+  const double *radius = atom->radius;
+  double *rec = entries[n].rec;
+  const double li = radius[i] + 0.5 * (d - radius[i] - radius[j]);
+  store(entry_state[n], rec);
+  rec[Rec::STATUS] = static_cast<double>(mode);
+  rec[Rec::BREAK_STEP] = static_cast<double>(update->ntimestep);
+  rec[Rec::BREAK_X] = atom->x[i][0] + li * dx / d;
+  rec[Rec::BREAK_Y] = atom->x[i][1] + li * dy / d;
+  rec[Rec::BOND_TYPE] = type;
+  rec[Rec::FN] = 0.0;
+  entry_fn[n] = 0.0;
+  atom->bond_type[i][entries[n].slot] = 0;
+  bondlist[n][2] = 0;
 }
 
 // The states and normal forces of the entries go to their records. The entries' record

@@ -87,6 +87,9 @@ class BondParallel : public Bond, public BondLoadSource, public FixBondParallelS
 
   void allocate();
   void refresh_entries(int nbondlist);
+  double start_entry(int n, int i, int j, int type, double dx, double dy, double dtheta_i,
+                     double dtheta_j);
+  void break_entry(int n, pipedomain::BondFailure mode, double d, double dx, double dy);
   int find_slot(int i, tagint partner, int type) const;
   FILE *open_material_file(const char *file);
   void check_bond_reach();
