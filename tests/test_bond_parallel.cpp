@@ -350,8 +350,8 @@ TEST(BondParallel, RecordsReadBetweenNeighbourBuildsAreCurrent)
 }
 
 // A restart file written during a run, 37 steps after the last neighbour-list build, holds
-// the states of its own step: the run continued from it follows the uninterrupted run (to
-// round-off: the atoms are stored in another order after reading).
+// the states of its own step: the run continued from it follows the uninterrupted run to the
+// bit (one rank: the file keeps the atoms' order, so every sum runs in the same order).
 TEST(BondParallel, RestartWrittenBetweenNeighbourBuildsContinuesTheRun)
 {
   const std::string file = flow_scene::tmp("bonds.restart.*");
@@ -390,5 +390,5 @@ TEST(BondParallel, RestartWrittenBetweenNeighbourBuildsContinuesTheRun)
     worst = std::max(worst, std::fabs(restarted[k] - at80[k]));
   }
   EXPECT_GT(moved, 0.0);
-  EXPECT_LT(worst, 1e-9 * moved);
+  EXPECT_EQ(worst, 0.0) << "moved " << moved;
 }

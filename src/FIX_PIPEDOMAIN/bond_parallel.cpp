@@ -382,8 +382,9 @@ double BondParallel::start_entry(int n, int i, int j, int type, double dx, doubl
   return d;
 }
 
-// Entry n fails at this step: its record gets the state and the break (mode, step, place),
-// and the bond turns into type 0 (broken) in the atom's slot and in the bond list.
+// Entry n fails at this step: its record gets the break (mode, step, place; its state and
+// normal force, 0 from now on, follow with the write-back), and the bond turns into type 0
+// (broken) in the atom's slot and in the bond list.
 void BondParallel::break_entry(int n, BondFailure mode, double d, double dx, double dy)
 {
   int **bondlist = neighbor->bondlist;
@@ -391,13 +392,11 @@ void BondParallel::break_entry(int n, BondFailure mode, double d, double dx, dou
   const double *radius = atom->radius;
   double *rec = entries[n].rec;
   const double li = radius[i] + 0.5 * (d - radius[i] - radius[j]);
-  store(entry_state[n], rec);
   rec[Rec::STATUS] = static_cast<double>(mode);
   rec[Rec::BREAK_STEP] = static_cast<double>(update->ntimestep);
   rec[Rec::BREAK_X] = atom->x[i][0] + li * dx / d;
   rec[Rec::BREAK_Y] = atom->x[i][1] + li * dy / d;
   rec[Rec::BOND_TYPE] = type;
-  rec[Rec::FN] = 0.0;
   entry_fn[n] = 0.0;
   atom->bond_type[i][entries[n].slot] = 0;
   bondlist[n][2] = 0;

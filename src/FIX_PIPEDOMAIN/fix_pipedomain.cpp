@@ -722,6 +722,7 @@ void FixPipedomain::sync_state()
   if (history_from_restart && history_table) restore_history();
   classify_sides();
   double *radius = atom->radius;
+  side_length.assign(nside, 0.0);
   cond_factor.assign(nside, 0.0);
   frac_prev.assign(nside, 0.0);
   frac_next.assign(nside, 0.0);
@@ -731,7 +732,8 @@ void FixPipedomain::sync_state()
       const int prev = k == k0 ? k1 - 1 : k - 1, next = k + 1 == k1 ? k0 : k + 1;
       const double ru = radius[net->side_atom[k]], rp = radius[net->side_atom[prev]],
                    rn = radius[net->side_atom[next]];
-      cond_factor[k] = 1.0 / (12.0 * mu * (ru + rn));
+      side_length[k] = ru + rn;
+      cond_factor[k] = 1.0 / (12.0 * mu * side_length[k]);
       frac_prev[k] = ru / (ru + rp);
       frac_next[k] = ru / (ru + rn);
     }
@@ -943,12 +945,10 @@ void FixPipedomain::find_pipe_loads()
   };
   const int *vat = net->side_atom.data();
   pipes.load.resize(pipes.side.size());
-  pipes.length.resize(pipes.side.size());
   for (std::size_t p = 0; p < pipes.side.size(); ++p) {
     const int u = vat[pipes.side[p]], v = vat[pipes.next[p]];
     const double *f = find_bond(u, tag[v]);
     pipes.load[p] = f ? f : find_bond(v, tag[u]);
-    pipes.length[p] = atom->radius[u] + atom->radius[v];
   }
   built_for.loads = net->mapping_version();
 }
@@ -973,7 +973,7 @@ double FixPipedomain::update_conductances()
     } else {
       const double *xu = xy + 2 * k, *xv = xy + 2 * pipes.next[p];
       const double dx = xv[0] - xu[0], dy = xv[1] - xu[1];
-      const double dist = std::sqrt(dx * dx + dy * dy), L = pipes.length[p];
+      const double dist = std::sqrt(dx * dx + dy * dy), L = side_length[k];
       a = law_k.aperture(fb + contact_kn * std::max(0.0, L - dist), dist - L);
     }
     aperture[k] = a;
@@ -1518,11 +1518,11 @@ double FixPipedomain::memory_usage()
   bytes += vector_bytes(pressure, volume_prev, storage, inflow, dvolume, fixed, fixed_by, inject_by,
                         inject_share, p_history, p_history2, dom_row, anchored, steady_row, diag,
                         source, dom_value, p_before, p_start);
-  bytes +=
-      vector_bytes(cond, aperture, p_other, void_bc, cond_factor, frac_prev, frac_next, own_slot,
-                   other_local, twin_side, side_halo, side_row, side_value, side_known, side_diag);
+  bytes += vector_bytes(cond, aperture, p_other, void_bc, side_length, cond_factor, frac_prev,
+                        frac_next, own_slot, other_local, twin_side, side_halo, side_row,
+                        side_value, side_known, side_diag);
   bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
-  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load, pipes.length,
+  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load,
                         pipes.copy_side, pipes.copy_from);
   return bytes;
 }

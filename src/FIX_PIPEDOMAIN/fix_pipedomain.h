@@ -194,22 +194,21 @@ class FixPipedomain : public Fix {
   std::vector<double> cond, aperture, p_other;
   std::vector<int> void_bc;   // condition index of a void side, -1 impermeable
   std::vector<int> corner_bc; // per void corner: conditions of its two void pipes (-1: none)
-  // per side, from the radii (fixed): 1/(12 mu L) of its pipe, and where the vertex's contact
-  // points sit on its two pipes (R_u/(R_u + R_prev), R_u/(R_u + R_next))
-  std::vector<double> cond_factor, frac_prev, frac_next;
+  // per side, from the radii (fixed): its pipe's length L = R_u + R_next and 1/(12 mu L), and
+  // where the vertex's contact points sit on its two pipes (R_u/(R_u + R_prev), R_u/(R_u +
+  // R_next))
+  std::vector<double> side_length, cond_factor, frac_prev, frac_next;
   std::vector<int> own_slot;    // table slot last used per side (a hint)
   std::vector<int> other_local; // per side: the other domain if it is ours, else -1
   std::vector<int> twin_side;   // per side: the same pipe in that domain, else -1
   // the pipes this rank evaluates (list_pipes): their side, the next side of the same domain
   // (the pipe's other end), aperture law (0: the default, else the bond type), whether a
-  // capped aperture is counted here, where the bond's normal force is read and R_u + R_v
-  // (find_pipe_loads, per re-mapping; null: no bond); and the sides that copy a twin
-  // evaluated here
+  // capped aperture is counted here, where the bond's normal force is read (find_pipe_loads,
+  // per re-mapping; null: no bond); and the sides that copy a twin evaluated here
   struct PipeList {
     std::vector<int> side, next, law;
     std::vector<char> counted;
     std::vector<const double *> load;
-    std::vector<double> length;
     std::vector<int> copy_side, copy_from;
   } pipes;
   bool tables_complete; // every domain's pressure is in the tables
