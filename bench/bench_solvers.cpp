@@ -7,9 +7,9 @@
 //                                    and over the whole field against a converged reference,
 //                                    against wall time and fluid steps, for every solver
 //   bench_solvers network [w h]      a w x h bonded packing (default 8 x 8 m, ~1e5 disks):
-//                                    one steady solve against one mechanical step of the same
-//                                    run, and the wall time of an implicit flow run (run it
-//                                    under mpirun -np 1 and -np 2 to compare ranks)
+//                                    one steady solve (what it adds to a bare `run 1`) in
+//                                    mechanical steps of the same run, and the wall time of an
+//                                    implicit flow run (run it under mpirun -np 1 and -np 2)
 #include "fix_pipedomain.h"
 
 #include "compute_pipedomain_polygon.h"
@@ -313,9 +313,11 @@ void bench_network(double w, double h)
   s.cmd("run 20");
   int np;
   MPI_Comm_size(MPI_COMM_WORLD, &np);
-  // rounds: mechanical steps, then one step with one steady solve in the same run, as a
-  // ratio within the round
-  std::vector<double> step, solve_ratio, solver_ratio;
+  // rounds: mechanical steps, a bare `run 1`, then a `run 1` with one steady solve, as ratios
+  // within the round. The solve's cost is what the fix adds to the bare `run 1` (its set-up
+  // on the built network and the solve); `run 1` itself also pays LAMMPS's set-up of a run (a
+  // neighbour build and a force evaluation, ~4 steps), which is printed beside it.
+  std::vector<double> step, solve_ratio, solve_ratio_step, solver_ratio;
   double its = 0.0;
   // BENCH_STEADY="linear hypre ..." tries other solver settings
   const char *extra = std::getenv("BENCH_STEADY");
@@ -325,14 +327,16 @@ void bench_network(double w, double h)
       (extra ? extra : "");
   for (int round = 0; round < 3; ++round) {
     const double mech = s.timed("run 50") / 50;
+    const double bare = s.timed("run 1"); // LAMMPS's set-up of a run and one step
     s.cmd(flow);
     s.cmd("run 0");                       // the network and the fix set up
-    const double with = s.timed("run 1"); // one steady solve and one mechanical step
+    const double with = s.timed("run 1"); // the same with one steady solve
     its = s.eval("f_flow[13]");
     const double in_solver = s.eval("f_flow[15]+f_flow[16]");
     s.cmd("unfix flow");
     step.push_back(mech);
-    solve_ratio.push_back((with - mech) / mech);
+    solve_ratio.push_back((with - bare) / mech);
+    solve_ratio_step.push_back((with - mech) / mech);
     solver_ratio.push_back(in_solver / mech);
   }
   // an implicit flow-only run: 20 updates at 1e3 x the explicit bound (hypre on any ranks)
@@ -352,11 +356,13 @@ void bench_network(double w, double h)
     std::printf("network: disks %lld ranks %d domains %.0f\n",
                 static_cast<long long>(s.lmp->atom->natoms), np, ndomains);
     std::printf("mechanical step (median of 3 runs of 50)          %10.4e s\n", median(step));
-    std::printf("one steady solve, added to that step (median of 3)  %10.2f mechanical steps (%g "
+    std::printf("one steady solve, added to a bare run 1 (median of 3) %8.2f mechanical steps (%g "
                 "PCG iterations)\n",
                 median(solve_ratio), its);
     std::printf("  of which in the linear solver                     %10.2f mechanical steps\n",
                 median(solver_ratio));
+    std::printf("  (counted against one step, not a bare run 1:      %10.2f mechanical steps)\n",
+                median(solve_ratio_step));
     std::printf("implicit flow update at 1e3 x bound (median of 3 x 20, hypre, %g PCG iterations) "
                 "%10.4e s\n",
                 iterations, median(runs));
