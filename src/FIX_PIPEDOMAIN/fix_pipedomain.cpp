@@ -967,15 +967,13 @@ double FixPipedomain::update_conductances()
     const double *load = pipes.load[p];
     const double fb = load ? std::max(0.0, -*load) : 0.0; // compression
     const ApertureLaw &law_k = pipes.law[p] > 0 ? law_type[pipes.law[p]] : aperture_law;
-    double a;
-    if (fb > 0.0 && contact_kn == 0.0) {
-      a = law_k.aperture(fb, 0.0); // compressed bond (Eq. 3): no distance needed
-    } else {
-      const double *xu = xy + 2 * k, *xv = xy + 2 * pipes.next[p];
-      const double dx = xv[0] - xu[0], dy = xv[1] - xu[1];
-      const double dist = std::sqrt(dx * dx + dy * dy), L = side_length[k];
-      a = law_k.aperture(fb + contact_kn * std::max(0.0, L - dist), dist - L);
-    }
+    // every pipe's length, compressed or not: the laws are picked without a branch on the
+    // data (ApertureLaw::aperture); a compressed bond's gap is not used (Eq. 3)
+    const double *xu = xy + 2 * k, *xv = xy + 2 * pipes.next[p];
+    const double dx = xv[0] - xu[0], dy = xv[1] - xu[1];
+    const double dist = std::sqrt(dx * dx + dy * dy), L = side_length[k];
+    const double force = contact_kn == 0.0 ? fb : fb + contact_kn * std::max(0.0, L - dist);
+    const double a = law_k.aperture(force, dist - L);
     aperture[k] = a;
     cond[k] = a * a * a * cond_factor[k]; // Eq. 2 with L = R1 + R2
     if (a >= law_k.amax && pipes.counted[p]) capped_here += 1.0;

@@ -5,6 +5,8 @@
 #ifndef PIPEDOMAIN_SEEPAGE_LAW_H
 #define PIPEDOMAIN_SEEPAGE_LAW_H
 
+#include <algorithm>
+
 #include <limits>
 
 namespace pipedomain {
@@ -16,10 +18,14 @@ struct ApertureLaw {
   double f0 = 1e6;     // force that halves the aperture (N per metre of thickness)
   double lambda = 0.1; // gap multiplier
   double amax = 1e300; // optional cap (m)
+  // Both laws are evaluated and the one that applies is picked by index, not by a branch:
+  // compressed and open pipes interleave at random along a network, and a mispredicted
+  // branch costs more than the division (fix pipedomain passes force >= 0, and f0 > 0).
   double aperture(double force, double gap) const
   {
-    const double a = force > 0.0 ? a0 * f0 / (force + f0) : a0 + lambda * gap;
-    return a < 0.0 ? 0.0 : (a > amax ? amax : a);
+    const double by_law[2] = {a0 + lambda * gap, a0 * f0 / (force + f0)};
+    const double a = by_law[force > 0.0];
+    return std::min(std::max(a, 0.0), amax);
   }
 };
 
