@@ -349,8 +349,15 @@ void bench_network(double w, double h)
   f.cmd("thermo 0");
   f.cmd("run 0");
   f.cmd("timestep " + num(1e3 * f.eval("f_flow[8]")));
-  std::vector<double> runs;
-  for (int r = 0; r < 3; ++r) runs.push_back(f.timed("run 20") / 20);
+  // per update: the difference of a 40-update and a 20-update run, so that each run's own
+  // set-up (a neighbour build, the network's re-mapping, two force evaluations) cancels;
+  // the older measure, a 20-update run's wall time over 20, beside it
+  std::vector<double> runs, runs_with_setup;
+  for (int r = 0; r < 3; ++r) {
+    const double t20 = f.timed("run 20"), t40 = f.timed("run 40");
+    runs.push_back((t40 - t20) / 20);
+    runs_with_setup.push_back(t20 / 20);
+  }
   const double ndomains = f.eval("f_flow[11]"), iterations = f.eval("f_flow[13]"); // on all ranks
   if (me == 0) {
     std::printf("network: disks %lld ranks %d domains %.0f\n",
@@ -366,6 +373,8 @@ void bench_network(double w, double h)
     std::printf("implicit flow update at 1e3 x bound (median of 3 x 20, hypre, %g PCG iterations) "
                 "%10.4e s\n",
                 iterations, median(runs));
+    std::printf("  (a 20-update run's wall time over 20, its set-up included: %10.4e s)\n",
+                median(runs_with_setup));
   }
 }
 

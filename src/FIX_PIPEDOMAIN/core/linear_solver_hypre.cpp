@@ -230,7 +230,13 @@ namespace {
       HYPRE_BoomerAMGSetInterpType(h.amg, 6);   // extended+i, the partner of HMIS
       HYPRE_BoomerAMGSetPMaxElmts(h.amg, 4);
       HYPRE_BoomerAMGSetStrongThreshold(h.amg, 0.25); // 2D diffusion
-      HYPRE_BoomerAMGSetRelaxType(h.amg, 8);          // l1 symmetric Gauss-Seidel: SPD for PCG
+      // l1 Gauss-Seidel (hybrid across ranks), forward on the way down and backward on the
+      // way up: the V-cycle stays symmetric, as PCG needs, with half the sweeps of the
+      // symmetric smoother on every level (one or two iterations more, ~10 % less time per
+      // solve, doc/solvers.md); the symmetric one on the coarsest level
+      HYPRE_BoomerAMGSetRelaxType(h.amg, 8);
+      HYPRE_BoomerAMGSetCycleRelaxType(h.amg, 13, 1);
+      HYPRE_BoomerAMGSetCycleRelaxType(h.amg, 14, 2);
       HYPRE_BoomerAMGSetNumSweeps(h.amg, 1);
       HYPRE_BoomerAMGSetMaxIter(h.amg, 1);
       HYPRE_BoomerAMGSetTol(h.amg, 0.0);
