@@ -6,7 +6,6 @@
 #define PIPEDOMAIN_SEEPAGE_LAW_H
 
 #include <algorithm>
-
 #include <limits>
 
 namespace pipedomain {
