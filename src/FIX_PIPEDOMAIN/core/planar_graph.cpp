@@ -104,28 +104,44 @@ namespace {
     std::uint64_t key(double px, double py) const { return (of(px, xmin) << 32) | of(py, ymin); }
   };
 
+  // Per edge its bounding box (x lo, x hi, y lo, y hi): two edges can meet only where their
+  // boxes overlap.
+  std::vector<double> bounding_boxes(const std::vector<double> &x, const std::vector<double> &y,
+                                     const std::vector<GraphEdge> &edges,
+                                     const std::vector<int> &live)
+  {
+    std::vector<double> box(4 * edges.size());
+    for (int k : live) {
+      const auto &e = edges[k];
+      box[4 * k] = std::min(x[e.u], x[e.v]);
+      box[4 * k + 1] = std::max(x[e.u], x[e.v]);
+      box[4 * k + 2] = std::min(y[e.u], y[e.v]);
+      box[4 * k + 3] = std::max(y[e.u], y[e.v]);
+    }
+    return box;
+  }
+
   // The (cell, edge) entries of the cells each edge's bounding box covers, grouped by cell.
   // A counting sort where the grid is not much larger than the entries, a sort otherwise
   // (two clusters far apart).
   std::vector<std::pair<std::uint64_t, int>>
   cell_entries(const std::vector<double> &x, const std::vector<double> &y,
-               const std::vector<GraphEdge> &edges, const std::vector<int> &live, CellGrid &grid)
+               const std::vector<GraphEdge> &edges, const std::vector<int> &live,
+               const std::vector<double> &box, CellGrid &grid)
   {
     for (int k : live) {
       const auto &e = edges[k];
       grid.cell = std::max(grid.cell, std::hypot(x[e.v] - x[e.u], y[e.v] - y[e.u]));
-      grid.xmin = std::min({grid.xmin, x[e.u], x[e.v]});
-      grid.ymin = std::min({grid.ymin, y[e.u], y[e.v]});
+      grid.xmin = std::min(grid.xmin, box[4 * k]);
+      grid.ymin = std::min(grid.ymin, box[4 * k + 2]);
     }
     std::vector<std::pair<std::uint64_t, int>> entries;
     entries.reserve(2 * live.size());
     std::uint64_t ncx = 1, ncy = 1;
     for (int k : live) {
-      const auto &e = edges[k];
-      const auto cx0 = grid.of(std::min(x[e.u], x[e.v]), grid.xmin),
-                 cx1 = grid.of(std::max(x[e.u], x[e.v]), grid.xmin);
-      const auto cy0 = grid.of(std::min(y[e.u], y[e.v]), grid.ymin),
-                 cy1 = grid.of(std::max(y[e.u], y[e.v]), grid.ymin);
+      const double *b = &box[4 * k];
+      const auto cx0 = grid.of(b[0], grid.xmin), cx1 = grid.of(b[1], grid.xmin);
+      const auto cy0 = grid.of(b[2], grid.ymin), cy1 = grid.of(b[3], grid.ymin);
       ncx = std::max(ncx, cx1 + 1);
       ncy = std::max(ncy, cy1 + 1);
       for (auto cx = cx0; cx <= cx1; ++cx)
@@ -163,18 +179,11 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   if (live.size() < 2) return rep;
   // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
   // order of the tests
+  // each pair whose boxes overlap is tested once, in the cell of the overlap's lower-left
+  // corner
+  const std::vector<double> box = bounding_boxes(x, y, edges, live);
   CellGrid grid;
-  const auto entries = cell_entries(x, y, edges, live, grid);
-  // per edge its bounding box: two edges can meet only where their boxes overlap, and the
-  // pair is tested once, in the cell of the overlap's lower-left corner
-  std::vector<double> box(4 * ne);
-  for (int k : live) {
-    const auto &e = edges[k];
-    box[4 * k] = std::min(x[e.u], x[e.v]);
-    box[4 * k + 1] = std::max(x[e.u], x[e.v]);
-    box[4 * k + 2] = std::min(y[e.u], y[e.v]);
-    box[4 * k + 3] = std::max(y[e.u], y[e.v]);
-  }
+  const auto entries = cell_entries(x, y, edges, live, box, grid);
   std::vector<char> loses(ne, 0);
   for (std::size_t g0 = 0, g1 = 0; g0 < entries.size(); g0 = g1) {
     while (g1 < entries.size() && entries[g1].first == entries[g0].first) ++g1;
