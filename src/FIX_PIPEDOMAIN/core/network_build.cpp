@@ -76,6 +76,7 @@ namespace {
     std::unordered_map<std::uint64_t, int> void_of_half_edge; // (origin, target) tags -> void
     std::vector<FaceKey> void_keys;
     std::vector<OwnedFace> owned;
+    std::vector<std::int64_t> id_by_face; // ids given here, by traced face (-1: not anchored here)
     double pipes_here = 0.0, boundary_here = 0.0, inner_here = 0.0;
     int largest_here = 0;
 
@@ -304,6 +305,7 @@ namespace {
     void assign_ids()
     {
       AnchorGroups groups = faces_by_anchor();
+      id_by_face.assign(net.faces.num_faces(), -1);
       std::vector<std::int64_t> void_id(net.voids.size(), -1);
       AnchoredFaceLists published;
       std::vector<FaceRecord> now, before; // per anchor; buffers reused over the anchors
@@ -331,10 +333,12 @@ namespace {
         for (std::size_t k = 0; k < nlist; ++k) {
           list[k].id = ids[k];
           published.faces.push_back({list[k].key.target, list[k].key.hash, ids[k], list[k].cls});
-          if (list[k].void_index >= 0)
+          if (list[k].void_index >= 0) {
             void_id[list[k].void_index] = ids[k];
-          else
+          } else {
             owned.push_back(list[k]);
+            id_by_face[list[k].face] = ids[k];
+          }
         }
         published.first.push_back(static_cast<int>(published.faces.size()));
         // anchors come in vertex order; one anchor's domains by id
@@ -350,9 +354,12 @@ namespace {
       }
     }
 
-    // the id of a traced face, from its anchor's records; -1 if it is not known here
+    // the id of a traced face: given here (its anchor is a seed), or from its anchor's
+    // records (the same ids for the seeds' faces, and a periodic image's second trace);
+    // -1 if it is not known here
     std::int64_t id_of_face(int f)
     {
+      if (f < static_cast<int>(id_by_face.size()) && id_by_face[f] >= 0) return id_by_face[f];
       if (!net.faces.closed[f]) return -1;
       const ClosedFace c = closed_face(f);
       return records.id_of(c.key.origin, c.key.target);
