@@ -188,6 +188,18 @@ def main():
         sel = cracks[:, 0] == typ
         if sel.any():
             print(f"  {name:8s} {int(sel.sum()):6d}  first at fluid time {t_break[sel].min():.4g} s")
+    # bonds broken along the edge of the held outer band (within two of the largest radii):
+    # where the moving rock shears past the fixed boundary, an effect of that boundary
+    if len(cracks):
+        x, y = cracks[:, 3], cracks[:, 4]
+        lo, hi = g["band"], g["size"] - g["band"]
+        edge = np.minimum.reduce([x - lo, hi - x, y - lo, hi - y]) < 0.15
+        where = {"top": edge & (y > hi - 0.15), "bottom": edge & (y < lo + 0.15)}
+        where["sides"] = edge & ~where["top"] & ~where["bottom"]
+        first = f", first at fluid time {t_break[edge].min():.4g} s" if edge.any() else ""
+        print(f"  of all these along the held band's edge (within 0.15 m): {int(edge.sum())} "
+              f"({int((cracks[edge, 1] == 1).sum())} tensile, {int((cracks[edge, 1] == 2).sum())} shear; "
+              + ", ".join(f"{int(v.sum())} {k}" for k, v in where.items()) + ")" + first)
     liner = np.isin(cracks[:, 0], [3, 4])
     if liner.any():
         first = np.argmin(np.where(liner, t_break, np.inf))

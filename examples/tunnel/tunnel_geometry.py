@@ -26,6 +26,7 @@ def parse():
     ap.add_argument("--size", type=float, default=10.0)
     ap.add_argument("--diameter", type=float, default=3.0)
     ap.add_argument("--liner", type=float, default=0.3)
+    ap.add_argument("--band", type=float, default=0.2)  # the held outer band (fixed boundary)
     ap.add_argument("--fault1", type=float, nargs=4, default=[60.0, 70.0, 0.4, 10.0])
     ap.add_argument("--fault2", type=float, nargs=4, default=[125.0, 110.0, 0.2, 8.5])
     ap.add_argument("--rmin", type=float, default=0.05)
@@ -58,7 +59,7 @@ def scene(args):
     f1, a = fault_band(c, c, rl, *args.fault1)
     f2, b = fault_band(c, c, rl, *args.fault2)
     return {"size": args.size, "cx": c, "cy": c, "r_tunnel": rt, "r_liner": rl, "faults": [f1, f2],
-            "A": a, "B": b, "widths": [args.fault1[2], args.fault2[2]]}
+            "A": a, "B": b, "widths": [args.fault1[2], args.fault2[2]], "band": args.band}
 
 
 def main():
@@ -69,7 +70,7 @@ def main():
     elif args.emit == "lammps":
         # variables for the deck: centre, radii, points A and B
         for k, v in [("cx", s["cx"]), ("cy", s["cy"]), ("rt", s["r_tunnel"]), ("rl", s["r_liner"]),
-                     ("size", s["size"]), ("ax", s["A"][0]), ("ay", s["A"][1]), ("bx", s["B"][0]),
+                     ("size", s["size"]), ("band", s["band"]), ("ax", s["A"][0]), ("ay", s["A"][1]), ("bx", s["B"][0]),
                      ("by", s["B"][1])]:
             print(f"-var {k} {v:.6g}", end=" ")
         print()
