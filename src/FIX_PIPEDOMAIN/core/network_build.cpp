@@ -255,43 +255,53 @@ namespace {
     };
     AnchorGroups faces_by_anchor()
     {
-      std::vector<std::pair<int, OwnedFace>> found;
+      // (anchor, traced face f, or -1 - v for void v), in the order found
+      std::vector<std::pair<int, int>> found;
+      found.reserve(net.faces.num_faces() + net.voids.size());
       for (int f = 0; f < net.faces.num_faces(); ++f) {
         if (!net.faces.closed[f]) continue;
         const ClosedFace c = closed_face(f);
         if (c.cls != DOMAIN) continue;
-        const int a = owned_vertex(c.key.origin);
-        if (a >= 0) found.push_back({a, {f, -1, c.key, c.cls, -1}});
+        // the anchor's vertex in the cycle, if a seed (the only one with its tag), or the
+        // seed of its tag (a periodic image's face)
+        const int v = net.graph->origin(net.faces.cycle(f)[c.key.start]);
+        const int a = g.seed[v] ? v : owned_vertex(c.key.origin);
+        if (a >= 0) found.push_back({a, f});
       }
       for (std::size_t vi = 0; vi < net.voids.size(); ++vi) {
         const int a = owned_vertex(void_keys[vi].origin);
-        if (a >= 0)
-          found.push_back({a,
-                           {-1, static_cast<int>(vi), void_keys[vi],
-                            static_cast<FaceClass>(net.voids[vi].face_class), -1}});
+        if (a >= 0) found.push_back({a, -1 - static_cast<int>(vi)});
       }
       return group_by_anchor(found);
     }
 
+    OwnedFace owned_face(int index) const
+    {
+      if (index >= 0) return {index, -1, closed[index].key, closed[index].cls, -1};
+      const int vi = -1 - index;
+      return {-1, vi, void_keys[vi], static_cast<FaceClass>(net.voids[vi].face_class), -1};
+    }
+
     // found as groups by anchor, each in the order found (a counting sort); periodic images
     // trace a face twice: the first traced of each (anchor, target) stays
-    AnchorGroups group_by_anchor(const std::vector<std::pair<int, OwnedFace>> &found) const
+    AnchorGroups group_by_anchor(const std::vector<std::pair<int, int>> &found) const
     {
       std::vector<int> at(g.num_vertices() + 1, 0);
       for (const auto &fa : found) ++at[fa.first + 1];
       for (int v = 0; v < g.num_vertices(); ++v) at[v + 1] += at[v];
-      std::vector<int> fill(at.begin(), at.end() - 1);
-      std::vector<OwnedFace> sorted(found.size());
+      std::vector<int> fill(at.begin(), at.end() - 1), sorted(found.size());
       for (const auto &fa : found) sorted[fill[fa.first]++] = fa.second;
       AnchorGroups groups;
-      groups.first.assign(1, 0);
+      groups.first.reserve(g.num_vertices() + 1);
+      groups.first.push_back(0);
       groups.faces.reserve(sorted.size());
       for (int v = 0; v < g.num_vertices(); ++v) {
         for (int k = at[v]; k < at[v + 1]; ++k) {
+          const OwnedFace o = owned_face(sorted[k]);
           bool twice = false;
           for (std::size_t q = groups.first.back(); q < groups.faces.size() && !twice; ++q)
-            twice = groups.faces[q].key.target == sorted[k].key.target;
-          if (!twice) groups.faces.push_back(sorted[k]);
+            twice = groups.faces[q].key.target == o.key.target;
+          if (!twice) groups.faces.push_back(o);
         }
         groups.first.push_back(static_cast<int>(groups.faces.size()));
       }
@@ -310,6 +320,8 @@ namespace {
       AnchoredFaceLists published;
       std::vector<FaceRecord> now, before; // per anchor; buffers reused over the anchors
       std::vector<std::int64_t> ids;
+      published.faces.reserve(groups.faces.size());
+      owned.reserve(groups.faces.size());
       for (int v = 0; v < g.num_vertices(); ++v) {
         if (groups.first[v] == groups.first[v + 1]) continue;
         OwnedFace *list = groups.faces.data() + groups.first[v];
@@ -373,7 +385,12 @@ namespace {
       net.side_vertex.push_back(u);
       net.side_tag.push_back(g.tag[u]);
       net.side_type.push_back(net.kept_type[HalfEdgeGraph::edge(h)]);
-      auto vit = void_of_half_edge.find(pair_key(g.tag[t], g.tag[u]));
+      // a void's half-edges lie on faces not closed here as domains (open_half_edges, and
+      // the other ranks' alike, or the stitch fails): across a traced domain no lookup
+      const int tw = net.faces.face_of[HalfEdgeGraph::twin(h)];
+      const bool domain_across = tw >= 0 && net.faces.closed[tw] && closed_face(tw).cls == DOMAIN;
+      auto vit = domain_across ? void_of_half_edge.end()
+                               : void_of_half_edge.find(pair_key(g.tag[t], g.tag[u]));
       if (vit != void_of_half_edge.end()) {
         net.side_void.push_back(1);
         net.side_other.push_back(net.voids[vit->second].id);

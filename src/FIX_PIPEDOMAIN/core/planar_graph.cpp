@@ -121,13 +121,18 @@ namespace {
     return box;
   }
 
-  // The (cell, edge) entries of the cells each edge's bounding box covers, grouped by cell.
-  // A counting sort where the grid is not much larger than the entries, a sort otherwise
-  // (two clusters far apart).
-  std::vector<std::pair<std::uint64_t, int>>
-  cell_entries(const std::vector<double> &x, const std::vector<double> &y,
-               const std::vector<GraphEdge> &edges, const std::vector<int> &live,
-               const std::vector<double> &box, CellGrid &grid)
+  // The edges whose bounding boxes cover each cell, grouped by cell: cell c's key is key[c]
+  // and its edges edge[first[c]] .. edge[first[c + 1] - 1], in the order of the live list.
+  struct CellLists {
+    std::vector<std::uint64_t> key;
+    std::vector<int> first, edge;
+  };
+
+  // A counting sort where the grid is not much larger than the entries, a sort of the (cell,
+  // edge) entries otherwise (two clusters far apart).
+  CellLists cell_lists(const std::vector<double> &x, const std::vector<double> &y,
+                       const std::vector<GraphEdge> &edges, const std::vector<int> &live,
+                       const std::vector<double> &box, CellGrid &grid)
   {
     for (int k : live) {
       const auto &e = edges[k];
@@ -135,32 +140,64 @@ namespace {
       grid.xmin = std::min(grid.xmin, box[4 * k]);
       grid.ymin = std::min(grid.ymin, box[4 * k + 2]);
     }
-    std::vector<std::pair<std::uint64_t, int>> entries;
-    entries.reserve(2 * live.size());
+    // per live edge its cells' range (x lo, x hi, y lo, y hi), and the grid's extent
+    std::vector<std::uint32_t> range(4 * live.size());
     std::uint64_t ncx = 1, ncy = 1;
-    for (int k : live) {
-      const double *b = &box[4 * k];
-      const auto cx0 = grid.of(b[0], grid.xmin), cx1 = grid.of(b[1], grid.xmin);
-      const auto cy0 = grid.of(b[2], grid.ymin), cy1 = grid.of(b[3], grid.ymin);
-      ncx = std::max(ncx, cx1 + 1);
-      ncy = std::max(ncy, cy1 + 1);
-      for (auto cx = cx0; cx <= cx1; ++cx)
-        for (auto cy = cy0; cy <= cy1; ++cy) entries.emplace_back((cx << 32) | cy, k);
+    std::size_t nentries = 0;
+    for (std::size_t n = 0; n < live.size(); ++n) {
+      const double *b = &box[4 * live[n]];
+      std::uint32_t *r = &range[4 * n];
+      r[0] = static_cast<std::uint32_t>(grid.of(b[0], grid.xmin));
+      r[1] = static_cast<std::uint32_t>(grid.of(b[1], grid.xmin));
+      r[2] = static_cast<std::uint32_t>(grid.of(b[2], grid.ymin));
+      r[3] = static_cast<std::uint32_t>(grid.of(b[3], grid.ymin));
+      ncx = std::max<std::uint64_t>(ncx, r[1] + 1);
+      ncy = std::max<std::uint64_t>(ncy, r[3] + 1);
+      nentries += static_cast<std::size_t>(r[1] - r[0] + 1) * (r[3] - r[2] + 1);
     }
-    // the product in double: the extents over the cell size may be large
-    if (static_cast<double>(ncx) * static_cast<double>(ncy) > 4.0 * entries.size() + 1024.0) {
-      std::sort(entries.begin(), entries.end());
-      return entries;
-    }
-    auto dense = [&](std::uint64_t key) {
-      return (key >> 32) * ncy + (key & 0xffffffffu);
+    auto for_cells = [&](std::size_t n, auto &&visit) {
+      const std::uint32_t *r = &range[4 * n];
+      for (std::uint64_t cx = r[0]; cx <= r[1]; ++cx)
+        for (std::uint64_t cy = r[2]; cy <= r[3]; ++cy) visit(cx, cy);
     };
-    std::vector<std::size_t> at(ncx * ncy + 1, 0);
-    for (const auto &en : entries) ++at[dense(en.first) + 1];
+    CellLists cells;
+    cells.edge.resize(nentries);
+    // the product in double: the extents over the cell size may be large
+    if (static_cast<double>(ncx) * static_cast<double>(ncy) > 4.0 * nentries + 1024.0) {
+      std::vector<std::pair<std::uint64_t, int>> entries;
+      entries.reserve(nentries);
+      for (std::size_t n = 0; n < live.size(); ++n)
+        for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
+          entries.emplace_back((cx << 32) | cy, live[n]);
+        });
+      std::sort(entries.begin(), entries.end());
+      for (std::size_t q = 0; q < entries.size(); ++q) {
+        if (q == 0 || entries[q].first != entries[q - 1].first) {
+          cells.key.push_back(entries[q].first);
+          cells.first.push_back(static_cast<int>(q));
+        }
+        cells.edge[q] = entries[q].second;
+      }
+      cells.first.push_back(static_cast<int>(entries.size()));
+      return cells;
+    }
+    std::vector<int> at(ncx * ncy + 1, 0);
+    for (std::size_t n = 0; n < live.size(); ++n)
+      for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
+        ++at[cx * ncy + cy + 1];
+      });
     for (std::size_t c = 1; c < at.size(); ++c) at[c] += at[c - 1];
-    std::vector<std::pair<std::uint64_t, int>> grouped(entries.size());
-    for (const auto &en : entries) grouped[at[dense(en.first)]++] = en;
-    return grouped;
+    for (std::size_t c = 0; c + 1 < at.size(); ++c)
+      if (at[c + 1] > at[c]) {
+        cells.key.push_back(((c / ncy) << 32) | (c % ncy));
+        cells.first.push_back(at[c]);
+      }
+    cells.first.push_back(static_cast<int>(nentries));
+    for (std::size_t n = 0; n < live.size(); ++n)
+      for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
+        cells.edge[at[cx * ncy + cy]++] = live[n];
+      });
+    return cells;
   }
 
 } // namespace
@@ -183,18 +220,18 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   // corner
   const std::vector<double> box = bounding_boxes(x, y, edges, live);
   CellGrid grid;
-  const auto entries = cell_entries(x, y, edges, live, box, grid);
+  const CellLists cells = cell_lists(x, y, edges, live, box, grid);
   std::vector<char> loses(ne, 0);
-  for (std::size_t g0 = 0, g1 = 0; g0 < entries.size(); g0 = g1) {
-    while (g1 < entries.size() && entries[g1].first == entries[g0].first) ++g1;
-    for (std::size_t p = g0; p < g1; ++p)
-      for (std::size_t q = p + 1; q < g1; ++q) {
-        const int e = entries[p].second, f = entries[q].second;
+  for (std::size_t c = 0; c < cells.key.size(); ++c) {
+    const int g0 = cells.first[c], g1 = cells.first[c + 1];
+    for (int p = g0; p < g1; ++p)
+      for (int q = p + 1; q < g1; ++q) {
+        const int e = cells.edge[p], f = cells.edge[q];
         if (loses[e] && loses[f]) continue;
         const double *be = &box[4 * e], *bf = &box[4 * f];
         const double lox = std::max(be[0], bf[0]), loy = std::max(be[2], bf[2]);
         if (lox > std::min(be[1], bf[1]) || loy > std::min(be[3], bf[3])) continue;
-        if (grid.key(lox, loy) != entries[g0].first) continue;
+        if (grid.key(lox, loy) != cells.key[c]) continue;
         if (!conflict(x, y, edges[e], edges[f])) continue;
         loses[rank[e] < rank[f] ? f : e] = 1;
       }
