@@ -93,6 +93,7 @@ if(NOT PIPEDOMAIN_LAMMPS_2025)
   # Benchmarks: separate commands (tools/bench-*.sh), not tests
   add_executable(bench_polygon bench/bench_polygon.cpp)
   target_link_libraries(bench_polygon PRIVATE pipedomain_styles)
+  add_executable(bench_memory bench/bench_memory.cpp)
   add_executable(bench_solvers bench/bench_solvers.cpp)
   target_link_libraries(bench_solvers PRIVATE pipedomain_styles)
 endif()

@@ -3,17 +3,19 @@
 # bench_polygon (a bonded packing of 8 m x 8 m, ~104,000 disks: mechanical step, network
 # rebuild, fix pipedomain every step and every 10 steps, memory per disk) and LAMMPS's own
 # bonded granular run (bench/in.native_bonded) on 1 and 2 ranks, ROUNDS rounds of pairs
-# (1 rank, then 2), each ratio taken within a pair; medians over the rounds.
+# (1 rank, then 2), each ratio taken within a pair; medians over the rounds. The machine's
+# memory rates on one core (bench_memory) go with it.
 #   tools/bench-speed.sh [rounds]      (default 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-3}
 tools/setup-debian.sh >/dev/null
 cmake -S . -B build >/dev/null
-cmake --build build -j 2 --target bench_polygon lmp_pipedomain >/dev/null
+cmake --build build -j 2 --target bench_polygon bench_memory lmp_pipedomain >/dev/null
 out=build/bench_speed
 mkdir -p "$out"
 run() { mpirun --oversubscribe --allow-run-as-root -np "$@"; }
+build/bench_memory > "$out/memory.txt"
 for r in $(seq 1 "$rounds"); do
   for np in 1 2; do
     run "$np" build/bench_polygon > "$out/polygon.$r.$np.txt"
@@ -52,6 +54,7 @@ ver = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "liblammps-dev"], cap
                      text=True).stdout
 print(f"machine: {subprocess.run(['nproc'], capture_output=True, text=True).stdout.strip()} cores, {cpu}; LAMMPS {ver}")
 disks, natoms = P[(1, 1)]["disks"], N[(1, 1)][1]
+print("memory, one core: " + open(f"{out}/memory.txt").read().split(" (checksum")[0])
 print(f"packing: {disks:.0f} disks; native lattice: {natoms} disks, 3 bonds per disk; {rounds} rounds\n")
 print("| what | 1 rank | 2 ranks | goal |\n|---|---|---|---|")
 def row(what, f, goal, fmt="{:.3g}"):
