@@ -8,10 +8,11 @@ With several seeds it also tests whether the rank count shifts the results: the 
 differences of log(value) (2 ranks against 1, per seed) against an exact sign-flip
 permutation test (no distribution assumed), and it sets the rank-to-rank difference beside
 the seed-to-seed scatter of each rank count."""
-import itertools
 import math
 import statistics
 import sys
+
+from tunnel_runs import sign_flip_p
 
 TIMES = [100, 1000, 10000, 30000, 100000]  # s of fluid time (the deck's picture times)
 
@@ -63,14 +64,6 @@ for t in TIMES:
     v = ratio[t]
     if v:
         print(f"  t={t:g} s: " + ", ".join(f"{x:.2f}" for x in v) + f"  (median {statistics.median(v):.2f})")
-
-
-def sign_flip_p(d):
-    """two-sided p of the mean of d under random signs (exact: every sign pattern)"""
-    obs = abs(sum(d))
-    hits = sum(1 for signs in itertools.product((1, -1), repeat=len(d))
-               if abs(sum(x * g for x, g in zip(d, signs))) >= obs - 1e-12)
-    return hits / 2 ** len(d)
 
 
 def log_stats(name, pick):

@@ -9,13 +9,11 @@ reads series.TAG.dat, cracks.TAG.dump, map.TAG.*.vtk; writes fig_pressure.TAG.pn
 fig_cracks.TAG.png, fig_series.TAG.png."""
 import glob
 import math
-import subprocess
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
-import json
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -24,6 +22,7 @@ from matplotlib.patches import Circle, Polygon
 
 sys.path.insert(0, "../../tools")
 from plot_domains import read_vtk  # noqa: E402
+from tunnel_runs import band_edge, break_times, geometry, last_frame, liner_near, series  # noqa: E402
 
 MATERIAL = {1: "rock", 2: "fault", 3: "liner", 4: "junction"}
 MONITORS = ["above A", "above B", "crown", "right wall", "left wall", "invert"]
@@ -32,12 +31,6 @@ MONITORS = ["above A", "above B", "crown", "right wall", "left wall", "invert"]
 def save(fig, name):
     fig.savefig(name, metadata={"Software": None})
     plt.close(fig)
-
-
-def geometry(extra):
-    out = subprocess.run([sys.executable, "tunnel_geometry.py", "--emit", "json"] + extra, check=True,
-                         capture_output=True, text=True).stdout
-    return json.loads(out)
 
 
 def outline(ax, g):
@@ -51,30 +44,13 @@ def outline(ax, g):
         ax.annotate(name, (x, y), xytext=(4, 4), textcoords="offset points", fontsize=9, fontweight="bold")
 
 
-def series(tag):
-    d = np.loadtxt(f"series.{tag}.dat", comments="#")
-    return {"step": d[:, 0], "t": d[:, 1], "intact": d[:, 2], "tensile": d[:, 3], "shear": d[:, 4],
-            "inflow": d[:, 5], "pmean": d[:, 6], "balance": d[:, 7], "monitors": d[:, 8:14],
-            "domains": d[:, 14], "rebuilds": d[:, 15], "capped": d[:, 16]}
-
-
-def last_frame(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: NUMBER OF ENTRIES")]
-    i = starts[-1]
-    n = int(lines[i + 1])
-    rows = [list(map(float, l.split())) for l in lines[i + 7:i + 7 + n]]
-    return np.array(rows).reshape(-1, 5)    # type, status, break_step, break_x, break_y
-
-
 def main():
     tag, extra = sys.argv[1], sys.argv[2:]
     g = geometry(extra)
     s = series(tag)
     cracks = last_frame(f"cracks.{tag}.dump")
     # fluid time of each break: the series' fluid time at its step
-    t_break = np.interp(cracks[:, 2], s["step"], s["t"]) if len(cracks) else np.array([])
+    t_break = break_times(cracks, s)
 
     # ---- pressure maps (Figs. 4B-F) ----
     maps = sorted(glob.glob(f"map.{tag}.*.vtk"), key=lambda p: float(p.split(".")[-2]))
@@ -191,11 +167,7 @@ def main():
     # bonds broken along the edge of the held outer band (within two of the largest radii):
     # where the moving rock shears past the fixed boundary, an effect of that boundary
     if len(cracks):
-        x, y = cracks[:, 3], cracks[:, 4]
-        lo, hi = g["band"], g["size"] - g["band"]
-        edge = np.minimum.reduce([x - lo, hi - x, y - lo, hi - y]) < 0.15
-        where = {"top": edge & (y > hi - 0.15), "bottom": edge & (y < lo + 0.15)}
-        where["sides"] = edge & ~where["top"] & ~where["bottom"]
+        edge, where = band_edge(cracks, g)
         first = f", first at fluid time {t_break[edge].min():.4g} s" if edge.any() else ""
         print(f"  of all these along the held band's edge (within 0.15 m): {int(edge.sum())} "
               f"({int((cracks[edge, 1] == 1).sum())} tensile, {int((cracks[edge, 1] == 2).sum())} shear; "
@@ -208,10 +180,10 @@ def main():
         da = [math.hypot(x - g[p][0], y - g[p][1]) for p in ("A", "B")]
         print(f"first liner damage: fluid time {t_break[first]:.4g} s at ({x:.3f}, {y:.3f}), polar angle "
               f"{ang:.1f} deg, {da[0]:.2f} m from A, {da[1]:.2f} m from B")
-        for p, pt in (("A", g["A"]), ("B", g["B"])):
-            near = liner & (np.hypot(cracks[:, 3] - pt[0], cracks[:, 4] - pt[1]) < 0.6)
-            if near.any():
-                print(f"  liner damage within 0.6 m of {p}: first at {t_break[near].min():.4g} s, {int(near.sum())} bonds")
+        for p in ("A", "B"):
+            t_first, count = liner_near(cracks, t_break, g[p])
+            if count:
+                print(f"  liner damage within 0.6 m of {p}: first at {t_first:.4g} s, {count} bonds")
             else:
                 print(f"  no liner damage within 0.6 m of {p}")
     else:

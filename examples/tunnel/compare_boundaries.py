@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""The held outer band against rollers on the 20 MPa tunnel, per packing (seed), from
+ranks/series.s<seed>.np1.dat and ranks/cracks.s<seed>.np1.dump (run_ranks.sh, the held band)
+and ranks/*.s<seed>.rollers.* (run_boundaries.sh), at the end of the runs (1e5 s).
+
+    compare_boundaries.py 1 2 3      (from examples/tunnel/ranks)
+
+Per seed: the broken bonds, those along the band's edge (within 0.15 m: top, sides) and
+elsewhere, the liner's first damage and its first damage within 0.6 m of B, the tunnel's
+inflow, and the mechanical steps. With several seeds, whether the boundary shifts them: the
+paired differences of log(value) (rollers against held, per seed) against an exact sign-flip
+permutation test."""
+import math
+import statistics
+import sys
+
+import numpy as np
+
+from tunnel_runs import LINER, band_edge, break_times, geometry, last_frame, liner_near, series, sign_flip_p
+
+
+def summary(tag, g):
+    s = series(tag)
+    cracks = last_frame(f"cracks.{tag}.dump")
+    t_break = break_times(cracks, s)
+    edge, where = band_edge(cracks, g) if len(cracks) else (np.zeros(0, bool), {"top": [], "sides": []})
+    liner = np.isin(cracks[:, 0], LINER) if len(cracks) else np.zeros(0, bool)
+    return {"breaks": len(cracks), "top": int(np.sum(where["top"])), "sides": int(np.sum(where["sides"])),
+            "elsewhere": int(len(cracks) - np.sum(edge)),
+            "liner": t_break[liner].min() if liner.any() else float("nan"),
+            "B": liner_near(cracks, t_break, g["B"])[0] if len(cracks) else float("nan"),
+            "inflow": s["inflow"][-1], "steps": s["step"][-1]}
+
+
+g = geometry()
+seeds = sys.argv[1:] or ["1", "2", "3"]
+runs = {(s, b): summary(f"s{s}.{tag}", g) for s in seeds for b, tag in (("held", "np1"), ("rollers", "rollers"))}
+print("the 20 MPa tunnel at 1e5 s: held band against rollers, one rank, per packing")
+cols = ["breaks", "top", "sides", "elsewhere", "liner", "B", "inflow", "steps"]
+heads = ["broken", "band top", "band sides", "elsewhere", "liner 1st (s)", "near B (s)", "inflow", "steps"]
+print(f"{'seed':>4} {'boundary':>8} " + " ".join(f"{h:>13}" for h in heads))
+for s in seeds:
+    for b in ("held", "rollers"):
+        r = runs[(s, b)]
+        print(f"{s:>4} {b:>8} " + " ".join(f"{r[c]:13.4g}" for c in cols))
+if len(seeds) >= 3:
+    print("\nrollers over held, per seed: median ratio, and p of the paired log-differences (sign flip)")
+    for c, h in zip(cols, heads):
+        d = [math.log(runs[(s, "rollers")][c] / runs[(s, "held")][c]) for s in seeds
+             if runs[(s, "held")][c] > 0 and runs[(s, "rollers")][c] > 0]
+        if len(d) >= 3:
+            print(f"  {h:>13}: {math.exp(statistics.median(d)):6.2f}  p = {sign_flip_p(d):.3f}  ({len(d)} seeds)")
+    print("(the first liner damage and the damage near B: seeds without one are left out)")

@@ -1,0 +1,66 @@
+"""What the tunnel's scripts read from a run of in.tunnel: the scene's geometry, the series,
+the last frame of the cracks dump, the liner's first damage, the breaks along the held band's
+edge, and an exact sign-flip test for paired runs over several packings."""
+import itertools
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+LINER = [3, 4]  # bond types of the liner and of its junctions with rock and faults
+
+
+def geometry(extra=()):
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tunnel_geometry.py")
+    out = subprocess.run([sys.executable, script, "--emit", "json"] + list(extra), check=True,
+                         capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def series(tag):
+    d = np.loadtxt(f"series.{tag}.dat", comments="#")
+    return {"step": d[:, 0], "t": d[:, 1], "intact": d[:, 2], "tensile": d[:, 3], "shear": d[:, 4],
+            "inflow": d[:, 5], "pmean": d[:, 6], "balance": d[:, 7], "monitors": d[:, 8:14],
+            "domains": d[:, 14], "rebuilds": d[:, 15], "capped": d[:, 16]}
+
+
+def last_frame(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: NUMBER OF ENTRIES")]
+    i = starts[-1]
+    n = int(lines[i + 1])
+    rows = [list(map(float, l.split())) for l in lines[i + 7:i + 7 + n]]
+    return np.array(rows).reshape(-1, 5)    # type, status, break_step, break_x, break_y
+
+
+def break_times(cracks, s):
+    """the fluid time of each break: the series' fluid time at its step"""
+    return np.interp(cracks[:, 2], s["step"], s["t"]) if len(cracks) else np.array([])
+
+
+def band_edge(cracks, g, reach=0.15):
+    """breaks within reach (two of the largest radii) of the held band's inner edge, where the
+    moving rock meets the fixed boundary: masks for all of them and by edge"""
+    x, y = cracks[:, 3], cracks[:, 4]
+    lo, hi = g["band"], g["size"] - g["band"]
+    edge = np.minimum.reduce([x - lo, hi - x, y - lo, hi - y]) < reach
+    where = {"top": edge & (y > hi - reach), "bottom": edge & (y < lo + reach)}
+    where["sides"] = edge & ~where["top"] & ~where["bottom"]
+    return edge, where
+
+
+def liner_near(cracks, t_break, point, radius=0.6):
+    """the first fluid time of a liner break within radius of point, and their number"""
+    near = np.isin(cracks[:, 0], LINER) & (np.hypot(cracks[:, 3] - point[0], cracks[:, 4] - point[1]) < radius)
+    return (t_break[near].min() if near.any() else float("nan")), int(near.sum())
+
+
+def sign_flip_p(d):
+    """two-sided p of the mean of d under random signs (exact: every sign pattern)"""
+    obs = abs(sum(d))
+    hits = sum(1 for signs in itertools.product((1, -1), repeat=len(d))
+               if abs(sum(x * g for x, g in zip(d, signs))) >= obs - 1e-12)
+    return hits / 2 ** len(d)
