@@ -44,10 +44,16 @@ for s in seeds:
         r = runs[(s, b)]
         print(f"{s:>4} {b:>8} " + " ".join(f"{r[c]:13.4g}" for c in cols))
 if len(seeds) >= 3:
-    print("\nrollers over held, per seed: median ratio, and p of the paired log-differences (sign flip)")
+    print("\nrollers against held, per seed, and p of the paired differences (exact sign flip):")
+    print("counts by their differences (zeros included), the rest by log ratios")
     for c, h in zip(cols, heads):
-        d = [math.log(runs[(s, "rollers")][c] / runs[(s, "held")][c]) for s in seeds
-             if runs[(s, "held")][c] > 0 and runs[(s, "rollers")][c] > 0]
-        if len(d) >= 3:
-            print(f"  {h:>13}: {math.exp(statistics.median(d)):6.2f}  p = {sign_flip_p(d):.3f}  ({len(d)} seeds)")
-    print("(the first liner damage and the damage near B: seeds without one are left out)")
+        pairs = [(runs[(s, "held")][c], runs[(s, "rollers")][c]) for s in seeds]
+        if c in ("breaks", "top", "sides", "elsewhere", "steps"):
+            d = [b - a for a, b in pairs]
+            print(f"  {h:>13}: sum {sum(a for a, _ in pairs):9.4g} -> {sum(b for _, b in pairs):9.4g}, "
+                  f"median difference {statistics.median(d):+9.4g}, p = {sign_flip_p(d):.3f} ({len(d)} seeds)")
+        else:
+            d = [math.log(b / a) for a, b in pairs if a > 0 and b > 0]
+            if len(d) >= 3:
+                print(f"  {h:>13}: median ratio {math.exp(statistics.median(d)):6.2f}, "
+                      f"p = {sign_flip_p(d):.3f} ({len(d)} seeds with both)")
