@@ -23,12 +23,12 @@ def summary(tag, g):
     s = series(tag)
     cracks = last_frame(f"cracks.{tag}.dump")
     t_break = break_times(cracks, s)
-    edge, where = band_edge(cracks, g) if len(cracks) else (np.zeros(0, bool), {"top": [], "sides": []})
-    liner = np.isin(cracks[:, 0], LINER) if len(cracks) else np.zeros(0, bool)
-    return {"breaks": len(cracks), "top": int(np.sum(where["top"])), "sides": int(np.sum(where["sides"])),
-            "elsewhere": int(len(cracks) - np.sum(edge)),
+    edge, where = band_edge(cracks, g)  # (an empty frame gives empty masks)
+    liner = np.isin(cracks[:, 0], LINER)
+    return {"breaks": len(cracks), "top": int(where["top"].sum()), "sides": int(where["sides"].sum()),
+            "elsewhere": int(len(cracks) - edge.sum()),
             "liner": t_break[liner].min() if liner.any() else float("nan"),
-            "B": liner_near(cracks, t_break, g["B"])[0] if len(cracks) else float("nan"),
+            "B": liner_near(cracks, t_break, g["B"])[0],
             "inflow": s["inflow"][-1], "steps": s["step"][-1]}
 
 

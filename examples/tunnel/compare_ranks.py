@@ -12,20 +12,15 @@ import math
 import statistics
 import sys
 
-from tunnel_runs import sign_flip_p
+from tunnel_runs import series, sign_flip_p
 
 TIMES = [100, 1000, 10000, 30000, 100000]  # s of fluid time (the deck's picture times)
 
 
-def series(path):
-    rows = []
-    for line in open(path):
-        if line.startswith("#"):
-            continue
-        f = line.split()
-        # TimeStep v_t_fluid c_bp[1] c_bp[2] c_bp[3] v_inflow ...
-        rows.append((float(f[1]), float(f[3]) + float(f[4]), float(f[5])))
-    return rows
+def rows_of(tag):
+    """(fluid time, broken bonds, inflow) per line of the run's series"""
+    s = series(tag)
+    return [(float(t), float(b), float(q)) for t, b, q in zip(s["t"], s["tensile"] + s["shear"], s["inflow"])]
 
 
 def at(rows, t):
@@ -48,7 +43,7 @@ seeds = sys.argv[1:] or ["1", "2", "3"]
 print("broken bonds (tensile + shear) and inflow into the tunnel (m^2/s) at fluid time t, 20 MPa")
 print(f"{'seed':>4} {'ranks':>5} {'first break (s)':>16} " +
       " ".join(f"{'t=' + format(t, 'g'):>14}" for t in TIMES))
-runs_of = {s: {n: series(f"series.s{s}.np{n}.dat") for n in (1, 2)} for s in seeds}
+runs_of = {s: {n: rows_of(f"s{s}.np{n}") for n in (1, 2)} for s in seeds}
 ratio = {t: [] for t in TIMES}
 for s in seeds:
     runs = runs_of[s]

@@ -22,7 +22,7 @@ from matplotlib.patches import Circle, Polygon
 
 sys.path.insert(0, "../../tools")
 from plot_domains import read_vtk  # noqa: E402
-from tunnel_runs import band_edge, break_times, geometry, last_frame, liner_near, series  # noqa: E402
+from tunnel_runs import LINER, band_edge, break_times, geometry, last_frame, liner_near, series  # noqa: E402
 
 MATERIAL = {1: "rock", 2: "fault", 3: "liner", 4: "junction"}
 MONITORS = ["above A", "above B", "crown", "right wall", "left wall", "invert"]
@@ -133,7 +133,7 @@ def main():
 
     # ---- the liner's damage: where on its circumference and when ----
     fig, ax = plt.subplots(figsize=(7, 4), constrained_layout=True)
-    liner_sel = np.isin(cracks[:, 0], [3, 4])
+    liner_sel = np.isin(cracks[:, 0], LINER)
     ang_all = np.degrees(np.arctan2(cracks[:, 4] - g["cy"], cracks[:, 3] - g["cx"]))
     for typ, mk in ((3, "^"), (4, "D")):
         for status, colour, mode in ((1, "tab:red", "tensile"), (2, "tab:blue", "shear")):
@@ -172,7 +172,7 @@ def main():
         print(f"  of all these along the held band's edge (within 0.15 m): {int(edge.sum())} "
               f"({int((cracks[edge, 1] == 1).sum())} tensile, {int((cracks[edge, 1] == 2).sum())} shear; "
               + ", ".join(f"{int(v.sum())} {k}" for k, v in where.items()) + ")" + first)
-    liner = np.isin(cracks[:, 0], [3, 4])
+    liner = np.isin(cracks[:, 0], LINER)
     if liner.any():
         first = np.argmin(np.where(liner, t_break, np.inf))
         x, y = cracks[first, 3], cracks[first, 4]
