@@ -265,13 +265,19 @@ TEST(BondParallel, MaterialFilesAreFoundInLammpsPotentialsAndInThePackage)
 
 // The bond style keeps each bond-list entry's slot and state from one neighbour-list build or
 // set-up to the next. A run split into several, with run 0 between (the coupled column's
-// stages) and the atoms re-sorted at every set-up and often in the run, must give the
-// one-run trajectory to the bit.
+// stages) and the atoms re-sorted at every set-up and every 10 steps in the run, must give
+// the one-run trajectory to the bit. The atoms' order is the order in which their bond forces
+// are summed, so both runs must sort at the same steps: LAMMPS sorts at every set-up, and in a
+// run at the first neighbour-list build due after a multiple of 10 steps. With a build every
+// step (check no) that is the multiple itself, where the split runs end: with builds only
+// when atoms moved far enough the one run sorts a few steps later, and its sums differ from
+// the split run's in the last bit.
 TEST(BondParallel, SplitRunsEqualOneRunBitwise)
 {
   auto positions = [](const std::vector<std::string> &runs) {
     LammpsSession s;
     moving_lattice(s, "0.6", 10, "2e8 1e8", "1e26", "87287");
+    s.cmd("neigh_modify every 1 delay 0 check no");
     s.cmds(runs);
     std::vector<double> out(3 * s.lmp->atom->natoms, 0.0);
     for (int i = 0; i < s.lmp->atom->nlocal; ++i)

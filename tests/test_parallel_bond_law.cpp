@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace pipedomain;
 
@@ -205,4 +206,33 @@ TEST(ParallelBondLaw, ValidateNamesTheProblem)
   p = rock();
   p.friction_angle = 95;
   EXPECT_NE(p.validate().find("friction"), std::string::npos);
+}
+
+// The bond's rotation per step by atan's series (rotation_angle) against atan2 of the same
+// sine and cosine: rotations from 1e-14 to 1e-3 rad about random directions, both signs,
+// within one unit in the last place; atan2 itself beyond the series' range; odd; zero at
+// zero (a bond re-evaluated where it is stays where it is).
+TEST(ParallelBondLaw, RotationAngleIsAtan2WithinOneUlp)
+{
+  std::mt19937_64 gen(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), decade(-14.0, -3.0);
+  int differ = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double angle = std::copysign(std::pow(10.0, decade(gen)), unit(gen));
+    const double theta = M_PI * unit(gen);
+    const double ax = std::cos(theta), ay = std::sin(theta);
+    const double bx = std::cos(theta + angle), by = std::sin(theta + angle);
+    const double sine = ax * by - ay * bx, cosine = ax * bx + ay * by;
+    const double fast = rotation_angle(sine, cosine), ref = std::atan2(sine, cosine);
+    const double ulp = std::nextafter(std::fabs(ref), INFINITY) - std::fabs(ref);
+    ASSERT_LE(std::fabs(fast - ref), ulp) << "sine " << sine << " cosine " << cosine;
+    EXPECT_EQ(rotation_angle(-sine, cosine), -fast);
+    differ += fast != ref;
+  }
+  RecordProperty("differ_by_one_ulp", differ);
+  for (double a : {2e-3, 0.1, 1.0, 3.0, -2.5})
+    EXPECT_EQ(rotation_angle(std::sin(a), std::cos(a)), std::atan2(std::sin(a), std::cos(a)));
+  EXPECT_EQ(rotation_angle(0.0, 1.0), 0.0);
+  EXPECT_EQ(rotation_angle(1e-5, -1.0), std::atan2(1e-5, -1.0)); // turned back: atan2
 }

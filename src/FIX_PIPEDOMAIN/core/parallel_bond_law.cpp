@@ -52,12 +52,22 @@ ParallelBondState initial_state(double dx, double dy)
   return s;
 }
 
+double rotation_angle(double sine, double cosine)
+{
+  // |x| <= 2^-10: the series' first omitted term, x^7 / 7, is below 2^-60 |x|
+  if (cosine > 0.0 && std::fabs(sine) <= 0x1p-10 * cosine) {
+    const double x = sine / cosine, x2 = x * x;
+    return x - x * x2 * (1.0 / 3.0 - 0.2 * x2);
+  }
+  return std::atan2(sine, cosine);
+}
+
 double advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j)
 {
   const double d = std::sqrt(dx * dx + dy * dy);
   const double nx = dx / d, ny = dy / d;
   // signed rotation of the bond direction since the last evaluation
-  const double dphi = std::atan2(s.nx * ny - s.ny * nx, s.nx * nx + s.ny * ny);
+  const double dphi = rotation_angle(s.nx * ny - s.ny * nx, s.nx * nx + s.ny * ny);
   s.alpha_i += dtheta_i - dphi;
   s.alpha_j += dtheta_j - dphi;
   s.nx = nx;
@@ -80,9 +90,8 @@ BondConstants bond_constants(const ParallelBondParams &p, double r1, double r2, 
   c.kn_a = b.kn * b.area;
   c.ks_a = b.ks * b.area;
   c.kn_i = b.kn * b.inertia;
-  c.area = b.area;
-  c.radius = b.radius;
-  c.inertia = b.inertia;
+  c.inv_area = 1.0 / b.area;
+  c.bending = b.radius / b.inertia;
   return c;
 }
 
@@ -112,9 +121,9 @@ namespace {
     if (outputs & ENERGY)
       r.energy = 0.5 * (r.fn * r.fn / c.kn_a + r.fs * r.fs / c.ks_a + r.moment * r.moment / c.kn_i);
 
-    const double sigma_n = r.fn / c.area;
-    r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * c.radius / c.inertia;
-    r.tau = std::fabs(r.fs) / c.area;
+    const double sigma_n = r.fn * c.inv_area;
+    r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * c.bending;
+    r.tau = std::fabs(r.fs) * c.inv_area;
     r.shear_strength = shear_strength(t, sigma_n);
     if (outputs & STRENGTH_RATIO) {
       // With a large friction angle tension can drive tau_c to zero or below (doc/theory.md

@@ -64,6 +64,12 @@ struct ParallelBondState {
 // Start a bond stress-free in the current geometry; dx, dy = x_j - x_i.
 ParallelBondState initial_state(double dx, double dy);
 
+// The angle atan2(sine, cosine) of a rotation given by its sine and cosine (any common
+// scale). A bond turns by far less than 1e-3 rad per step: there it is atan's series to x^5,
+// x = sine / cosine, within one unit in the last place of atan2 and about ten times cheaper;
+// atan2 itself beyond.
+double rotation_angle(double sine, double cosine);
+
 // Bring the state to the current geometry. dtheta_k = omega_k dt of this step (zero when
 // re-evaluating without motion, e.g. in LAMMPS's setup). Idempotent in positions. Returns
 // the bond's length; the state then holds its direction.
@@ -74,9 +80,10 @@ double advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i
 // bond-list entry) instead of deriving it, with four divisions, on every call. The same
 // expressions as evaluate_bond's: results are equal to the bit.
 struct BondConstants {
-  double li = 0.0, lj = 0.0;                      // lever arms l_i, l_j
-  double kn_a = 0.0, ks_a = 0.0, kn_i = 0.0;      // kn A, ks A, kn I
-  double area = 0.0, radius = 0.0, inertia = 0.0; // of the section
+  double li = 0.0, lj = 0.0;                 // lever arms l_i, l_j
+  double kn_a = 0.0, ks_a = 0.0, kn_i = 0.0; // kn A, ks A, kn I
+  // the section's 1 / A and R / I: stresses by products, no division per bond and step
+  double inv_area = 0.0, bending = 0.0;
 };
 BondConstants bond_constants(const ParallelBondParams &p, double r1, double r2, double d0);
 
