@@ -91,6 +91,53 @@ TEST(PolygonGeometry, SquareFarFromOriginKeepsDigits)
   EXPECT_NEAR(polygon_geometry(4, xr, yr).area, -exact, 1e-20);
 }
 
+// What the parallel build classifies faces by (classify_polygon: the area and a perimeter
+// bound, the perimeter only for nearly flat faces) against classify_face of the full geometry:
+// random star polygons, the same flattened towards zero area (down to 1e-18 of the
+// perimeter squared, either side of the 1e-12 threshold), trees walked both ways (area 0), and
+// each in both orientations. The classes must agree, and the areas to the bit.
+TEST(PolygonGeometry, ClassFromAreaAndPerimeterBoundIsTheFullGeometrysClass)
+{
+  std::srand(5);
+  auto uniform = [] {
+    return std::rand() / (RAND_MAX + 1.0);
+  };
+  VoidRule rule;
+  rule.max_vertices = 8;
+  rule.max_area = 0.5;
+  int flat = 0, checked = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int n = 3 + trial % 10;
+    const double squash = trial % 4 == 0 ? std::pow(10.0, -18.0 * uniform()) : 1.0;
+    std::vector<double> x(n), y(n);
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * M_PI * (k + 0.8 * uniform()) / n, r = 0.2 + uniform();
+      x[k] = 1e3 + r * std::cos(a);
+      y[k] = -5e2 + squash * r * std::sin(a);
+    }
+    if (trial % 7 == 0) // a path walked out and back: the outside of a tree
+      for (int k = 0; k < n / 2; ++k) {
+        x[n - 1 - k] = x[k + 1];
+        y[n - 1 - k] = y[k + 1];
+      }
+    for (int dir = 0; dir < 2; ++dir) {
+      if (dir) {
+        std::reverse(x.begin(), x.end());
+        std::reverse(y.begin(), y.end());
+      }
+      const PolygonGeometry g = polygon_geometry(n, x.data(), y.data());
+      ASSERT_EQ(polygon_area(n, x.data(), y.data()).area, g.area);
+      EXPECT_EQ(classify_polygon(n, x.data(), y.data(), rule),
+                classify_face(n, g.area, g.perimeter, rule))
+          << "trial " << trial << " area " << g.area << " perimeter " << g.perimeter;
+      flat += g.area <= 1e-12 * g.perimeter * g.perimeter;
+      ++checked;
+    }
+  }
+  EXPECT_GT(flat, 500); // the threshold is exercised
+  EXPECT_GT(checked - flat, 3000);
+}
+
 TEST(DomainNetwork, HexLatticeTrianglesExact)
 {
   const int nx = 20, ny = 15;

@@ -114,10 +114,13 @@ void FixPipedomainNetwork::init()
 // broke or formed, contacts opened, commands between runs) and re-mapped otherwise.
 void FixPipedomainNetwork::setup_post_neighbor()
 {
-  if (!built() || pipe_signature() != signature)
+  const std::uint64_t now = pipe_signature();
+  if (!built() || now != signature) {
     rebuild();
-  else
+    signature = now;
+  } else {
     remap();
+  }
 }
 
 void FixPipedomainNetwork::post_neighbor()

@@ -79,7 +79,8 @@ class FixPipedomainNetwork : public Fix {
   // areas of the owned domains from the current positions; with full also their centroids
   // and perimeters. Either way side_xy gets the positions of the sides' vertices.
   void geometry(bool full);
-  // for benchmarks: a full rebuild now (collective)
+  // for benchmarks: a full rebuild now, of an unchanged pipe set (collective); what a rebuild
+  // adds to the re-neighbouring step, which computes the pipe signature either way
   void rebuild_now() { rebuild(); }
 
   // ---- the network on this rank ----
@@ -121,7 +122,7 @@ class FixPipedomainNetwork : public Fix {
 
   bigint topology, mapping;    // versions: rebuilds and re-maps so far
   std::vector<double> dom_ref; // first vertex of each domain at the last re-map (x, y)
-  std::uint64_t signature;     // of the pipe set at the last rebuild
+  std::uint64_t signature;     // of the pipe set at the last rebuild (setup_post_neighbor)
   double edge_max;             // longest pipe at the last rebuild
   double cutmin_all;           // smallest ghost cutoff over the ranks at the last rebuild
 
@@ -134,6 +135,7 @@ class FixPipedomainNetwork : public Fix {
   struct LocalGraph {
     std::vector<int> vertices, vertex_of; // vertex -> atom, atom -> vertex (-1: none)
     pipedomain::RankGraph graph;
+    std::vector<double> length; // per edge of the graph
   };
   class AtomFaceRecords;
   void rebuild();

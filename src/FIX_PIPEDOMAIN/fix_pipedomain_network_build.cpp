@@ -129,7 +129,6 @@ void FixPipedomainNetwork::rebuild()
 
   ++topology;
   ++mapping;
-  signature = pipe_signature();
   if (comm->me == 0 && topology == 1)
     utils::logmesg(lmp,
                    "Pipe-domain network of compute {}: {} domains (largest {} vertices), {} voids "
@@ -195,8 +194,12 @@ FixPipedomainNetwork::LocalGraph FixPipedomainNetwork::collect_edges()
       g.edge_type.push_back(CONTACT_PIPE);
     }
   double lmax_here = 0.0;
-  for (const auto &e : g.edges)
-    lmax_here = std::max(lmax_here, std::hypot(g.x[e.v] - g.x[e.u], g.y[e.v] - g.y[e.u]));
+  lg.length.resize(g.edges.size());
+  for (std::size_t k = 0; k < g.edges.size(); ++k) {
+    const GraphEdge &e = g.edges[k];
+    lg.length[k] = std::hypot(g.x[e.v] - g.x[e.u], g.y[e.v] - g.y[e.u]);
+    lmax_here = std::max(lmax_here, lg.length[k]);
+  }
   MPI_Allreduce(&lmax_here, &edge_max, 1, MPI_DOUBLE, MPI_MAX, world);
   return lg;
 }
@@ -237,9 +240,8 @@ void FixPipedomainNetwork::rank_edges(LocalGraph &lg)
   g.rank.resize(g.edges.size());
   for (std::size_t e = 0; e < g.edges.size(); ++e) {
     const int u = g.edges[e].u, v = g.edges[e].v;
-    const double d = std::hypot(g.x[v] - g.x[u], g.y[v] - g.y[u]);
     const double radii = atom->radius[lg.vertices[u]] + atom->radius[lg.vertices[v]];
-    g.rank[e].priority = d / radii + (g.edge_type[e] == CONTACT_PIPE ? 10.0 : 0.0);
+    g.rank[e].priority = lg.length[e] / radii + (g.edge_type[e] == CONTACT_PIPE ? 10.0 : 0.0);
     g.rank[e].key = pair_signature(g.tag[u], g.tag[v]);
   }
 }

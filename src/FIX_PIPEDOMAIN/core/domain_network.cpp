@@ -56,6 +56,7 @@ DomainNetwork build_domain_network(const std::vector<double> &x, const std::vect
   for (std::size_t v = 0; v < x.size(); ++v)
     params.slots = std::max(params.slots, g.partner_first[v + 1] - g.partner_first[v]);
   params.shell.cutoff = params.shell.edge_max = INFINITY;
+  params.face_geometry = true;
   SerialExchange serial;
   MemoryFaceRecords records;
   RankNetwork rn = build_rank_network(g, params, serial, records);

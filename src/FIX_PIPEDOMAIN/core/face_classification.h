@@ -8,6 +8,8 @@
 #ifndef PIPEDOMAIN_FACE_CLASSIFICATION_H
 #define PIPEDOMAIN_FACE_CLASSIFICATION_H
 
+#include "polygon_geometry.h"
+
 #include <limits>
 
 namespace pipedomain {
@@ -27,6 +29,19 @@ inline FaceClass classify_face(int n, double area, double perimeter, const VoidR
   if (area <= 1e-12 * perimeter * perimeter) return OUTER;
   if (n > rule.max_vertices || area > rule.max_area) return CAVITY;
   return DOMAIN;
+}
+
+// classify_face of the polygon's own area and perimeter, from its vertices: the area and the
+// perimeter's bound (polygon_area) settle every face but a nearly flat one, which gets its
+// perimeter. The bound is at least the perimeter, to within hypot's last bit: the factor 2
+// covers that.
+inline FaceClass classify_polygon(int n, const double *x, const double *y, const VoidRule &rule)
+{
+  const PolygonArea a = polygon_area(n, x, y);
+  if (a.area > 2e-12 * a.perimeter_bound * a.perimeter_bound)
+    return n > rule.max_vertices || a.area > rule.max_area ? CAVITY : DOMAIN;
+  const PolygonGeometry g = polygon_geometry(n, x, y);
+  return classify_face(n, g.area, g.perimeter, rule);
 }
 
 } // namespace pipedomain

@@ -107,7 +107,7 @@ namespace {
       net.graph.emplace(g.x, g.y, net.kept);
       net.faces = trace_faces(*net.graph, g.complete, g.seed);
       net.face_class.assign(net.faces.num_faces(), 0);
-      net.face_geometry.resize(net.faces.num_faces());
+      if (params.face_geometry) net.face_geometry.resize(net.faces.num_faces());
       closed.assign(net.faces.num_faces(), ClosedFace{FaceKey{}, {}});
     }
 
@@ -127,15 +127,19 @@ namespace {
         px[k] = g.x[v];
         py[k] = g.y[v];
       }
-      const PolygonGeometry geo = polygon_geometry(n, px.data(), py.data());
-      const ClosedFace c{face_key(n, cyc.data()),
-                         classify_face(n, geo.area, geo.perimeter, params.rule)};
-      if (f >= static_cast<int>(net.face_class.size())) { // traced after planar_faces
-        net.face_class.resize(f + 1, 0);
-        net.face_geometry.resize(f + 1);
+      FaceClass cls;
+      if (params.face_geometry) {
+        if (f >= static_cast<int>(net.face_geometry.size())) net.face_geometry.resize(f + 1);
+        const PolygonGeometry &geo = net.face_geometry[f] =
+            polygon_geometry(n, px.data(), py.data());
+        cls = classify_face(n, geo.area, geo.perimeter, params.rule);
+      } else {
+        cls = classify_polygon(n, px.data(), py.data(), params.rule);
       }
+      const ClosedFace c{face_key(n, cyc.data()), cls};
+      if (f >= static_cast<int>(net.face_class.size())) // traced after planar_faces
+        net.face_class.resize(f + 1, 0);
       net.face_class[f] = static_cast<char>(c.cls);
-      net.face_geometry[f] = geo;
       if (f >= static_cast<int>(closed.size())) closed.resize(f + 1, ClosedFace{FaceKey{}, {}});
       closed[f] = c;
       return c;

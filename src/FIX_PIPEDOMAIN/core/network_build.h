@@ -144,8 +144,9 @@ struct RankNetwork {
   std::vector<int> kept_type;  // their types
   std::optional<HalfEdgeGraph> graph;
   TracedFaces faces;
-  std::vector<char> face_class;               // per traced face: its class if closed, 0 if open
-  std::vector<PolygonGeometry> face_geometry; // per traced face, valid if closed
+  std::vector<char> face_class; // per traced face: its class if closed, 0 if open
+  // per traced face, valid if closed; only with NetworkBuildParams::face_geometry
+  std::vector<PolygonGeometry> face_geometry;
   // the domains anchored on this rank's seeds, in the order of their anchors
   std::vector<std::int64_t> dom_id;
   std::vector<int> dom_first;           // CSR offsets into the side arrays
@@ -166,6 +167,9 @@ struct NetworkBuildParams {
   VoidRule rule;
   int slots = 12; // faces one vertex may anchor (the per-atom record slots)
   ShellLimits shell;
+  // keep every closed face's area, centroid and perimeter (the serial network shows them);
+  // without, a face's class is found from its area and a bound on its perimeter
+  bool face_geometry = false;
 };
 
 RankNetwork build_rank_network(const RankGraph &g, const NetworkBuildParams &params,

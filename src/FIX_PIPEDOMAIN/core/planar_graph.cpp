@@ -101,7 +101,6 @@ namespace {
     {
       return static_cast<std::uint64_t>((v - lo) / cell);
     }
-    std::uint64_t key(double px, double py) const { return (of(px, xmin) << 32) | of(py, ymin); }
   };
 
   // Per edge its bounding box (x lo, x hi, y lo, y hi): two edges can meet only where their
@@ -126,6 +125,7 @@ namespace {
   struct CellLists {
     std::vector<std::uint64_t> key;
     std::vector<int> first, edge;
+    std::vector<std::uint32_t> corner; // per edge: the cell of its box's lower-left corner (x, y)
   };
 
   // A counting sort where the grid is not much larger than the entries, a sort of the (cell,
@@ -134,12 +134,17 @@ namespace {
                        const std::vector<GraphEdge> &edges, const std::vector<int> &live,
                        const std::vector<double> &box, CellGrid &grid)
   {
+    // any cell size gives the same pairs (each tested in one cell); the longest edge keeps
+    // every box within 2 x 2 cells
+    double longest2 = 0.0;
     for (int k : live) {
       const auto &e = edges[k];
-      grid.cell = std::max(grid.cell, std::hypot(x[e.v] - x[e.u], y[e.v] - y[e.u]));
+      const double dx = x[e.v] - x[e.u], dy = y[e.v] - y[e.u];
+      longest2 = std::max(longest2, dx * dx + dy * dy);
       grid.xmin = std::min(grid.xmin, box[4 * k]);
       grid.ymin = std::min(grid.ymin, box[4 * k + 2]);
     }
+    grid.cell = std::sqrt(longest2);
     // per live edge its cells' range (x lo, x hi, y lo, y hi), and the grid's extent
     std::vector<std::uint32_t> range(4 * live.size());
     std::uint64_t ncx = 1, ncy = 1;
@@ -162,6 +167,11 @@ namespace {
     };
     CellLists cells;
     cells.edge.resize(nentries);
+    cells.corner.resize(2 * edges.size());
+    for (std::size_t n = 0; n < live.size(); ++n) {
+      cells.corner[2 * live[n]] = range[4 * n];
+      cells.corner[2 * live[n] + 1] = range[4 * n + 2];
+    }
     // the product in double: the extents over the cell size may be large
     if (static_cast<double>(ncx) * static_cast<double>(ncy) > 4.0 * nentries + 1024.0) {
       std::vector<std::pair<std::uint64_t, int>> entries;
@@ -200,6 +210,29 @@ namespace {
     return cells;
   }
 
+  // One entry of a cell's list with what the pair test reads: the edge's box and the cell of
+  // its lower-left corner, stored in cell order so that a cell's pairs read one short run of
+  // memory instead of every box at random
+  struct CellEntry {
+    double box[4];
+    std::uint32_t cx, cy;
+    int edge;
+  };
+
+  std::vector<CellEntry> cell_entries(const CellLists &cells, const std::vector<double> &box)
+  {
+    std::vector<CellEntry> out(cells.edge.size());
+    for (std::size_t n = 0; n < out.size(); ++n) {
+      const int e = cells.edge[n];
+      CellEntry &c = out[n];
+      std::copy(&box[4 * e], &box[4 * e] + 4, c.box);
+      c.cx = cells.corner[2 * e];
+      c.cy = cells.corner[2 * e + 1];
+      c.edge = e;
+    }
+    return out;
+  }
+
 } // namespace
 
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
@@ -221,17 +254,21 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   const std::vector<double> box = bounding_boxes(x, y, edges, live);
   CellGrid grid;
   const CellLists cells = cell_lists(x, y, edges, live, box, grid);
+  const std::vector<CellEntry> entry = cell_entries(cells, box);
   std::vector<char> loses(ne, 0);
   for (std::size_t c = 0; c < cells.key.size(); ++c) {
-    const int g0 = cells.first[c], g1 = cells.first[c + 1];
-    for (int p = g0; p < g1; ++p)
-      for (int q = p + 1; q < g1; ++q) {
-        const int e = cells.edge[p], f = cells.edge[q];
+    const std::uint32_t cx = static_cast<std::uint32_t>(cells.key[c] >> 32),
+                        cy = static_cast<std::uint32_t>(cells.key[c]);
+    const CellEntry *g0 = entry.data() + cells.first[c], *g1 = entry.data() + cells.first[c + 1];
+    for (const CellEntry *p = g0; p < g1; ++p)
+      for (const CellEntry *q = p + 1; q < g1; ++q) {
+        const int e = p->edge, f = q->edge;
         if (loses[e] && loses[f]) continue;
-        const double *be = &box[4 * e], *bf = &box[4 * f];
-        const double lox = std::max(be[0], bf[0]), loy = std::max(be[2], bf[2]);
-        if (lox > std::min(be[1], bf[1]) || loy > std::min(be[3], bf[3])) continue;
-        if (grid.key(lox, loy) != cells.key[c]) continue;
+        const double lox = std::max(p->box[0], q->box[0]), loy = std::max(p->box[2], q->box[2]);
+        if (lox > std::min(p->box[1], q->box[1]) || loy > std::min(p->box[3], q->box[3])) continue;
+        // the cell of the overlap's lower-left corner: the cell map is monotone, so its cell
+        // is the larger of the two boxes' lower-left cells
+        if (std::max(p->cx, q->cx) != cx || std::max(p->cy, q->cy) != cy) continue;
         if (!conflict(x, y, edges[e], edges[f])) continue;
         loses[rank[e] < rank[f] ? f : e] = 1;
       }

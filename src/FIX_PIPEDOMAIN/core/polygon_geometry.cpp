@@ -58,4 +58,22 @@ PolygonGeometry polygon_geometry_indexed(std::size_t n, const int *idx, const do
   });
 }
 
+PolygonArea polygon_area(std::size_t n, const double *x, const double *y)
+{
+  PolygonArea g;
+  if (n == 0) return g;
+  const double x0 = x[0], y0 = y[0];
+  double a2 = 0.0, px = 0.0, py = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t next = k + 1 < n ? k + 1 : 0;
+    const double qx = x[next] - x0, qy = y[next] - y0;
+    a2 += px * qy - qx * py;
+    g.perimeter_bound += std::fabs(qx - px) + std::fabs(qy - py);
+    px = qx;
+    py = qy;
+  }
+  g.area = 0.5 * a2;
+  return g;
+}
+
 } // namespace pipedomain

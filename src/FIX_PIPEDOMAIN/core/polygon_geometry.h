@@ -23,6 +23,15 @@ PolygonGeometry polygon_geometry(std::size_t n, const double *x, const double *y
 PolygonGeometry polygon_geometry_indexed(std::size_t n, const int *idx, const double *x,
                                          const double *y);
 
+// The signed area of polygon_geometry (the same sums, equal to the bit) and a bound on the
+// perimeter from above, the sum of |dx| + |dy| over the sides (at most sqrt 2 times the
+// perimeter): no square root per side.
+struct PolygonArea {
+  double area = 0.0;
+  double perimeter_bound = 0.0;
+};
+PolygonArea polygon_area(std::size_t n, const double *x, const double *y);
+
 } // namespace pipedomain
 
 #endif
