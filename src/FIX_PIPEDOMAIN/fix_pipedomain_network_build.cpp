@@ -157,6 +157,11 @@ FixPipedomainNetwork::LocalGraph FixPipedomainNetwork::collect_edges()
       lg.vertices.push_back(i);
     }
   const int nv = static_cast<int>(lg.vertices.size());
+  std::size_t entries = 0; // both ends of every bond held here: about twice the edges
+  for (int i : lg.vertices) entries += static_cast<std::size_t>(full[i][0]);
+  g.edges.reserve(entries / 2 + 1);
+  g.edge_type.reserve(entries / 2 + 1);
+  g.partners.reserve(entries);
   g.tag.resize(nv);
   g.x.resize(nv);
   g.y.resize(nv);

@@ -31,6 +31,10 @@ TracedFaces trace_faces(const HalfEdgeGraph &g, const std::vector<char> &complet
 {
   TracedFaces t;
   t.face_of.assign(g.num_half_edges(), -1);
+  // every half-edge is traced at most once; a planar graph of n vertices has about m - n faces
+  t.half_edges.reserve(g.num_half_edges());
+  t.first.reserve(g.num_half_edges() / 2 + 2);
+  t.closed.reserve(g.num_half_edges() / 2 + 1);
   t.first.push_back(0);
   for (int s = 0; s < g.num_vertices(); ++s) {
     if (!seed.empty() && !seed[s]) continue;

@@ -421,6 +421,13 @@ namespace {
     // The owned domains as flat arrays (CSR over their sides), each from its anchor.
     void fill_domain_arrays()
     {
+      std::size_t sides = 0;
+      for (const OwnedFace &o : owned) sides += net.faces.size(o.face);
+      net.dom_id.reserve(owned.size());
+      net.dom_first.reserve(owned.size() + 1);
+      for (auto *v : {&net.side_vertex, &net.side_type}) v->reserve(sides);
+      for (auto *v : {&net.side_tag, &net.side_other}) v->reserve(sides);
+      net.side_void.reserve(sides);
       net.dom_first.assign(1, 0);
       for (const OwnedFace &o : owned) {
         const int f = o.face, n = net.faces.size(f);
