@@ -16,12 +16,15 @@ import sys
 
 import numpy as np
 
-from tunnel_runs import LINER, band_edge, break_times, geometry, last_frame, liner_near, series, sign_flip_p
+from tunnel_runs import LINER, band_edge, break_times, cracks_at_end, geometry, liner_near, series, sign_flip_p
 
 
 def summary(tag, g):
     s = series(tag)
-    cracks = last_frame(f"cracks.{tag}.dump")
+    cracks, missing = cracks_at_end(tag, s)
+    if missing:
+        print(f"note: the cracks dump of {tag} misses the run's last {missing} breaks (a run "
+              "from before in.tunnel wrote a frame at its end)")
     t_break = break_times(cracks, s)
     edge, where = band_edge(cracks, g)  # (an empty frame gives empty masks)
     liner = np.isin(cracks[:, 0], LINER)

@@ -22,7 +22,7 @@ from matplotlib.patches import Circle, Polygon
 
 sys.path.insert(0, "../../tools")
 from plot_domains import read_vtk  # noqa: E402
-from tunnel_runs import LINER, band_edge, break_times, geometry, last_frame, liner_near, series  # noqa: E402
+from tunnel_runs import LINER, band_edge, break_times, cracks_at_end, geometry, liner_near, series  # noqa: E402
 
 MATERIAL = {1: "rock", 2: "fault", 3: "liner", 4: "junction"}
 MONITORS = ["above A", "above B", "crown", "right wall", "left wall", "invert"]
@@ -48,7 +48,7 @@ def main():
     tag, extra = sys.argv[1], sys.argv[2:]
     g = geometry(extra)
     s = series(tag)
-    cracks = last_frame(f"cracks.{tag}.dump")
+    cracks, missing = cracks_at_end(tag, s)
     # fluid time of each break: the series' fluid time at its step
     t_break = break_times(cracks, s)
 
@@ -160,6 +160,9 @@ def main():
     print(f"run {tag}: fluid time {t[-1]:.4g} s after {s['step'][-1]:.0f} mechanical steps")
     print(f"broken bonds: {len(cracks)} ({int((cracks[:, 1] == 1).sum())} tensile, "
           f"{int((cracks[:, 1] == 2).sum())} shear)")
+    if missing:
+        print(f"  (the cracks dump misses the run's last {missing} breaks: a run from before "
+              "in.tunnel wrote a frame at its end)")
     for typ, name in MATERIAL.items():
         sel = cracks[:, 0] == typ
         if sel.any():

@@ -26,6 +26,15 @@ def series(tag):
             "domains": d[:, 14], "rebuilds": d[:, 15], "capped": d[:, 16]}
 
 
+def cracks_at_end(tag, s):
+    """The last frame of the run's cracks dump, and how many of the run's breaks (the series'
+    count at its end) it misses: in.tunnel appends a frame at the end of the run; before it
+    did, the dump had frames every 20000 steps only, and breaks after the last of them were
+    not in it."""
+    frame = last_frame(f"cracks.{tag}.dump")
+    return frame, int(s["tensile"][-1] + s["shear"][-1]) - len(frame)
+
+
 def last_frame(path):
     with open(path) as f:
         lines = f.read().splitlines()
