@@ -24,11 +24,16 @@ struct VoidRule {
 // n: vertex visits of the cycle (a dangling particle inside a pore counts at both passes).
 // Zero-area cycles (the outside of a tree of bonds) count as outer faces; the tolerance is
 // relative to perimeter^2, i.e. to round-off of the shoelace sum.
+// A face that is not flat: a cavity by its vertex visits or its area, a domain otherwise.
+inline FaceClass classify_by_size(int n, double area, const VoidRule &rule)
+{
+  return n > rule.max_vertices || area > rule.max_area ? CAVITY : DOMAIN;
+}
+
 inline FaceClass classify_face(int n, double area, double perimeter, const VoidRule &rule)
 {
   if (area <= 1e-12 * perimeter * perimeter) return OUTER;
-  if (n > rule.max_vertices || area > rule.max_area) return CAVITY;
-  return DOMAIN;
+  return classify_by_size(n, area, rule);
 }
 
 // classify_face of the polygon's own area and perimeter, from its vertices: the area and the
@@ -39,7 +44,7 @@ inline FaceClass classify_polygon(int n, const double *x, const double *y, const
 {
   const PolygonArea a = polygon_area(n, x, y);
   if (a.area > 2e-12 * a.perimeter_bound * a.perimeter_bound)
-    return n > rule.max_vertices || a.area > rule.max_area ? CAVITY : DOMAIN;
+    return classify_by_size(n, a.area, rule);
   const PolygonGeometry g = polygon_geometry(n, x, y);
   return classify_face(n, g.area, g.perimeter, rule);
 }

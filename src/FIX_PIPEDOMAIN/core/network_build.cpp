@@ -425,8 +425,10 @@ namespace {
       for (const OwnedFace &o : owned) sides += net.faces.size(o.face);
       net.dom_id.reserve(owned.size());
       net.dom_first.reserve(owned.size() + 1);
-      for (auto *v : {&net.side_vertex, &net.side_type}) v->reserve(sides);
-      for (auto *v : {&net.side_tag, &net.side_other}) v->reserve(sides);
+      net.side_vertex.reserve(sides);
+      net.side_type.reserve(sides);
+      net.side_tag.reserve(sides);
+      net.side_other.reserve(sides);
       net.side_void.reserve(sides);
       net.dom_first.assign(1, 0);
       for (const OwnedFace &o : owned) {

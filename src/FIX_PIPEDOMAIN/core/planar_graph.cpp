@@ -120,16 +120,26 @@ namespace {
     return box;
   }
 
-  // The edges whose bounding boxes cover each cell, grouped by cell: cell c's key is key[c]
-  // and its edges edge[first[c]] .. edge[first[c + 1] - 1], in the order of the live list.
+  // One entry of a cell's list, with what the pair test reads: the edge, its box and the cell
+  // of the box's lower-left corner. Stored in cell order, a cell's pairs read one short run of
+  // memory instead of every box at random.
+  struct CellEntry {
+    double box[4];
+    std::uint32_t cx, cy;
+    int edge;
+  };
+
+  // The entries of the edges whose boxes cover each cell, grouped by cell: cell c's key is
+  // key[c] and its entries entry[first[c]] .. entry[first[c + 1] - 1], in the order of the
+  // live list.
   struct CellLists {
     std::vector<std::uint64_t> key;
-    std::vector<int> first, edge;
-    std::vector<std::uint32_t> corner; // per edge: the cell of its box's lower-left corner (x, y)
+    std::vector<int> first;
+    std::vector<CellEntry> entry;
   };
 
   // A counting sort where the grid is not much larger than the entries, a sort of the (cell,
-  // edge) entries otherwise (two clusters far apart).
+  // edge) pairs otherwise (two clusters far apart).
   CellLists cell_lists(const std::vector<double> &x, const std::vector<double> &y,
                        const std::vector<GraphEdge> &edges, const std::vector<int> &live,
                        const std::vector<double> &box, CellGrid &grid)
@@ -165,30 +175,34 @@ namespace {
       for (std::uint64_t cx = r[0]; cx <= r[1]; ++cx)
         for (std::uint64_t cy = r[2]; cy <= r[3]; ++cy) visit(cx, cy);
     };
+    auto entry_of = [&](std::size_t n) {
+      const int k = live[n];
+      CellEntry c;
+      std::copy(&box[4 * k], &box[4 * k] + 4, c.box);
+      c.cx = range[4 * n];
+      c.cy = range[4 * n + 2];
+      c.edge = k;
+      return c;
+    };
     CellLists cells;
-    cells.edge.resize(nentries);
-    cells.corner.resize(2 * edges.size());
-    for (std::size_t n = 0; n < live.size(); ++n) {
-      cells.corner[2 * live[n]] = range[4 * n];
-      cells.corner[2 * live[n] + 1] = range[4 * n + 2];
-    }
+    cells.entry.resize(nentries);
     // the product in double: the extents over the cell size may be large
     if (static_cast<double>(ncx) * static_cast<double>(ncy) > 4.0 * nentries + 1024.0) {
-      std::vector<std::pair<std::uint64_t, int>> entries;
-      entries.reserve(nentries);
+      std::vector<std::pair<std::uint64_t, std::size_t>> order; // (cell, live index)
+      order.reserve(nentries);
       for (std::size_t n = 0; n < live.size(); ++n)
         for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
-          entries.emplace_back((cx << 32) | cy, live[n]);
+          order.emplace_back((cx << 32) | cy, n);
         });
-      std::sort(entries.begin(), entries.end());
-      for (std::size_t q = 0; q < entries.size(); ++q) {
-        if (q == 0 || entries[q].first != entries[q - 1].first) {
-          cells.key.push_back(entries[q].first);
+      std::sort(order.begin(), order.end());
+      for (std::size_t q = 0; q < order.size(); ++q) {
+        if (q == 0 || order[q].first != order[q - 1].first) {
+          cells.key.push_back(order[q].first);
           cells.first.push_back(static_cast<int>(q));
         }
-        cells.edge[q] = entries[q].second;
+        cells.entry[q] = entry_of(order[q].second);
       }
-      cells.first.push_back(static_cast<int>(entries.size()));
+      cells.first.push_back(static_cast<int>(order.size()));
       return cells;
     }
     std::vector<int> at(ncx * ncy + 1, 0);
@@ -203,34 +217,13 @@ namespace {
         cells.first.push_back(at[c]);
       }
     cells.first.push_back(static_cast<int>(nentries));
-    for (std::size_t n = 0; n < live.size(); ++n)
+    for (std::size_t n = 0; n < live.size(); ++n) {
+      const CellEntry c = entry_of(n);
       for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
-        cells.edge[at[cx * ncy + cy]++] = live[n];
+        cells.entry[at[cx * ncy + cy]++] = c;
       });
-    return cells;
-  }
-
-  // One entry of a cell's list with what the pair test reads: the edge's box and the cell of
-  // its lower-left corner, stored in cell order so that a cell's pairs read one short run of
-  // memory instead of every box at random
-  struct CellEntry {
-    double box[4];
-    std::uint32_t cx, cy;
-    int edge;
-  };
-
-  std::vector<CellEntry> cell_entries(const CellLists &cells, const std::vector<double> &box)
-  {
-    std::vector<CellEntry> out(cells.edge.size());
-    for (std::size_t n = 0; n < out.size(); ++n) {
-      const int e = cells.edge[n];
-      CellEntry &c = out[n];
-      std::copy(&box[4 * e], &box[4 * e] + 4, c.box);
-      c.cx = cells.corner[2 * e];
-      c.cy = cells.corner[2 * e + 1];
-      c.edge = e;
     }
-    return out;
+    return cells;
   }
 
 } // namespace
@@ -254,12 +247,12 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   const std::vector<double> box = bounding_boxes(x, y, edges, live);
   CellGrid grid;
   const CellLists cells = cell_lists(x, y, edges, live, box, grid);
-  const std::vector<CellEntry> entry = cell_entries(cells, box);
   std::vector<char> loses(ne, 0);
   for (std::size_t c = 0; c < cells.key.size(); ++c) {
     const std::uint32_t cx = static_cast<std::uint32_t>(cells.key[c] >> 32),
                         cy = static_cast<std::uint32_t>(cells.key[c]);
-    const CellEntry *g0 = entry.data() + cells.first[c], *g1 = entry.data() + cells.first[c + 1];
+    const CellEntry *g0 = cells.entry.data() + cells.first[c],
+                    *g1 = cells.entry.data() + cells.first[c + 1];
     for (const CellEntry *p = g0; p < g1; ++p)
       for (const CellEntry *q = p + 1; q < g1; ++q) {
         const int e = p->edge, f = q->edge;
