@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <unistd.h>
 
 using namespace flow_scene;
@@ -100,6 +101,57 @@ TEST(FixPipedomain, SubcyclesTenTimesOverTheBoundAndBalancesMass)
   EXPECT_NEAR(s.eval("f_flow[1]"), s.eval("f_flow[3]"), 1e-12 * s.eval("f_flow[3]"));
   RecordProperty("rel_stored_vs_inflow",
                  sci(std::fabs(s.eval("f_flow[1]") / s.eval("f_flow[3]") - 1)));
+}
+
+// The pipes' local output: the flow into each domain through each pipe, from the pressures
+// the last (sub-)step measured, so that what a pipe takes from one domain the domain across
+// gets (antisymmetric), and what leaves the fixed domains at the top is the top's rate.
+TEST(FixPipedomain, PipeFlowsAreAntisymmetricAndSumToTheConditionsRate)
+{
+  LammpsSession s;
+  s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no local pipes 1",
+                    column_regions()));
+  s.cmd("run 0");
+  const double bound = s.eval("f_flow[8]");
+  auto *fix = flow_fix(s);
+  auto *net = network(s);
+  auto top_outflow = [&]() {
+    net->geometry(true);
+    double out = 0.0;
+    for (int d = 0; d < net->num_domains(); ++d)
+      if (net->dom_cy[d] > 0.57)
+        for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+          out -= fix->array_local[k][5];
+    return out;
+  };
+  // one sub-step per update: the top's mean rate is the last sub-step's
+  s.cmds({"timestep " + std::to_string(0.5 * bound), "run 20"});
+  ASSERT_EQ(s.eval("f_flow[9]"), 1);
+  const double rate = s.eval("f_flow[19]");
+  ASSERT_GT(rate, 0.0);
+  EXPECT_NEAR(top_outflow(), rate, 1e-12 * rate);
+  // ten sub-steps per update: each pair of sides of one pipe carries opposite flows
+  s.cmds({"timestep " + std::to_string(10 * bound), "run 20"});
+  ASSERT_GE(s.eval("f_flow[9]"), 10);
+  ASSERT_EQ(fix->size_local_rows, net->dom_first[net->num_domains()]);
+  std::map<std::pair<double, double>, double> flow; // (domain, across) -> flow into domain
+  double largest = 0.0;
+  for (int d = 0; d < net->num_domains(); ++d)
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+      const double *r = fix->array_local[k];
+      if (r[2] != 0.0) continue; // a void across
+      flow[{r[0], r[1]}] += r[5];
+      largest = std::max(largest, std::fabs(r[5]));
+    }
+  ASSERT_GT(largest, 0.0);
+  int pairs = 0;
+  for (const auto &[key, q] : flow) {
+    const auto twin = flow.find({key.second, key.first});
+    ASSERT_NE(twin, flow.end());
+    EXPECT_NEAR(q, -twin->second, 1e-14 * largest);
+    ++pairs;
+  }
+  EXPECT_GT(pairs, 100);
 }
 
 TEST(FixPipedomain, JustBelowTheBoundIsStableWithoutSubcycling)

@@ -574,7 +574,7 @@ void FixPipedomain::fluid_update()
   update_sums.assign(nb + 5, 0.0);
   if (used == EXPLICIT) {
     check_substeps(substeps, dtf, bound);
-    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps);
+    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps, n + 1 == substeps);
     history_valid = false; // a BDF2 step needs an implicit step before it
   } else {
     implicit_update(dtf, used == STEADY);
@@ -667,7 +667,7 @@ void FixPipedomain::sync_state()
   inject_share.assign(nd, 0.0);
   cond.assign(nside, 0.0);
   aperture.assign(nside, 0.0);
-  p_other.assign(nside, 0.0);
+  side_flow.assign(keeps_side_flows() ? nside : 0, 0.0);
   void_bc.assign(nside, -1);
   own_slot.assign(nside, 0);
   tables_fresh = false;
@@ -1132,7 +1132,7 @@ double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
 
 // One pass over the sides at the current pressures: the pressure across every pipe, the
 // net inflow of every domain, and per condition the rate into the sample (sums[b]).
-void FixPipedomain::measure_flows(std::vector<double> &sums)
+void FixPipedomain::measure_flows(std::vector<double> &sums, bool keep_side_flows)
 {
   const int nd = net->num_domains(), nw = static_cast<int>(halo_pressure.size());
   // every pressure a side can see, in one array: this rank's domains, the halo's, the
@@ -1146,9 +1146,8 @@ void FixPipedomain::measure_flows(std::vector<double> &sums)
     const double pd = pressure[d];
     double q = 0.0;
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
-      const double po = p_seen[src[k]];
-      p_other[k] = po;
-      const double dq = cond[k] * (po - pd);
+      const double dq = cond[k] * (p_seen[src[k]] - pd);
+      if (keep_side_flows) side_flow[k] = dq;
       q += dq;
       if (void_bc[k] >= 0 && !fixed[d]) sums[void_bc[k]] += dq;
     }
@@ -1162,7 +1161,8 @@ void FixPipedomain::measure_flows(std::vector<double> &sums)
   }
 }
 
-void FixPipedomain::fluid_step(double dt)
+// last: the update's last sub-step, whose flows local output shows
+void FixPipedomain::fluid_step(double dt, bool last)
 {
   const DomainSet s = domain_set();
   const int nd = net->num_domains();
@@ -1171,7 +1171,7 @@ void FixPipedomain::fluid_step(double dt)
   std::vector<double> &sums = step_sums;
   sums.assign(nb + 2, 0.0);
   exchange_pressures();
-  measure_flows(sums);
+  measure_flows(sums, last && keeps_side_flows());
   if (law == UpdateLaw::CLASSIC)
     for (int d = 0; d < nd; ++d)
       if (!fixed[d]) sums[nb + 1] += dvolume[d];
@@ -1277,7 +1277,7 @@ void FixPipedomain::fill_local()
       r[2] = net->side_void[k];
       r[3] = aperture[k];
       r[4] = cond[k];
-      r[5] = cond[k] * (p_other[k] - pressure[d]);
+      r[5] = side_flow[k];
     }
   }
   size_local_rows = n;
@@ -1516,7 +1516,7 @@ double FixPipedomain::memory_usage()
   bytes += vector_bytes(pressure, volume_prev, storage, inflow, dvolume, fixed, fixed_by, inject_by,
                         inject_share, p_history, p_history2, dom_row, anchored, steady_row, diag,
                         source, dom_value, p_before, p_start);
-  bytes += vector_bytes(cond, aperture, p_other, void_bc, side_length, cond_factor, frac_prev,
+  bytes += vector_bytes(cond, aperture, side_flow, void_bc, side_length, cond_factor, frac_prev,
                         frac_next, own_slot, other_local, twin_side, side_halo, side_row,
                         side_value, side_known, side_diag);
   bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);

@@ -122,7 +122,8 @@ class FixPipedomain : public Fix {
   double contact_kn;
   int forces_on, every;
   double safety, p_initial;
-  int local_pipes;
+  int local_pipes; // local output per pipe (else per domain)
+  bool keeps_side_flows() const { return local_flag && local_pipes; }
   std::vector<Condition> conditions;
   std::vector<Monitor> monitors;
 
@@ -191,7 +192,10 @@ class FixPipedomain : public Fix {
   std::vector<int> fixed_by, inject_by;
   std::vector<double> inject_share;
   // per side
-  std::vector<double> cond, aperture, p_other;
+  std::vector<double> cond, aperture;
+  // per side, only with local output: its pipe's flow into the domain at the last measure
+  // of the last fluid update (the flows that make up the domain's net inflow)
+  std::vector<double> side_flow;
   std::vector<int> void_bc;   // condition index of a void side, -1 impermeable
   std::vector<int> corner_bc; // per void corner: conditions of its two void pipes (-1: none)
   // per side, from the radii (fixed): its pipe's length L = R_u + R_next and 1/(12 mu L), and
@@ -263,8 +267,8 @@ class FixPipedomain : public Fix {
   void publish_history();
   double bond_force(int i, int m) const;
   void restore_history();
-  void fluid_step(double dt);
-  void measure_flows(std::vector<double> &sums);
+  void fluid_step(double dt, bool last);
+  void measure_flows(std::vector<double> &sums, bool keep_side_flows);
   Solver choose_solver(int explicit_substeps) const;
   void implicit_update(double dtf, bool steady);
   bool implicit_solve(double dt, double dtf, bool steady);

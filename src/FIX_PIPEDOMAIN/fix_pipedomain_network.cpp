@@ -130,6 +130,14 @@ void FixPipedomainNetwork::post_neighbor()
 
 /* ---------------------------------------------------------------------- */
 
+// The image of the atom with this tag nearest to atom i, -1 if none is here: LAMMPS's
+// closest_image, whose loop over the images is skipped where there is one only (most atoms)
+int FixPipedomainNetwork::partner_image(int i, tagint partner) const
+{
+  const int j = atom->map(partner);
+  return j < 0 || atom->sametag[j] < 0 ? j : domain->closest_image(i, j);
+}
+
 bool FixPipedomainNetwork::include_bond(int i, int j) const
 {
   const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
@@ -178,7 +186,7 @@ void FixPipedomainNetwork::fill_stored_lists()
     if (atom->mask[i] & groupbit) {
       for (int m = 0; m < atom->num_bond[i]; ++m) {
         const tagint p = atom->bond_atom[i][m];
-        const int j = domain->closest_image(i, atom->map(p));
+        const int j = partner_image(i, p);
         if (j < 0 || !(atom->mask[j] & groupbit) || !include_bond(i, j)) continue;
         if (n == maxslot)
           error->one(FLERR,
@@ -207,7 +215,7 @@ void FixPipedomainNetwork::fill_full_lists()
     const int n = static_cast<int>(stored[s][0]);
     for (int k = 0; k < n; ++k) {
       const tagint p = static_cast<tagint>(ubuf(stored[s][1 + 2 * k]).i);
-      const int j = domain->closest_image(s, atom->map(p));
+      const int j = partner_image(s, p);
       if (j < 0 || j >= nlocal || j == s) continue;
       if (!include_bond(s, j)) continue; // another image of s
       double *list = full[j];
@@ -251,7 +259,7 @@ std::uint64_t FixPipedomainNetwork::pipe_signature()
     if (!(atom->mask[i] & groupbit)) continue;
     sig += pair_signature(atom->tag[i], -1);
     for (int m = 0; m < atom->num_bond[i]; ++m) {
-      const int j = domain->closest_image(i, atom->map(atom->bond_atom[i][m]));
+      const int j = partner_image(i, atom->bond_atom[i][m]);
       if (j < 0 || !(atom->mask[j] & groupbit) || !include_bond(i, j)) continue;
       sig += pair_signature(atom->tag[i], atom->bond_atom[i][m]);
     }

@@ -150,6 +150,7 @@ class FixPipedomainNetwork : public Fix {
   void fill_stored_lists();
   void fill_full_lists();
   bool include_bond(int i, int j) const;
+  int partner_image(int i, tagint partner) const;
   int material_type(int i, int m) const;
   bool within_reach(int i, int j) const;
   std::vector<std::pair<int, int>> local_contacts(const std::vector<int> &vertices) const;

@@ -179,7 +179,7 @@ FixPipedomainNetwork::LocalGraph FixPipedomainNetwork::collect_edges()
     for (int k = 0; k < n; ++k) {
       const tagint p = static_cast<tagint>(ubuf(full[i][1 + 2 * k]).i);
       if (i < nlocal) g.partners.push_back(p);
-      const int j = domain->closest_image(i, atom->map(p));
+      const int j = partner_image(i, p);
       // the partner's image next to i may be beyond the shell, leaving one across the box
       if (j < 0 || lg.vertex_of[j] < 0 || !include_bond(i, j)) {
         g.complete[v] = 0;

@@ -49,9 +49,6 @@ namespace {
         g(g),
         params(p), ex(ex), records(rec)
     {
-      for (int v = 0; v < g.num_vertices(); ++v)
-        if (g.seed[v]) seed_of_tag.push_back({g.tag[v], v});
-      std::sort(seed_of_tag.begin(), seed_of_tag.end());
     }
     RankNetwork run()
     {
@@ -69,7 +66,6 @@ namespace {
     RankExchange &ex;
     FaceRecordStore &records;
     RankNetwork net;
-    std::vector<std::pair<std::int64_t, int>> seed_of_tag; // sorted by tag
     std::vector<ClosedFace> closed;         // classified faces, by traced face (cls 0: not yet)
     std::vector<std::int64_t> scratch_tags; // closed_face's buffers, reused
     std::vector<double> scratch_x, scratch_y;
@@ -80,10 +76,21 @@ namespace {
     double pipes_here = 0.0, boundary_here = 0.0, inner_here = 0.0;
     int largest_here = 0;
 
-    int owned_vertex(std::int64_t tag) const
+    // The seeds with these tags (-1 where none), in one pass over the vertices: few tags are
+    // asked for (voids, faces traced from a periodic image), so no table of all seeds is built
+    std::vector<int> owned_vertices(const std::vector<std::int64_t> &tags) const
     {
-      auto it = std::lower_bound(seed_of_tag.begin(), seed_of_tag.end(), std::make_pair(tag, -1));
-      return it == seed_of_tag.end() || it->first != tag ? -1 : it->second;
+      std::vector<std::pair<std::int64_t, int>> asked(tags.size());
+      for (std::size_t n = 0; n < tags.size(); ++n) asked[n] = {tags[n], static_cast<int>(n)};
+      std::sort(asked.begin(), asked.end());
+      std::vector<int> seed(tags.size(), -1);
+      if (asked.empty()) return seed;
+      for (int v = 0; v < g.num_vertices(); ++v) {
+        if (!g.seed[v] || g.tag[v] < asked.front().first || g.tag[v] > asked.back().first) continue;
+        auto it = std::lower_bound(asked.begin(), asked.end(), std::make_pair(g.tag[v], -1));
+        for (; it != asked.end() && it->first == g.tag[v]; ++it) seed[it->second] = v;
+      }
+      return seed;
     }
 
     // Crossing pipes dropped, the planar graph of the rest and the faces traced from the
@@ -262,6 +269,9 @@ namespace {
       // (anchor, traced face f, or -1 - v for void v), in the order found
       std::vector<std::pair<int, int>> found;
       found.reserve(net.faces.num_faces() + net.voids.size());
+      // anchors that are no seed here, by tag: found[at[n]] waits for the seed of tags[n]
+      std::vector<std::int64_t> tags;
+      std::vector<std::size_t> at;
       for (int f = 0; f < net.faces.num_faces(); ++f) {
         if (!net.faces.closed[f]) continue;
         const ClosedFace c = closed_face(f);
@@ -269,13 +279,24 @@ namespace {
         // the anchor's vertex in the cycle, if a seed (the only one with its tag), or the
         // seed of its tag (a periodic image's face)
         const int v = net.graph->origin(net.faces.cycle(f)[c.key.start]);
-        const int a = g.seed[v] ? v : owned_vertex(c.key.origin);
-        if (a >= 0) found.push_back({a, f});
+        if (!g.seed[v]) {
+          tags.push_back(c.key.origin);
+          at.push_back(found.size());
+        }
+        found.push_back({v, f});
       }
       for (std::size_t vi = 0; vi < net.voids.size(); ++vi) {
-        const int a = owned_vertex(void_keys[vi].origin);
-        if (a >= 0) found.push_back({a, -1 - static_cast<int>(vi)});
+        tags.push_back(void_keys[vi].origin);
+        at.push_back(found.size());
+        found.push_back({-1, -1 - static_cast<int>(vi)});
       }
+      const std::vector<int> seed = owned_vertices(tags);
+      for (std::size_t n = 0; n < tags.size(); ++n) found[at[n]].first = seed[n];
+      found.erase(std::remove_if(found.begin(), found.end(),
+                                 [](const std::pair<int, int> &fa) {
+                                   return fa.first < 0;
+                                 }),
+                  found.end());
       return group_by_anchor(found);
     }
 
