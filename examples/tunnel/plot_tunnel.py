@@ -22,7 +22,8 @@ from matplotlib.patches import Circle, Polygon
 
 sys.path.insert(0, "../../tools")
 from plot_domains import read_vtk  # noqa: E402
-from tunnel_runs import LINER, band_edge, break_times, cracks_at_end, geometry, liner_near, series  # noqa: E402
+from tunnel_runs import (LINER, band_edge, break_times, cracks_at_end, geometry, liner_near, run_end,  # noqa: E402
+                         series)
 
 MATERIAL = {1: "rock", 2: "fault", 3: "liner", 4: "junction"}
 MONITORS = ["above A", "above B", "crown", "right wall", "left wall", "invert"]
@@ -157,7 +158,12 @@ def main():
     save(fig, f"fig_liner.{tag}.png")
 
     # ---- numbers ----
-    print(f"run {tag}: fluid time {t[-1]:.4g} s after {s['step'][-1]:.0f} mechanical steps")
+    end = run_end(tag)
+    if end:
+        print(f"run {tag}: fluid time {end[0]:.4g} s after {end[1]} mechanical steps (log.{tag}); "
+              f"the series ends at step {s['step'][-1]:.0f}, {t[-1]:.4g} s")
+    else:
+        print(f"run {tag}: fluid time {t[-1]:.4g} s after {s['step'][-1]:.0f} mechanical steps (series)")
     print(f"broken bonds: {len(cracks)} ({int((cracks[:, 1] == 1).sum())} tensile, "
           f"{int((cracks[:, 1] == 2).sum())} shear)")
     if missing:
@@ -194,8 +200,9 @@ def main():
     print(f"network: {s['domains'][0]:.0f} domains at the start, {s['domains'][-1]:.0f} at the end, "
           f"{s['rebuilds'][-1]:.0f} rebuilds; pipes capped at amax: at most {s['capped'].max():.0f}, "
           f"{s['capped'][-1]:.0f} at the end")
-    print(f"tunnel inflow at the end {s['inflow'][-1]:.4g} m^2/s per m; mean pressure {s['pmean'][-1] / 1e6:.4g} MPa; "
-          f"largest |balance error| {np.max(np.abs(s['balance'])):.3g} m^2")
+    inflow_end = end[2] if end else s["inflow"][-1]
+    print(f"tunnel inflow at the end {inflow_end:.4g} m^2/s per m; mean pressure at the series' end "
+          f"{s['pmean'][-1] / 1e6:.4g} MPa; largest |balance error| {np.max(np.abs(s['balance'])):.3g} m^2")
 
 
 if __name__ == "__main__":

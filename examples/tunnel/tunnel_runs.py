@@ -26,6 +26,21 @@ def series(tag):
             "domains": d[:, 14], "rebuilds": d[:, 15], "capped": d[:, 16]}
 
 
+def run_end(tag):
+    """(fluid time, step, tunnel inflow) at the end of the run, from the last progress line of
+    log.TAG (in.tunnel prints one at each picture time), or None without a log. The series is
+    written every 100 steps, so its last line can be up to 99 steps (one fluid update) short."""
+    try:
+        with open(f"log.{tag}") as f:
+            lines = [l for l in f if l.startswith("progress: fluid time")]
+    except FileNotFoundError:
+        return None
+    if not lines:
+        return None
+    w = lines[-1].replace(",", "").split()
+    return float(w[3]), int(w[w.index("step") + 1]), float(w[w.index("inflow") + 1])
+
+
 def cracks_at_end(tag, s):
     """The last frame of the run's cracks dump, and how many of the run's breaks (the series'
     count at its end) it misses: in.tunnel appends a frame at the end of the run; before it

@@ -514,18 +514,19 @@ void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
   net->geometry(false);
   sync_state();
   prepare_update();
+  update_bound(pipedomain::stable_dt(domain_set())); // for output before the first update
   publish();
   pre_reverse_forces();
   (void)eflag;
   (void)vflag;
 }
 
-// what every fluid update starts from: boundary values, bond loads, conductances, bound
-double FixPipedomain::prepare_update()
+// what every fluid update starts from: boundary values, bond loads, conductances
+void FixPipedomain::prepare_update()
 {
   apply_conditions();
   fill_loads();
-  return update_bound(update_conductances());
+  update_conductances();
 }
 
 void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
@@ -557,24 +558,32 @@ void FixPipedomain::pre_reverse(int /*eflag*/, int /*vflag*/)
 void FixPipedomain::fluid_update()
 {
   if (built_for.halo != net->topology_version()) build_halo();
-  const double bound = prepare_update();
+  prepare_update();
+  // the flows at the pressures the update starts from give the stable step too: the first
+  // explicit sub-step uses them (they do not depend on its length)
+  const double bound = update_bound(measure_substep(true));
   const double dtf = fluid_step_length();
   const int nexp =
       std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
   used = choose_solver(nexp);
   substeps = used == EXPLICIT ? nexp : 1;
   const int nd = net->num_domains();
-  for (int d = 0; d < nd; ++d) {
-    dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
-    volume_prev[d] = net->dom_area[d];
-  }
+  // the classic law's dV per sub-step: the change of the area since the last update
+  if (law == UpdateLaw::CLASSIC)
+    for (int d = 0; d < nd; ++d) {
+      dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
+      volume_prev[d] = net->dom_area[d];
+    }
   // per condition its volume in; then the volume stored, the classic law's dV, the storage
   // set by steady solves, the count of values that are not finite and of capped pipes
   const int nb = static_cast<int>(conditions.size());
   update_sums.assign(nb + 5, 0.0);
   if (used == EXPLICIT) {
     check_substeps(substeps, dtf, bound);
-    for (int n = 0; n < substeps; ++n) fluid_step(dtf / substeps, n + 1 == substeps);
+    for (int n = 0; n < substeps; ++n) {
+      if (n > 0) measure_substep(false);
+      advance_substep(dtf / substeps);
+    }
     history_valid = false; // a BDF2 step needs an implicit step before it
   } else {
     implicit_update(dtf, used == STEADY);
@@ -954,9 +963,8 @@ void FixPipedomain::find_pipe_loads()
 }
 
 // Apertures (Eqs. 3, 4) and conductances (Eq. 2) of every pipe from the current positions,
-// each pipe evaluated once (list_pipes). Returns this rank's stable explicit step
-// (pipedomain::stable_dt of the domain set: the sides' conductances summed in side order).
-double FixPipedomain::update_conductances()
+// each pipe evaluated once (list_pipes).
+void FixPipedomain::update_conductances()
 {
   if (built_for.loads != net->mapping_version()) find_pipe_loads();
   const double *xy = net->side_xy.data(); // this step's positions (geometry() came first)
@@ -982,7 +990,6 @@ double FixPipedomain::update_conductances()
     cond[pipes.copy_side[c]] = cond[pipes.copy_from[c]];
     aperture[pipes.copy_side[c]] = aperture[pipes.copy_from[c]];
   }
-  return pipedomain::stable_dt(domain_set());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1130,10 +1137,14 @@ double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
   return p;
 }
 
-// One pass over the sides at the current pressures: the pressure across every pipe, the
-// net inflow of every domain, and per condition the rate into the sample (sums[b]).
-void FixPipedomain::measure_flows(std::vector<double> &sums, bool keep_side_flows)
+// One pass over the sides at the current pressures: the net inflow of every domain, per
+// condition the rate into the sample (sums[b]), each pipe's flow for local output; with
+// bound, this rank's stable explicit step (pipedomain::stable_dt, the same sums in the same
+// order), returned (infinite without).
+double FixPipedomain::measure_flows(std::vector<double> &sums, bool bound)
 {
+  const bool keep_side_flows = keeps_side_flows();
+  double dt_here = std::numeric_limits<double>::infinity();
   const int nd = net->num_domains(), nw = static_cast<int>(halo_pressure.size());
   // every pressure a side can see, in one array: this rank's domains, the halo's, the
   // boundary values (side_source indexes it)
@@ -1144,13 +1155,16 @@ void FixPipedomain::measure_flows(std::vector<double> &sums, bool keep_side_flow
   const int *src = side_source.data();
   for (int d = 0; d < nd; ++d) {
     const double pd = pressure[d];
-    double q = 0.0;
+    double q = 0.0, c = 0.0;
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
       const double dq = cond[k] * (p_seen[src[k]] - pd);
       if (keep_side_flows) side_flow[k] = dq;
       q += dq;
+      c += cond[k];
       if (void_bc[k] >= 0 && !fixed[d]) sums[void_bc[k]] += dq;
     }
+    if (bound && !fixed[d])
+      dt_here = std::min(dt_here, pipedomain::stable_dt(net->dom_area[d], storage[d], c));
     if (inject_by[d] >= 0 && !fixed[d]) {
       const double qi = conditions[inject_by[d]].current * inject_share[d];
       q += qi;
@@ -1159,19 +1173,25 @@ void FixPipedomain::measure_flows(std::vector<double> &sums, bool keep_side_flow
     if (fixed[d]) sums[fixed_by[d]] -= q; // what leaves a fixed domain enters the sample
     inflow[d] = q;
   }
+  return dt_here;
 }
 
-// last: the update's last sub-step, whose flows local output shows
-void FixPipedomain::fluid_step(double dt, bool last)
+// An explicit sub-step in two halves: the flows at the current pressures (with bound: also
+// this rank's stable step, returned), then the pressures advanced over dt by those flows.
+double FixPipedomain::measure_substep(bool bound)
+{
+  // per condition: rate into the sample; then the volume stored and the classic law's dV
+  step_sums.assign(conditions.size() + 2, 0.0);
+  exchange_pressures();
+  return measure_flows(step_sums, bound);
+}
+
+void FixPipedomain::advance_substep(double dt)
 {
   const DomainSet s = domain_set();
   const int nd = net->num_domains();
   const int nb = static_cast<int>(conditions.size());
-  // per condition: rate into the sample; then the volume stored and the classic law's dV
   std::vector<double> &sums = step_sums;
-  sums.assign(nb + 2, 0.0);
-  exchange_pressures();
-  measure_flows(sums, last && keeps_side_flows());
   if (law == UpdateLaw::CLASSIC)
     for (int d = 0; d < nd; ++d)
       if (!fixed[d]) sums[nb + 1] += dvolume[d];
@@ -1197,7 +1217,7 @@ void FixPipedomain::pre_reverse_forces()
     array_atom = out_atom;
   }
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; ++i) std::fill(out[i], out[i] + NOUT, 0.0);
+  if (nall > 0) std::fill(out[0], out[0] + static_cast<std::size_t>(nall) * NOUT, 0.0); // one block
   double **x = atom->x;
   double *radius = atom->radius;
   const int nd = net->num_domains();
@@ -1238,12 +1258,16 @@ void FixPipedomain::pre_reverse_forces()
   }
   comm_mode = COMM_OUTPUT;
   compat::reverse_comm(comm, this);
+  double **f = atom->f;
   for (int i = 0; i < atom->nlocal; ++i) {
     out_atom[i][0] = out[i][1] > 0.0 ? out[i][0] / out[i][1] : 0.0;
     out_atom[i][1] = out[i][2];
     out_atom[i][2] = out[i][3];
+    if (forces_on) {
+      f[i][0] += out[i][2];
+      f[i][1] += out[i][3];
+    }
   }
-  if (forces_on) add_fluid_forces();
   if (local_flag && update->ntimestep % local_freq == 0) fill_local();
 }
 

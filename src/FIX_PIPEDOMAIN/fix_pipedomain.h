@@ -259,7 +259,7 @@ class FixPipedomain : public Fix {
   void report_conditions();
   bool report_due = true; // the conditions' report of this run is still to come
   void fill_loads();
-  double update_conductances();
+  void update_conductances();
   void list_pipes();
   void find_pipe_loads();
   void publish();
@@ -267,8 +267,9 @@ class FixPipedomain : public Fix {
   void publish_history();
   double bond_force(int i, int m) const;
   void restore_history();
-  void fluid_step(double dt, bool last);
-  void measure_flows(std::vector<double> &sums, bool keep_side_flows);
+  double measure_substep(bool bound);
+  void advance_substep(double dt);
+  double measure_flows(std::vector<double> &sums, bool bound);
   Solver choose_solver(int explicit_substeps) const;
   void implicit_update(double dtf, bool steady);
   bool implicit_solve(double dt, double dtf, bool steady);
@@ -283,7 +284,7 @@ class FixPipedomain : public Fix {
   void publish_values(const std::vector<double> &value);
   void build_halo();
   void exchange_pressures();
-  double prepare_update();
+  void prepare_update();
   void pre_reverse_forces();
   void add_fluid_forces();
   pipedomain::DomainSet domain_set() const;

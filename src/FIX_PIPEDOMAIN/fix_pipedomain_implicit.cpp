@@ -281,7 +281,7 @@ bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
   // the flows at the new pressures: backward Euler stores exactly what they bring in
   std::vector<double> &sums = step_sums;
   sums.assign(nb + 2, 0.0);
-  measure_flows(sums, keeps_side_flows());
+  measure_flows(sums, false);
   for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
   // stored volume: what the scheme balances against the flows (for BDF2 that is
   // V S (a P^(n+1) - b P^n + c P^(n-1)), which telescopes to the stored volume plus half the
