@@ -208,8 +208,8 @@ void FixPipedomainNetwork::fill_stored_lists()
 void FixPipedomainNetwork::fill_full_lists()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  for (int i = 0; i < nlocal; ++i)
-    std::memcpy(full[i], stored[i], sizeof(double) * (1 + 2 * maxslot));
+  for (int i = 0; i < nlocal; ++i) // the count and its pairs: a row is read no further
+    std::memcpy(full[i], stored[i], sizeof(double) * (1 + 2 * static_cast<int>(stored[i][0])));
   for (int s = 0; s < nall; ++s) {
     if (!(atom->mask[s] & groupbit)) continue;
     const int n = static_cast<int>(stored[s][0]);
@@ -399,10 +399,11 @@ int FixPipedomainNetwork::pack_forward_comm(int n, int *list, double *buf, int /
     }
     return m;
   }
+  // a pipe list: its count and that many (tag, type) pairs, not the whole row
   double **src = comm_mode == COMM_STORED ? stored : full;
   for (int k = 0; k < n; ++k) {
     const double *row = src[list[k]];
-    const int len = 1 + 2 * maxslot;
+    const int len = 1 + 2 * static_cast<int>(row[0]);
     std::memcpy(buf + m, row, sizeof(double) * len);
     m += len;
   }
@@ -421,8 +422,8 @@ void FixPipedomainNetwork::unpack_forward_comm(int n, int first, double *buf)
     return;
   }
   double **dst = comm_mode == COMM_STORED ? stored : full;
-  const int len = 1 + 2 * maxslot;
   for (int i = first; i < first + n; ++i) {
+    const int len = 1 + 2 * static_cast<int>(buf[m]);
     std::memcpy(dst[i], buf + m, sizeof(double) * len);
     m += len;
   }
@@ -434,5 +435,6 @@ double FixPipedomainNetwork::memory_usage()
   bytes += side_tag.size() * (2 * sizeof(std::int64_t) + sizeof(int) * 2 + 1) +
            side_xy.capacity() * sizeof(double);
   bytes += dom_id.size() * (sizeof(std::int64_t) + 4 * sizeof(double) + sizeof(int));
+  bytes += build_buffers.bytes(); // the rebuild's working arrays, kept between rebuilds
   return bytes;
 }

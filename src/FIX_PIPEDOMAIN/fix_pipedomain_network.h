@@ -126,6 +126,8 @@ class FixPipedomainNetwork : public Fix {
   double edge_max;             // longest pipe at the last rebuild
   double cutmin_all;           // smallest ghost cutoff over the ranks at the last rebuild
 
+  pipedomain::NetworkBuildBuffers build_buffers; // kept from one rebuild to the next
+
   int comm_mode;
   int nmax_lists;
   double **stored, **full; // [nmax][1 + 2 maxslot]: count, then (tag, type) pairs

@@ -120,7 +120,7 @@ void FixPipedomainNetwork::rebuild()
   MpiExchange exchange(world);
   AtomFaceRecords records(*this);
   try {
-    take(build_rank_network(g.graph, params, exchange, records), g);
+    take(build_rank_network(g.graph, params, exchange, records, build_buffers), g);
   } catch (const NetworkBuildError &e) {
     const std::string what = std::string("Compute pipedomain/polygon: ") + e.what();
     if (e.all_ranks) error->all(FLERR, what);

@@ -45,9 +45,9 @@ namespace {
   class Pipeline {
    public:
     Pipeline(const RankGraph &g, const NetworkBuildParams &p, RankExchange &ex,
-             FaceRecordStore &rec) :
+             FaceRecordStore &rec, NetworkBuildBuffers &buf) :
         g(g),
-        params(p), ex(ex), records(rec)
+        params(p), ex(ex), records(rec), buffers(buf)
     {
     }
     RankNetwork run()
@@ -65,6 +65,7 @@ namespace {
     const NetworkBuildParams &params;
     RankExchange &ex;
     FaceRecordStore &records;
+    NetworkBuildBuffers &buffers;
     RankNetwork net;
     std::vector<ClosedFace> closed;         // classified faces, by traced face (cls 0: not yet)
     std::vector<std::int64_t> scratch_tags; // closed_face's buffers, reused
@@ -97,7 +98,7 @@ namespace {
     // seeds. A dropped pipe is counted once: by the rank owning its smaller tag.
     void planar_faces()
     {
-      net.planarity = make_planar(g.x, g.y, g.edges, g.rank);
+      net.planarity = make_planar(g.x, g.y, g.edges, g.rank, buffers.planarity);
       double dropped_here = 0.0;
       for (std::size_t e = 0; e < g.edges.size(); ++e) {
         if (net.planarity.kept[e]) {
@@ -490,9 +491,17 @@ namespace {
 } // namespace
 
 RankNetwork build_rank_network(const RankGraph &g, const NetworkBuildParams &params,
+                               RankExchange &exchange, FaceRecordStore &records,
+                               NetworkBuildBuffers &buffers)
+{
+  return Pipeline(g, params, exchange, records, buffers).run();
+}
+
+RankNetwork build_rank_network(const RankGraph &g, const NetworkBuildParams &params,
                                RankExchange &exchange, FaceRecordStore &records)
 {
-  return Pipeline(g, params, exchange, records).run();
+  NetworkBuildBuffers buffers;
+  return build_rank_network(g, params, exchange, records, buffers);
 }
 
 // ---- records in memory ----

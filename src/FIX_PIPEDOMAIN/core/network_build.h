@@ -172,6 +172,17 @@ struct NetworkBuildParams {
   bool face_geometry = false;
 };
 
+// The working arrays of a build that a caller rebuilding during a run keeps from one build to
+// the next (see PlanarityBuffers: memory reused, not faulted in afresh).
+struct NetworkBuildBuffers {
+  PlanarityBuffers planarity;
+  std::size_t bytes() const { return planarity.bytes(); }
+};
+
+RankNetwork build_rank_network(const RankGraph &g, const NetworkBuildParams &params,
+                               RankExchange &exchange, FaceRecordStore &records,
+                               NetworkBuildBuffers &buffers);
+// the same with buffers of its own (one build)
 RankNetwork build_rank_network(const RankGraph &g, const NetworkBuildParams &params,
                                RankExchange &exchange, FaceRecordStore &records);
 

@@ -55,10 +55,12 @@ namespace {
   // by the other vertex.
   void drop_degenerate_and_duplicates(const std::vector<double> &x, const std::vector<double> &y,
                                       const std::vector<GraphEdge> &edges,
-                                      const std::vector<EdgeRank> &rank, PlanarityReport &rep)
+                                      const std::vector<EdgeRank> &rank, PlanarityReport &rep,
+                                      PlanarityBuffers &buf)
   {
     const int ne = static_cast<int>(edges.size()), nv = static_cast<int>(x.size());
-    std::vector<int> first(nv + 1, 0);
+    std::vector<int> &first = buf.first, &order = buf.order, &fill = buf.fill;
+    first.assign(nv + 1, 0);
     for (int k = 0; k < ne; ++k) {
       const auto &e = edges[k];
       if (e.u == e.v || (x[e.u] == x[e.v] && y[e.u] == y[e.v])) {
@@ -70,7 +72,8 @@ namespace {
       }
     }
     for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
-    std::vector<int> order(first[nv]), fill(first.begin(), first.end() - 1);
+    order.resize(first[nv]);
+    fill.assign(first.begin(), first.end() - 1);
     for (int k = 0; k < ne; ++k)
       if (rep.kept[k]) order[fill[std::min(edges[k].u, edges[k].v)]++] = k;
     auto other = [&](int k) {
@@ -103,47 +106,31 @@ namespace {
     }
   };
 
-  // Per edge its bounding box (x lo, x hi, y lo, y hi): two edges can meet only where their
-  // boxes overlap.
-  std::vector<double> bounding_boxes(const std::vector<double> &x, const std::vector<double> &y,
-                                     const std::vector<GraphEdge> &edges,
-                                     const std::vector<int> &live)
+  // Per live edge its bounding box (x lo, x hi, y lo, y hi): two edges can meet only where
+  // their boxes overlap.
+  void bounding_boxes(const std::vector<double> &x, const std::vector<double> &y,
+                      const std::vector<GraphEdge> &edges, PlanarityBuffers &buf)
   {
-    std::vector<double> box(4 * edges.size());
-    for (int k : live) {
+    buf.box.resize(4 * edges.size());
+    for (int k : buf.live) {
       const auto &e = edges[k];
-      box[4 * k] = std::min(x[e.u], x[e.v]);
-      box[4 * k + 1] = std::max(x[e.u], x[e.v]);
-      box[4 * k + 2] = std::min(y[e.u], y[e.v]);
-      box[4 * k + 3] = std::max(y[e.u], y[e.v]);
+      double *b = &buf.box[4 * k];
+      b[0] = std::min(x[e.u], x[e.v]);
+      b[1] = std::max(x[e.u], x[e.v]);
+      b[2] = std::min(y[e.u], y[e.v]);
+      b[3] = std::max(y[e.u], y[e.v]);
     }
-    return box;
   }
 
-  // One entry of a cell's list, with what the pair test reads: the edge, its box and the cell
-  // of the box's lower-left corner. Stored in cell order, a cell's pairs read one short run of
-  // memory instead of every box at random.
-  struct CellEntry {
-    double box[4];
-    std::uint32_t cx, cy;
-    int edge;
-  };
-
   // The entries of the edges whose boxes cover each cell, grouped by cell: cell c's key is
-  // key[c] and its entries entry[first[c]] .. entry[first[c + 1] - 1], in the order of the
-  // live list.
-  struct CellLists {
-    std::vector<std::uint64_t> key;
-    std::vector<int> first;
-    std::vector<CellEntry> entry;
-  };
-
-  // A counting sort where the grid is not much larger than the entries, a sort of the (cell,
-  // edge) pairs otherwise (two clusters far apart).
-  CellLists cell_lists(const std::vector<double> &x, const std::vector<double> &y,
-                       const std::vector<GraphEdge> &edges, const std::vector<int> &live,
-                       const std::vector<double> &box, CellGrid &grid)
+  // cell_key[c] and its entries entry[cell_first[c]] .. entry[cell_first[c + 1] - 1], in the
+  // order of the live list. A counting sort where the grid is not much larger than the
+  // entries, a sort of the (cell, edge) pairs otherwise (two clusters far apart).
+  void cell_lists(const std::vector<double> &x, const std::vector<double> &y,
+                  const std::vector<GraphEdge> &edges, CellGrid &grid, PlanarityBuffers &buf)
   {
+    const std::vector<int> &live = buf.live;
+    const std::vector<double> &box = buf.box;
     // any cell size gives the same pairs (each tested in one cell); the longest edge keeps
     // every box within 2 x 2 cells
     double longest2 = 0.0;
@@ -156,7 +143,8 @@ namespace {
     }
     grid.cell = std::sqrt(longest2);
     // per live edge its cells' range (x lo, x hi, y lo, y hi), and the grid's extent
-    std::vector<std::uint32_t> range(4 * live.size());
+    std::vector<std::uint32_t> &range = buf.range;
+    range.resize(4 * live.size());
     std::uint64_t ncx = 1, ncy = 1;
     std::size_t nentries = 0;
     for (std::size_t n = 0; n < live.size(); ++n) {
@@ -177,18 +165,20 @@ namespace {
     };
     auto entry_of = [&](std::size_t n) {
       const int k = live[n];
-      CellEntry c;
+      PlanarityBuffers::CellEntry c;
       std::copy(&box[4 * k], &box[4 * k] + 4, c.box);
       c.cx = range[4 * n];
       c.cy = range[4 * n + 2];
       c.edge = k;
       return c;
     };
-    CellLists cells;
-    cells.entry.resize(nentries);
+    buf.cell_key.clear();
+    buf.cell_first.clear();
+    buf.entry.resize(nentries);
     // the product in double: the extents over the cell size may be large
     if (static_cast<double>(ncx) * static_cast<double>(ncy) > 4.0 * nentries + 1024.0) {
-      std::vector<std::pair<std::uint64_t, std::size_t>> order; // (cell, live index)
+      auto &order = buf.sorted; // (cell, live index)
+      order.clear();
       order.reserve(nentries);
       for (std::size_t n = 0; n < live.size(); ++n)
         for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
@@ -197,15 +187,16 @@ namespace {
       std::sort(order.begin(), order.end());
       for (std::size_t q = 0; q < order.size(); ++q) {
         if (q == 0 || order[q].first != order[q - 1].first) {
-          cells.key.push_back(order[q].first);
-          cells.first.push_back(static_cast<int>(q));
+          buf.cell_key.push_back(order[q].first);
+          buf.cell_first.push_back(static_cast<int>(q));
         }
-        cells.entry[q] = entry_of(order[q].second);
+        buf.entry[q] = entry_of(order[q].second);
       }
-      cells.first.push_back(static_cast<int>(order.size()));
-      return cells;
+      buf.cell_first.push_back(static_cast<int>(order.size()));
+      return;
     }
-    std::vector<int> at(ncx * ncy + 1, 0);
+    std::vector<int> &at = buf.at;
+    at.assign(ncx * ncy + 1, 0);
     for (std::size_t n = 0; n < live.size(); ++n)
       for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
         ++at[cx * ncy + cy + 1];
@@ -213,48 +204,69 @@ namespace {
     for (std::size_t c = 1; c < at.size(); ++c) at[c] += at[c - 1];
     for (std::size_t c = 0; c + 1 < at.size(); ++c)
       if (at[c + 1] > at[c]) {
-        cells.key.push_back(((c / ncy) << 32) | (c % ncy));
-        cells.first.push_back(at[c]);
+        buf.cell_key.push_back(((c / ncy) << 32) | (c % ncy));
+        buf.cell_first.push_back(at[c]);
       }
-    cells.first.push_back(static_cast<int>(nentries));
+    buf.cell_first.push_back(static_cast<int>(nentries));
     for (std::size_t n = 0; n < live.size(); ++n) {
-      const CellEntry c = entry_of(n);
+      const PlanarityBuffers::CellEntry c = entry_of(n);
       for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
-        cells.entry[at[cx * ncy + cy]++] = c;
+        buf.entry[at[cx * ncy + cy]++] = c;
       });
     }
-    return cells;
+  }
+
+  template <class T> std::size_t capacity_bytes(const std::vector<T> &v)
+  {
+    return v.capacity() * sizeof(T);
   }
 
 } // namespace
 
+std::size_t PlanarityBuffers::bytes() const
+{
+  return capacity_bytes(first) + capacity_bytes(order) + capacity_bytes(fill) +
+         capacity_bytes(live) + capacity_bytes(box) + capacity_bytes(range) + capacity_bytes(at) +
+         capacity_bytes(sorted) + capacity_bytes(cell_key) + capacity_bytes(cell_first) +
+         capacity_bytes(entry) + capacity_bytes(loses);
+}
+
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
                             const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank)
+{
+  PlanarityBuffers buffers;
+  return make_planar(x, y, edges, rank, buffers);
+}
+
+PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
+                            const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank,
+                            PlanarityBuffers &buf)
 {
   const int ne = static_cast<int>(edges.size());
   PlanarityReport rep;
   rep.kept.assign(ne, 1);
   rep.reason.assign(ne, PlanarityReport::KEPT);
-  drop_degenerate_and_duplicates(x, y, edges, rank, rep);
-  std::vector<int> live;
+  drop_degenerate_and_duplicates(x, y, edges, rank, rep, buf);
+  buf.live.clear();
   for (int k = 0; k < ne; ++k)
-    if (rep.kept[k]) live.push_back(k);
-  if (live.size() < 2) return rep;
+    if (rep.kept[k]) buf.live.push_back(k);
+  if (buf.live.size() < 2) return rep;
   // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
   // order of the tests
   // each pair whose boxes overlap is tested once, in the cell of the overlap's lower-left
   // corner
-  const std::vector<double> box = bounding_boxes(x, y, edges, live);
+  bounding_boxes(x, y, edges, buf);
   CellGrid grid;
-  const CellLists cells = cell_lists(x, y, edges, live, box, grid);
-  std::vector<char> loses(ne, 0);
-  for (std::size_t c = 0; c < cells.key.size(); ++c) {
-    const std::uint32_t cx = static_cast<std::uint32_t>(cells.key[c] >> 32),
-                        cy = static_cast<std::uint32_t>(cells.key[c]);
-    const CellEntry *g0 = cells.entry.data() + cells.first[c],
-                    *g1 = cells.entry.data() + cells.first[c + 1];
-    for (const CellEntry *p = g0; p < g1; ++p)
-      for (const CellEntry *q = p + 1; q < g1; ++q) {
+  cell_lists(x, y, edges, grid, buf);
+  std::vector<char> &loses = buf.loses;
+  loses.assign(ne, 0);
+  for (std::size_t c = 0; c < buf.cell_key.size(); ++c) {
+    const std::uint32_t cx = static_cast<std::uint32_t>(buf.cell_key[c] >> 32),
+                        cy = static_cast<std::uint32_t>(buf.cell_key[c]);
+    const PlanarityBuffers::CellEntry *g0 = buf.entry.data() + buf.cell_first[c],
+                                      *g1 = buf.entry.data() + buf.cell_first[c + 1];
+    for (const auto *p = g0; p < g1; ++p)
+      for (const auto *q = p + 1; q < g1; ++q) {
         const int e = p->edge, f = q->edge;
         if (loses[e] && loses[f]) continue;
         const double lox = std::max(p->box[0], q->box[0]), loy = std::max(p->box[2], q->box[2]);
@@ -266,7 +278,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
         loses[rank[e] < rank[f] ? f : e] = 1;
       }
   }
-  for (int k : live)
+  for (int k : buf.live)
     if (loses[k]) {
       rep.kept[k] = 0;
       rep.reason[k] = PlanarityReport::CONFLICT;

@@ -10,7 +10,9 @@
 #ifndef PIPEDOMAIN_PLANAR_GRAPH_H
 #define PIPEDOMAIN_PLANAR_GRAPH_H
 
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace pipedomain {
@@ -40,11 +42,40 @@ struct PlanarityReport {
   int conflicts = 0;        // dropped because they cross or overlap a better-ranked edge
 };
 
+// The working arrays of make_planar (tens of bytes per edge). A caller that builds again and
+// again (a network rebuilt during a run) keeps one, so that each build reuses memory already
+// in the process instead of having fresh pages faulted in and zeroed (doc/speed.md, ninth
+// change: on the development machine that took 80 ms of a 90 ms planarity test).
+struct PlanarityBuffers {
+  // one entry of a cell's list, with what the pair test reads: the edge, its box and the cell
+  // of the box's lower-left corner (in cell order, a cell's pairs read one run of memory)
+  struct CellEntry {
+    double box[4];
+    std::uint32_t cx, cy;
+    int edge;
+  };
+  std::vector<int> first, order, fill; // duplicates: the edges bucketed by smaller vertex
+  std::vector<int> live;               // edges left for the pair test
+  std::vector<double> box;             // per edge: x lo, x hi, y lo, y hi
+  std::vector<std::uint32_t> range;    // per live edge: its cells' range
+  std::vector<int> at;                 // counting sort over the grid's cells
+  std::vector<std::pair<std::uint64_t, std::size_t>> sorted; // (cell, live edge): sparse grids
+  std::vector<std::uint64_t> cell_key;                       // the occupied cells, in order
+  std::vector<int> cell_first;                               // CSR into entry
+  std::vector<CellEntry> entry;
+  std::vector<char> loses;
+  std::size_t bytes() const;
+};
+
 // Which edges to keep. Two edges conflict when they cross, touch away from a shared end, or
 // overlap along a common direction from a shared end. Rule: an edge is dropped when it
 // conflicts with any edge of better rank (kept or not). The rule is local, so it gives the
 // same answer on every rank whose ghost shell holds all edges near the edge in question;
 // it can drop a little more than a maximal planar subset would. Cost O(E) on a cell grid.
+PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
+                            const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank,
+                            PlanarityBuffers &buffers);
+// the same with buffers of its own (one build)
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
                             const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank);
 
