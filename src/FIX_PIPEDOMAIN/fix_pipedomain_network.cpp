@@ -72,7 +72,7 @@ FixPipedomainNetwork::FixPipedomainNetwork(LAMMPS *lmp, int narg, char **arg) :
       in.unknown_keyword();
   }
 
-  comm_forward = std::max(1 + 2 * maxslot, maxslot * static_cast<int>(State::NFIELD));
+  comm_forward = std::max(1 + 2 * maxslot, 1 + maxslot * static_cast<int>(State::NFIELD));
   std::fill(global, global + NOUTPUT, 0.0);
 }
 
@@ -391,11 +391,12 @@ int FixPipedomainNetwork::pack_forward_comm(int n, int *list, double *buf, int /
                                             int * /*pbc*/)
 {
   int m = 0;
-  if (comm_mode == COMM_RECORDS) {
-    const int w = state->width();
+  if (comm_mode == COMM_RECORDS) { // the number of records, then the records
     for (int k = 0; k < n; ++k) {
-      std::memcpy(buf + m, state->row(list[k]), sizeof(double) * w);
-      m += w;
+      const int used = state->used_slots(list[k]);
+      buf[m++] = used;
+      std::memcpy(buf + m, state->row(list[k]), sizeof(double) * used * State::NFIELD);
+      m += used * State::NFIELD;
     }
     return m;
   }
@@ -414,10 +415,12 @@ void FixPipedomainNetwork::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   if (comm_mode == COMM_RECORDS) {
-    const int w = state->width();
     for (int i = first; i < first + n; ++i) {
-      std::memcpy(state->row(i), buf + m, sizeof(double) * w);
-      m += w;
+      const int used = static_cast<int>(buf[m++]);
+      double *row = state->row(i);
+      std::memcpy(row, buf + m, sizeof(double) * used * State::NFIELD);
+      m += used * State::NFIELD;
+      if (used < state->slots()) row[used * State::NFIELD + State::ID] = 0.0; // ends the list
     }
     return;
   }

@@ -45,7 +45,8 @@ std::uint64_t double_as_hash(double d)
 } // namespace
 
 // The face records live in the per-atom rows of the state fix (restartable, and sent to the
-// ghosts by forward communication).
+// ghosts by forward communication). An atom's records fill its first slots; the first empty
+// one (id 0) ends them.
 class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
  public:
   explicit AtomFaceRecords(FixPipedomainNetwork &fix) : fix(fix) {}
@@ -54,19 +55,22 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
   {
     out.clear();
     const double *row = fix.state->row(fix.atom->map(static_cast<tagint>(tag)));
-    for (int k = 0; k < fix.maxslot; ++k) {
+    for (int k = 0; k < fix.maxslot && row[k * State::NFIELD + State::ID] > 0.0; ++k) {
       const double *r = row + k * State::NFIELD;
-      if (r[State::ID] > 0.0)
-        out.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
-                       static_cast<std::int64_t>(r[State::ID]) - 1});
+      out.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
+                     static_cast<std::int64_t>(r[State::ID]) - 1});
     }
   }
 
+  // the owners' rows: their used records cleared, the new ones written; the ghosts' rows are
+  // then replaced by the owners' (forward communication)
   void replace(const AnchoredFaceLists &faces) override
   {
-    const int nall = fix.atom->nlocal + fix.atom->nghost;
-    const std::size_t width = sizeof(double) * fix.state->width();
-    for (int i = 0; i < nall; ++i) std::memset(fix.state->row(i), 0, width);
+    for (int i = 0; i < fix.atom->nlocal; ++i) {
+      double *row = fix.state->row(i);
+      for (int k = 0; k < fix.maxslot && row[k * State::NFIELD + State::ID] > 0.0; ++k)
+        std::fill(row + k * State::NFIELD, row + (k + 1) * State::NFIELD, 0.0);
+    }
     for (std::size_t n = 0; n < faces.size(); ++n) {
       double *row = fix.state->row(fix.atom->map(static_cast<tagint>(faces.tag[n])));
       for (int k = faces.first[n]; k < faces.first[n + 1]; ++k) {
@@ -87,9 +91,9 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
     const int a = fix.atom->map(static_cast<tagint>(origin));
     if (a < 0) return -1;
     const double *row = fix.state->row(a);
-    for (int k = 0; k < fix.maxslot; ++k) {
+    for (int k = 0; k < fix.maxslot && row[k * State::NFIELD + State::ID] > 0.0; ++k) {
       const double *r = row + k * State::NFIELD;
-      if (r[State::ID] > 0.0 && static_cast<std::int64_t>(r[State::TARGET]) == target)
+      if (static_cast<std::int64_t>(r[State::TARGET]) == target)
         return static_cast<std::int64_t>(r[State::ID]) - 1;
     }
     return -1;

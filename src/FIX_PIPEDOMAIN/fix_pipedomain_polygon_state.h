@@ -29,6 +29,13 @@ class FixPipedomainPolygonState : public PerAtomRecordFix {
 
   FixPipedomainPolygonState(class LAMMPS *, int, char **);
   int slots() const { return nslot; }
+  // records fill an atom's first slots; the first empty one ends them
+  int used_slots(int i) const
+  {
+    int k = 0;
+    while (k < nslot && data[i][k * NFIELD + ID] > 0.0) ++k;
+    return k;
+  }
   double *record(int i, int k) { return data[i] + k * NFIELD; }
 
  private:
