@@ -321,9 +321,9 @@ TEST(DomainNetwork, CrossingEdgesDropTheWorseRanked)
 }
 
 // The planarity rule against all pairs: random segments (with repeated vertex pairs) in one
-// cluster, and in two clusters 1e4 apart (a grid far larger than the edges: the sorted
-// cell list instead of the dense one). An independent crossing test suffices: with random
-// coordinates no three points are collinear.
+// cluster, in two clusters 1e4 apart (a grid far larger than the edges: the sorted cell list
+// instead of the dense one), and in one cluster again, all with the same reused buffers. An
+// independent crossing test suffices: with random coordinates no three points are collinear.
 TEST(DomainNetwork, PlanarityRuleMatchesAllPairs)
 {
   auto crosses = [](const Graph &g, const GraphEdge &e, const GraphEdge &f) {
@@ -333,8 +333,12 @@ TEST(DomainNetwork, PlanarityRuleMatchesAllPairs)
     };
     return side(e.u, e.v, f.u) != side(e.u, e.v, f.v) && side(f.u, f.v, e.u) != side(f.u, f.v, e.v);
   };
-  for (double gap : {0.0, 1e4}) {
-    std::srand(7);
+  // one set of buffers through all rounds, as the network fix keeps it between rebuilds:
+  // whatever an earlier graph left in it must not change the answer
+  PlanarityBuffers reused;
+  for (int round = 0; round < 3; ++round) {
+    const double gap = round == 1 ? 1e4 : 0.0; // far apart: the sparse grid's sort
+    std::srand(7 + 2 * round);
     auto uniform = [] {
       return std::rand() / (RAND_MAX + 1.0);
     };
@@ -354,7 +358,8 @@ TEST(DomainNetwork, PlanarityRuleMatchesAllPairs)
         g.rank.back().priority = uniform();
       }
     }
-    const auto rep = make_planar(g.x, g.y, g.edges, g.rank);
+    const auto rep = make_planar(g.x, g.y, g.edges, g.rank, reused);
+    EXPECT_EQ(rep.kept, make_planar(g.x, g.y, g.edges, g.rank).kept);
     const int ne = static_cast<int>(g.edges.size());
     // duplicates: the best-ranked edge of each vertex pair survives
     std::vector<char> live(ne, 1);
