@@ -16,6 +16,8 @@
 #ifndef PIPEDOMAIN_PARALLEL_BOND_LAW_H
 #define PIPEDOMAIN_PARALLEL_BOND_LAW_H
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace pipedomain {
@@ -68,12 +70,13 @@ ParallelBondState initial_state(double dx, double dy);
 // scale). A bond turns by far less than 1e-3 rad per step: there it is atan's series to x^5,
 // x = sine / cosine, within one unit in the last place of atan2 and about ten times cheaper;
 // atan2 itself beyond.
-double rotation_angle(double sine, double cosine);
+inline double rotation_angle(double sine, double cosine);
 
 // Bring the state to the current geometry. dtheta_k = omega_k dt of this step (zero when
 // re-evaluating without motion, e.g. in LAMMPS's setup). Idempotent in positions. Returns
 // the bond's length; the state then holds its direction.
-double advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i, double dtheta_j);
+inline double advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i,
+                            double dtheta_j);
 
 // What the law takes from a bond's radii and reference length: fixed while the bond lives,
 // so a caller that evaluates the bond every step can keep it (bond_style parallel does, per
@@ -118,13 +121,98 @@ ParallelBondResult evaluate_bond(const ParallelBondType &t, double r1, double r2
 // advance_state), at the length d they give (s.d0 of a fresh state): no second square root;
 // the bond's constants given (bond_constants of its radii and s.d0), and only the outputs
 // asked for. What it computes is equal to evaluate_bond's to the bit.
-ParallelBondResult evaluate_bond_at(const ParallelBondType &t, const BondConstants &c,
-                                    const ParallelBondState &s, double d, unsigned outputs);
+inline ParallelBondResult evaluate_bond_at(const ParallelBondType &t, const BondConstants &c,
+                                           const ParallelBondState &s, double d, unsigned outputs);
 
 // Mohr-Coulomb shear strength c - sigma_n tan(phi), sigma_n = Fn / A (tension positive).
 // evaluate_bond applies PFC's rule: tensile failure if sigma >= sigma_c, otherwise shear
 // failure if tau >= this strength.
-double shear_strength(const ParallelBondType &t, double sigma_n);
+inline double shear_strength(const ParallelBondType &t, double sigma_n);
+
+// ---- definitions of the functions bond_style parallel calls for every bond and step: inline,
+// since that loop is in another translation unit (as calls they cost a sixth of the bond
+// style's time, doc/speed.md); the expressions are the same either way ----
+
+inline double rotation_angle(double sine, double cosine)
+{
+  // |x| <= 2^-10: the series' first omitted term, x^7 / 7, is below 2^-60 |x|
+  if (cosine > 0.0 && std::fabs(sine) <= 0x1p-10 * cosine) {
+    const double x = sine / cosine, x2 = x * x;
+    return x - x * x2 * (1.0 / 3.0 - 0.2 * x2);
+  }
+  return std::atan2(sine, cosine);
+}
+
+inline double advance_state(ParallelBondState &s, double dx, double dy, double dtheta_i,
+                            double dtheta_j)
+{
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double nx = dx / d, ny = dy / d;
+  // signed rotation of the bond direction since the last evaluation
+  const double dphi = rotation_angle(s.nx * ny - s.ny * nx, s.nx * nx + s.ny * ny);
+  s.alpha_i += dtheta_i - dphi;
+  s.alpha_j += dtheta_j - dphi;
+  s.nx = nx;
+  s.ny = ny;
+  return d;
+}
+
+inline double shear_strength(const ParallelBondType &t, double sigma_n)
+{
+  return t.params.cohesion - sigma_n * t.tan_friction;
+}
+
+namespace detail {
+  // the law along the unit direction (nx, ny) at length d
+  inline ParallelBondResult evaluate_along(const ParallelBondType &t, const BondConstants &c,
+                                           const ParallelBondState &s, double d, double nx,
+                                           double ny, unsigned outputs)
+  {
+    const ParallelBondParams &p = t.params;
+    const double tx = -ny, ty = nx;
+    const double ds = -(c.li * s.alpha_i + c.lj * s.alpha_j);
+    const double rot = s.alpha_j - s.alpha_i;
+
+    ParallelBondResult r;
+    r.fn = c.kn_a * (d - s.d0);
+    r.fs = -c.ks_a * ds;
+    r.moment = -c.kn_i * rot;
+
+    // dU/dphi = ks A ds d0 and dphi/dx_j = t / d: the shear force on the centres carries d0/d
+    const double ft = r.fs * s.d0 / d;
+    r.fx = -r.fn * nx + ft * tx;
+    r.fy = -r.fn * ny + ft * ty;
+    r.torque_i = -r.fs * c.li - r.moment;
+    r.torque_j = -r.fs * c.lj + r.moment;
+
+    if (outputs & ENERGY)
+      r.energy = 0.5 * (r.fn * r.fn / c.kn_a + r.fs * r.fs / c.ks_a + r.moment * r.moment / c.kn_i);
+
+    const double sigma_n = r.fn * c.inv_area;
+    r.sigma = sigma_n + p.moment_factor * std::fabs(r.moment) * c.bending;
+    r.tau = std::fabs(r.fs) * c.inv_area;
+    r.shear_strength = shear_strength(t, sigma_n);
+    if (outputs & STRENGTH_RATIO) {
+      // With a large friction angle tension can drive tau_c to zero or below (doc/theory.md
+      // section 3.2); the ratio then stays finite, >= 1, and grows with the excess tension.
+      const double shear_ratio = r.shear_strength > 0.0 ? r.tau / r.shear_strength
+                                                        : 1.0 - r.shear_strength / p.cohesion;
+      r.strength_ratio = std::max(r.sigma / p.tensile_strength, shear_ratio);
+    }
+    // PFC's order: tension first, then Mohr-Coulomb shear
+    if (r.sigma >= p.tensile_strength)
+      r.failure = BondFailure::tensile;
+    else if (r.tau >= r.shear_strength)
+      r.failure = BondFailure::shear;
+    return r;
+  }
+} // namespace detail
+
+inline ParallelBondResult evaluate_bond_at(const ParallelBondType &t, const BondConstants &c,
+                                           const ParallelBondState &s, double d, unsigned outputs)
+{
+  return detail::evaluate_along(t, c, s, d, s.nx, s.ny, outputs);
+}
 
 } // namespace pipedomain
 
