@@ -54,8 +54,9 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
   void previous(std::int64_t tag, std::vector<FaceRecord> &out) override
   {
     out.clear();
-    const double *row = fix.state->row(fix.atom->map(static_cast<tagint>(tag)));
-    for (int k = 0; k < fix.maxslot && row[k * State::NFIELD + State::ID] > 0.0; ++k) {
+    const int i = fix.atom->map(static_cast<tagint>(tag));
+    const double *row = fix.state->row(i);
+    for (int k = 0, n = fix.state->used_slots(i); k < n; ++k) {
       const double *r = row + k * State::NFIELD;
       out.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
                      static_cast<std::int64_t>(r[State::ID]) - 1});
@@ -68,8 +69,7 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
   {
     for (int i = 0; i < fix.atom->nlocal; ++i) {
       double *row = fix.state->row(i);
-      for (int k = 0; k < fix.maxslot && row[k * State::NFIELD + State::ID] > 0.0; ++k)
-        std::fill(row + k * State::NFIELD, row + (k + 1) * State::NFIELD, 0.0);
+      std::fill(row, row + fix.state->used_slots(i) * State::NFIELD, 0.0);
     }
     for (std::size_t n = 0; n < faces.size(); ++n) {
       double *row = fix.state->row(fix.atom->map(static_cast<tagint>(faces.tag[n])));
@@ -91,7 +91,7 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
     const int a = fix.atom->map(static_cast<tagint>(origin));
     if (a < 0) return -1;
     const double *row = fix.state->row(a);
-    for (int k = 0; k < fix.maxslot && row[k * State::NFIELD + State::ID] > 0.0; ++k) {
+    for (int k = 0, n = fix.state->used_slots(a); k < n; ++k) {
       const double *r = row + k * State::NFIELD;
       if (static_cast<std::int64_t>(r[State::TARGET]) == target)
         return static_cast<std::int64_t>(r[State::ID]) - 1;
