@@ -2,10 +2,11 @@
    (CSR: the sides of domain d are first[d] .. first[d+1]-1).
 
    Each side is a pipe of conductance cond[k] to a face at pressure p_other[k] (another
-   domain, or a void at its boundary pressure); an impermeable side has cond 0. The fix
-   fills p_other from ghost communication, a serial network from its own array, so this
-   one function serves both. Flows are antisymmetric pipe by pipe, so the update conserves
-   fluid volume to round-off. */
+   domain, or a void at its boundary pressure); an impermeable side has cond 0. A serial
+   network gives net_inflow the pressures across from its own array; fix pipedomain measures
+   its flows in one pass of its own (the pressures across from its domains, its domain halo
+   and the boundary values) and shares explicit_update and stable_dt. Flows are antisymmetric
+   pipe by pipe, so the update conserves fluid volume to round-off. */
 
 #ifndef PIPEDOMAIN_PRESSURE_UPDATE_H
 #define PIPEDOMAIN_PRESSURE_UPDATE_H
