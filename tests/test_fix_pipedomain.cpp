@@ -134,21 +134,23 @@ TEST(FixPipedomain, PipeFlowsAreAntisymmetricAndSumToTheConditionsRate)
   s.cmds({"timestep " + std::to_string(10 * bound), "run 20"});
   ASSERT_GE(s.eval("f_flow[9]"), 10);
   ASSERT_EQ(fix->size_local_rows, net->dom_first[net->num_domains()]);
+  // the two sides of a pipe have the same conductance (one is copied from the other) and
+  // opposite pressure differences: their flows are opposite to the bit
   std::map<std::pair<double, double>, double> flow; // (domain, across) -> flow into domain
-  double largest = 0.0;
+  int nonzero = 0;
   for (int d = 0; d < net->num_domains(); ++d)
     for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
       const double *r = fix->array_local[k];
       if (r[2] != 0.0) continue; // a void across
       flow[{r[0], r[1]}] += r[5];
-      largest = std::max(largest, std::fabs(r[5]));
+      nonzero += r[5] != 0.0;
     }
-  ASSERT_GT(largest, 0.0);
+  EXPECT_GT(nonzero, 100);
   int pairs = 0;
   for (const auto &[key, q] : flow) {
     const auto twin = flow.find({key.second, key.first});
     ASSERT_NE(twin, flow.end());
-    EXPECT_NEAR(q, -twin->second, 1e-14 * largest);
+    EXPECT_EQ(q, -twin->second);
     ++pairs;
   }
   EXPECT_GT(pairs, 100);
@@ -166,6 +168,22 @@ TEST(FixPipedomain, JustBelowTheBoundIsStableWithoutSubcycling)
   EXPECT_GE(s.eval("f_flow[5]"), -1e-9 * P0); // monotone: no under- or overshoot
   EXPECT_LE(s.eval("f_flow[6]"), P0 * (1 + 1e-12));
   EXPECT_GT(s.eval("f_flow[7]"), 0.1 * P0);
+}
+
+// The explicit bound has two computations: the set-up's (pipedomain::stable_dt, for output
+// before the first update) and each update's, summed in the pass that measures the flows.
+// With the particles held they must agree to the bit, or a run at the set-up's bound could
+// sub-cycle.
+TEST(FixPipedomain, UpdateBoundIsTheSetupBoundToTheBit)
+{
+  LammpsSession s;
+  s.cmds(
+      flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no", column_regions()));
+  s.cmds({"velocity all set 0.0 0.0 0.0", "fix hold all setforce 0.0 0.0 0.0", "run 0"});
+  const double setup = s.eval("f_flow[8]");
+  ASSERT_GT(setup, 0.0);
+  s.cmd("run 5");
+  EXPECT_EQ(s.eval("f_flow[8]"), setup);
 }
 
 class FixPipedomainRestart : public ::testing::TestWithParam<int> {};

@@ -627,10 +627,7 @@ void FixPipedomain::not_finite(double count, double dtf)
 void FixPipedomain::add_fluid_forces()
 {
   double **f = atom->f;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    f[i][0] += out_atom[i][1];
-    f[i][1] += out_atom[i][2];
-  }
+  for (int i = 0; i < atom->nlocal; ++i) add_fluid_force(f, i);
 }
 
 // the stable explicit step over all ranks (doc/theory.md section 2), from each rank's
@@ -1258,15 +1255,13 @@ void FixPipedomain::pre_reverse_forces()
   }
   comm_mode = COMM_OUTPUT;
   compat::reverse_comm(comm, this);
+  // the per-atom output, and the force added while the atom's row is at hand (one pass)
   double **f = atom->f;
   for (int i = 0; i < atom->nlocal; ++i) {
     out_atom[i][0] = out[i][1] > 0.0 ? out[i][0] / out[i][1] : 0.0;
     out_atom[i][1] = out[i][2];
     out_atom[i][2] = out[i][3];
-    if (forces_on) {
-      f[i][0] += out[i][2];
-      f[i][1] += out[i][3];
-    }
+    if (forces_on) add_fluid_force(f, i);
   }
   if (local_flag && update->ntimestep % local_freq == 0) fill_local();
 }
