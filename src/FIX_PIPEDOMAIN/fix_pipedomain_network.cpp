@@ -130,21 +130,6 @@ void FixPipedomainNetwork::post_neighbor()
 
 /* ---------------------------------------------------------------------- */
 
-// The image of the atom with this tag nearest to atom i, -1 if none is here: LAMMPS's
-// closest_image, whose loop over the images is skipped where there is one only (most atoms)
-int FixPipedomainNetwork::partner_image(int i, tagint partner) const
-{
-  const int j = atom->map(partner);
-  return j < 0 || atom->sametag[j] < 0 ? j : domain->closest_image(i, j);
-}
-
-bool FixPipedomainNetwork::include_bond(int i, int j) const
-{
-  const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
-  const double reach = maxlength * (atom->radius[i] + atom->radius[j]);
-  return dx * dx + dy * dy <= reach * reach;
-}
-
 // two vertices of a domain are neighbours along its cycle: no farther apart than the
 // longest pipe at the last rebuild, plus what the skin lets them move since
 bool FixPipedomainNetwork::within_reach(int i, int j) const
@@ -204,12 +189,16 @@ void FixPipedomainNetwork::fill_stored_lists()
 }
 
 // Each owner collects the bonds stored on its partners (owned or ghost), then sends the
-// complete list to its ghosts: afterwards every local atom knows all of its pipes.
+// complete list to its ghosts: afterwards every local atom knows all of its pipes. The bonds
+// are first grouped by the atom they end at (a stable counting sort, so each row gets them in
+// the order of the storing atoms): a row is then visited once, not once per bond at random.
 void FixPipedomainNetwork::fill_full_lists()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nlocal; ++i) // the count and its pairs: a row is read no further
     std::memcpy(full[i], stored[i], sizeof(double) * (1 + 2 * static_cast<int>(stored[i][0])));
+  incoming_found.clear();
+  incoming_first.assign(nlocal + 1, 0);
   for (int s = 0; s < nall; ++s) {
     if (!(atom->mask[s] & groupbit)) continue;
     const int n = static_cast<int>(stored[s][0]);
@@ -218,17 +207,28 @@ void FixPipedomainNetwork::fill_full_lists()
       const int j = partner_image(s, p);
       if (j < 0 || j >= nlocal || j == s) continue;
       if (!include_bond(s, j)) continue; // another image of s
-      double *list = full[j];
+      incoming_found.push_back({j, atom->tag[s], stored[s][2 + 2 * k]});
+      ++incoming_first[j + 1];
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) incoming_first[i + 1] += incoming_first[i];
+  incoming.resize(incoming_first[nlocal]);
+  incoming_fill.assign(incoming_first.begin(), incoming_first.end() - 1);
+  for (const IncomingBond &b : incoming_found) incoming[incoming_fill[b.atom]++] = b;
+  for (int j = 0; j < nlocal; ++j) {
+    double *list = full[j];
+    for (int q = incoming_first[j]; q < incoming_first[j + 1]; ++q) {
+      const IncomingBond &b = incoming[q];
       const int nj = static_cast<int>(list[0]);
       bool seen = false;
-      for (int q = 0; q < nj && !seen; ++q) seen = ubuf(list[1 + 2 * q]).i == atom->tag[s];
+      for (int r = 0; r < nj && !seen; ++r) seen = ubuf(list[1 + 2 * r]).i == b.from;
       if (seen) continue;
       if (nj == maxslot)
         error->one(FLERR,
                    "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
                    atom->tag[j], maxslot);
-      list[1 + 2 * nj] = ubuf(atom->tag[s]).d;
-      list[2 + 2 * nj] = stored[s][2 + 2 * k];
+      list[1 + 2 * nj] = ubuf(b.from).d;
+      list[2 + 2 * nj] = b.type;
       list[0] = nj + 1;
     }
   }
@@ -435,6 +435,8 @@ void FixPipedomainNetwork::unpack_forward_comm(int n, int first, double *buf)
 double FixPipedomainNetwork::memory_usage()
 {
   double bytes = 2.0 * nmax_lists * (1 + 2 * maxslot) * sizeof(double);
+  bytes += (incoming_found.capacity() + incoming.capacity()) * sizeof(IncomingBond) +
+           (incoming_first.capacity() + incoming_fill.capacity()) * sizeof(int);
   bytes += side_tag.size() * (2 * sizeof(std::int64_t) + sizeof(int) * 2 + 1) +
            side_xy.capacity() * sizeof(double);
   bytes += dom_id.size() * (sizeof(std::int64_t) + 4 * sizeof(double) + sizeof(int));

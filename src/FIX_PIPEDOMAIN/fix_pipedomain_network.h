@@ -30,6 +30,8 @@ FixStyle(PIPEDOMAIN/NETWORK,FixPipedomainNetwork);
 
 #include "fix.h"
 
+#include "atom.h"
+#include "domain.h"
 #include "network_build.h"
 
 #include <cstdint>
@@ -131,6 +133,15 @@ class FixPipedomainNetwork : public Fix {
   int comm_mode;
   int nmax_lists;
   double **stored, **full; // [nmax][1 + 2 maxslot]: count, then (tag, type) pairs
+  // fill_full_lists: the bonds stored on another atom that end at an owned one, as found and
+  // then grouped by the owned atom (incoming_first); kept between rebuilds
+  struct IncomingBond {
+    int atom;    // the owned atom
+    tagint from; // the tag of the atom storing the bond
+    double type; // the bond's entry there: read while that row is at hand
+  };
+  std::vector<IncomingBond> incoming_found, incoming;
+  std::vector<int> incoming_first, incoming_fill;
 
   // ---- the rebuild (fix_pipedomain_network_build.cpp): the glue around the core pipeline ----
   // the group's atoms this rank holds, owned or ghost, as the pipeline's graph
@@ -157,6 +168,24 @@ class FixPipedomainNetwork : public Fix {
   bool within_reach(int i, int j) const;
   std::vector<std::pair<int, int>> local_contacts(const std::vector<int> &vertices) const;
 };
+
+// The two tests every bond passes at a rebuild (three times: the stored lists, the full lists
+// and the graph), inline for that reason.
+
+// The image of the atom with this tag nearest to atom i, -1 if none is here: LAMMPS's
+// closest_image, whose loop over the images is skipped where there is one only (most atoms)
+inline int FixPipedomainNetwork::partner_image(int i, tagint partner) const
+{
+  const int j = atom->map(partner);
+  return j < 0 || atom->sametag[j] < 0 ? j : domain->closest_image(i, j);
+}
+
+inline bool FixPipedomainNetwork::include_bond(int i, int j) const
+{
+  const double dx = atom->x[j][0] - atom->x[i][0], dy = atom->x[j][1] - atom->x[i][1];
+  const double reach = maxlength * (atom->radius[i] + atom->radius[j]);
+  return dx * dx + dy * dy <= reach * reach;
+}
 
 } // namespace LAMMPS_NS
 

@@ -206,7 +206,8 @@ FixPipedomainNetwork::LocalGraph FixPipedomainNetwork::collect_edges()
   lg.length.resize(g.edges.size());
   for (std::size_t k = 0; k < g.edges.size(); ++k) {
     const GraphEdge &e = g.edges[k];
-    lg.length[k] = std::hypot(g.x[e.v] - g.x[e.u], g.y[e.v] - g.y[e.u]);
+    const double dx = g.x[e.v] - g.x[e.u], dy = g.y[e.v] - g.y[e.u];
+    lg.length[k] = std::sqrt(dx * dx + dy * dy); // not hypot: ~15 ns a call, no overflow here
     lmax_here = std::max(lmax_here, lg.length[k]);
   }
   MPI_Allreduce(&lmax_here, &edge_max, 1, MPI_DOUBLE, MPI_MAX, world);

@@ -26,18 +26,17 @@ namespace {
            cy <= std::max(ay, by);
   }
 
+  // two edges from one vertex conflict where they overlap: the same direction, exactly
+  bool overlap_from(double dxb, double dyb, double dxd, double dyd)
+  {
+    return dxb * dyd - dyb * dxd == 0.0 && dxb * dxd + dyb * dyd > 0.0;
+  }
+
+  // two edges without a shared vertex conflict where they cross or touch
   bool conflict(const std::vector<double> &x, const std::vector<double> &y, const GraphEdge &e,
                 const GraphEdge &f)
   {
-    int a = e.u, b = e.v, c = f.u, d = f.v;
-    const bool shared = a == c || a == d || b == c || b == d;
-    if (shared) {
-      // put the shared vertex first in both
-      if (b == c || b == d) std::swap(a, b);
-      if (d == a) std::swap(c, d);
-      if (orient(x[a], y[a], x[b], y[b], x[d], y[d]) != 0.0) return false;
-      return (x[b] - x[a]) * (x[d] - x[a]) + (y[b] - y[a]) * (y[d] - y[a]) > 0.0;
-    }
+    const int a = e.u, b = e.v, c = f.u, d = f.v;
     const int o1 = sign(orient(x[a], y[a], x[b], y[b], x[c], y[c]));
     const int o2 = sign(orient(x[a], y[a], x[b], y[b], x[d], y[d]));
     const int o3 = sign(orient(x[c], y[c], x[d], y[d], x[a], y[a]));
@@ -170,6 +169,8 @@ namespace {
       c.cx = range[4 * n];
       c.cy = range[4 * n + 2];
       c.edge = k;
+      c.u = edges[k].u;
+      c.v = edges[k].v;
       return c;
     };
     buf.cell_key.clear();
@@ -216,6 +217,48 @@ namespace {
     }
   }
 
+  // Every pair of live edges sharing a vertex, tested at that vertex (they share one only:
+  // duplicates are gone), the lower edge index first as in a cell. These are nearly all the
+  // pairs whose boxes overlap, and here they read a vertex's few edges once.
+  void shared_vertex_conflicts(const std::vector<double> &x, const std::vector<double> &y,
+                               const std::vector<GraphEdge> &edges,
+                               const std::vector<EdgeRank> &rank, PlanarityBuffers &buf)
+  {
+    const int nv = static_cast<int>(x.size());
+    std::vector<int> &first = buf.first, &at = buf.order, &fill = buf.fill;
+    std::vector<char> &loses = buf.loses;
+    first.assign(nv + 1, 0);
+    for (int k : buf.live) {
+      ++first[edges[k].u + 1];
+      ++first[edges[k].v + 1];
+    }
+    for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
+    at.resize(first[nv]);
+    fill.assign(first.begin(), first.end() - 1);
+    for (int k : buf.live) {
+      at[fill[edges[k].u]++] = k;
+      at[fill[edges[k].v]++] = k;
+    }
+    std::vector<double> &dx = buf.star_dx, &dy = buf.star_dy;
+    for (int a = 0; a < nv; ++a) {
+      const int n = first[a + 1] - first[a];
+      if (n < 2) continue;
+      const int *e = at.data() + first[a];
+      dx.resize(std::max<std::size_t>(dx.size(), n));
+      dy.resize(std::max<std::size_t>(dy.size(), n));
+      for (int i = 0; i < n; ++i) {
+        const int b = edges[e[i]].u == a ? edges[e[i]].v : edges[e[i]].u;
+        dx[i] = x[b] - x[a];
+        dy[i] = y[b] - y[a];
+      }
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) {
+          if (!overlap_from(dx[i], dy[i], dx[j], dy[j])) continue;
+          loses[rank[e[i]] < rank[e[j]] ? e[j] : e[i]] = 1;
+        }
+    }
+  }
+
   template <class T> std::size_t capacity_bytes(const std::vector<T> &v)
   {
     return v.capacity() * sizeof(T);
@@ -226,9 +269,10 @@ namespace {
 std::size_t PlanarityBuffers::bytes() const
 {
   return capacity_bytes(first) + capacity_bytes(order) + capacity_bytes(fill) +
-         capacity_bytes(live) + capacity_bytes(box) + capacity_bytes(range) + capacity_bytes(at) +
-         capacity_bytes(sorted) + capacity_bytes(cell_key) + capacity_bytes(cell_first) +
-         capacity_bytes(entry) + capacity_bytes(loses);
+         capacity_bytes(star_dx) + capacity_bytes(star_dy) + capacity_bytes(live) +
+         capacity_bytes(box) + capacity_bytes(range) + capacity_bytes(at) + capacity_bytes(sorted) +
+         capacity_bytes(cell_key) + capacity_bytes(cell_first) + capacity_bytes(entry) +
+         capacity_bytes(loses);
 }
 
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
@@ -252,14 +296,14 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
     if (rep.kept[k]) buf.live.push_back(k);
   if (buf.live.size() < 2) return rep;
   // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
-  // order of the tests
-  // each pair whose boxes overlap is tested once, in the cell of the overlap's lower-left
-  // corner
+  // order of the tests. Pairs with a shared vertex are tested at that vertex, the others
+  // once each whose boxes overlap, in the cell of the overlap's lower-left corner.
+  std::vector<char> &loses = buf.loses;
+  loses.assign(ne, 0);
+  shared_vertex_conflicts(x, y, edges, rank, buf);
   bounding_boxes(x, y, edges, buf);
   CellGrid grid;
   cell_lists(x, y, edges, grid, buf);
-  std::vector<char> &loses = buf.loses;
-  loses.assign(ne, 0);
   for (std::size_t c = 0; c < buf.cell_key.size(); ++c) {
     const std::uint32_t cx = static_cast<std::uint32_t>(buf.cell_key[c] >> 32),
                         cy = static_cast<std::uint32_t>(buf.cell_key[c]);
@@ -267,13 +311,17 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
                                       *g1 = buf.entry.data() + buf.cell_first[c + 1];
     for (const auto *p = g0; p < g1; ++p)
       for (const auto *q = p + 1; q < g1; ++q) {
-        const int e = p->edge, f = q->edge;
-        if (loses[e] && loses[f]) continue;
-        const double lox = std::max(p->box[0], q->box[0]), loy = std::max(p->box[2], q->box[2]);
-        if (lox > std::min(p->box[1], q->box[1]) || loy > std::min(p->box[3], q->box[3])) continue;
+        // the three filters without branches (& not &&): almost every pair fails one, at
+        // random, so one branch that is nearly always taken is cheaper than three
+        const bool shared = (p->u == q->u) | (p->u == q->v) | (p->v == q->u) | (p->v == q->v);
+        const bool boxes_meet = (std::max(p->box[0], q->box[0]) <= std::min(p->box[1], q->box[1])) &
+                                (std::max(p->box[2], q->box[2]) <= std::min(p->box[3], q->box[3]));
         // the cell of the overlap's lower-left corner: the cell map is monotone, so its cell
         // is the larger of the two boxes' lower-left cells
-        if (std::max(p->cx, q->cx) != cx || std::max(p->cy, q->cy) != cy) continue;
+        const bool here = (std::max(p->cx, q->cx) == cx) & (std::max(p->cy, q->cy) == cy);
+        if (shared | !boxes_meet | !here) continue;
+        const int e = p->edge, f = q->edge;
+        if (loses[e] && loses[f]) continue;
         if (!conflict(x, y, edges[e], edges[f])) continue;
         loses[rank[e] < rank[f] ? f : e] = 1;
       }

@@ -47,18 +47,22 @@ struct PlanarityReport {
 // in the process instead of having fresh pages faulted in and zeroed (doc/speed.md, ninth
 // change: on the development machine that took 80 ms of a 90 ms planarity test).
 struct PlanarityBuffers {
-  // one entry of a cell's list, with what the pair test reads: the edge, its box and the cell
-  // of the box's lower-left corner (in cell order, a cell's pairs read one run of memory)
+  // one entry of a cell's list, with what the pair test reads: the edge, its ends, its box and
+  // the cell of the box's lower-left corner (in cell order, a cell's pairs read one run of
+  // memory)
   struct CellEntry {
     double box[4];
     std::uint32_t cx, cy;
-    int edge;
+    int edge, u, v;
   };
-  std::vector<int> first, order, fill; // duplicates: the edges bucketed by smaller vertex
-  std::vector<int> live;               // edges left for the pair test
-  std::vector<double> box;             // per edge: x lo, x hi, y lo, y hi
-  std::vector<std::uint32_t> range;    // per live edge: its cells' range
-  std::vector<int> at;                 // counting sort over the grid's cells
+  // duplicates: the edges bucketed by smaller vertex; then the shared-vertex test: the live
+  // edges at each vertex
+  std::vector<int> first, order, fill;
+  std::vector<double> star_dx, star_dy; // the shared-vertex test: a vertex's edges
+  std::vector<int> live;                // edges left for the pair test
+  std::vector<double> box;              // per edge: x lo, x hi, y lo, y hi
+  std::vector<std::uint32_t> range;     // per live edge: its cells' range
+  std::vector<int> at;                  // counting sort over the grid's cells
   std::vector<std::pair<std::uint64_t, std::size_t>> sorted; // (cell, live edge): sparse grids
   std::vector<std::uint64_t> cell_key;                       // the occupied cells, in order
   std::vector<int> cell_first;                               // CSR into entry
