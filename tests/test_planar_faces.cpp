@@ -384,6 +384,85 @@ TEST(DomainNetwork, PlanarityRuleMatchesAllPairs)
   }
 }
 
+// The same rule on a small integer lattice, where the degenerate cases are common: edges from
+// one vertex in the same direction (overlapping from a shared end, tested at that vertex),
+// a vertex on another edge, collinear edges that overlap. Integer coordinates make every
+// orientation exact, so the reference is exact too: an edge loses where it shares more than
+// an end with a better-ranked live edge.
+TEST(DomainNetwork, PlanarityRuleMatchesAllPairsOnALattice)
+{
+  struct P {
+    long x, y;
+  };
+  auto cross = [](P o, P a, P b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  auto on = [](P a, P b, P c) { // c on the closed segment a-b, given collinear
+    return std::min(a.x, b.x) <= c.x && c.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= c.y &&
+           c.y <= std::max(a.y, b.y);
+  };
+  PlanarityBuffers reused;
+  for (int round = 0; round < 4; ++round) {
+    std::srand(31 + round);
+    Graph g;
+    std::vector<P> pt;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j) {
+        pt.push_back({i, j});
+        g.add_vertex(i + 0.5 * round, j); // off the origin: the grid's corner moves
+      }
+    const int nv = static_cast<int>(pt.size());
+    for (int k = 0; k < 160; ++k) {
+      const int u = std::rand() % nv;
+      int v = u;
+      while (v == u || std::abs(pt[v].x - pt[u].x) > 2 || std::abs(pt[v].y - pt[u].y) > 2)
+        v = std::rand() % nv;
+      g.add_edge(u, v);
+      g.rank.back().priority = std::rand() / (RAND_MAX + 1.0);
+    }
+    auto conflict = [&](const GraphEdge &e, const GraphEdge &f) {
+      int a = e.u, b = e.v, c = f.u, d = f.v;
+      if ((a == c && b == d) || (a == d && b == c)) return true;
+      if (b == c || b == d) std::swap(a, b);
+      if (d == a) std::swap(c, d);
+      if (a == c) // one shared end: they overlap where they leave it in one direction
+        return cross(pt[a], pt[b], pt[d]) == 0 &&
+               (pt[b].x - pt[a].x) * (pt[d].x - pt[a].x) +
+                       (pt[b].y - pt[a].y) * (pt[d].y - pt[a].y) >
+                   0;
+      const long o1 = cross(pt[a], pt[b], pt[c]), o2 = cross(pt[a], pt[b], pt[d]);
+      const long o3 = cross(pt[c], pt[d], pt[a]), o4 = cross(pt[c], pt[d], pt[b]);
+      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+        return true;
+      return (o1 == 0 && on(pt[a], pt[b], pt[c])) || (o2 == 0 && on(pt[a], pt[b], pt[d])) ||
+             (o3 == 0 && on(pt[c], pt[d], pt[a])) || (o4 == 0 && on(pt[c], pt[d], pt[b]));
+    };
+    const auto rep = make_planar(g.x, g.y, g.edges, g.rank, reused);
+    EXPECT_EQ(rep.kept, make_planar(g.x, g.y, g.edges, g.rank).kept);
+    const int ne = static_cast<int>(g.edges.size());
+    std::vector<char> live(ne, 1); // duplicates: the best-ranked of each vertex pair survives
+    for (int e = 0; e < ne; ++e)
+      for (int f = 0; f < ne; ++f)
+        if (e != f &&
+            std::minmax(g.edges[e].u, g.edges[e].v) == std::minmax(g.edges[f].u, g.edges[f].v) &&
+            g.rank[f] < g.rank[e])
+          live[e] = 0;
+    int shared_end_pairs = 0; // live pairs overlapping from a shared end
+    for (int e = 0; e < ne; ++e) {
+      bool loses = false;
+      for (int f = 0; f < ne; ++f) {
+        if (f == e || !live[e] || !live[f] || !conflict(g.edges[e], g.edges[f])) continue;
+        loses = loses || g.rank[f] < g.rank[e];
+        const GraphEdge &p = g.edges[e], &q = g.edges[f];
+        shared_end_pairs += f > e && (p.u == q.u || p.u == q.v || p.v == q.u || p.v == q.v);
+      }
+      EXPECT_EQ(static_cast<bool>(rep.kept[e]), live[e] && !loses) << "edge " << e;
+    }
+    EXPECT_GT(shared_end_pairs, 10); // the test has overlaps from a shared end to decide
+    EXPECT_GT(rep.conflicts, 10);
+  }
+}
+
 // The rotation system orders each vertex's half-edges by angle as atan2 does, on (-pi, pi]:
 // a star of 24 directions at every 15 degrees around vertex 0 (both ends of the x axis and
 // of the y axis among them, integer coordinates so that they are exact), plus random stars;

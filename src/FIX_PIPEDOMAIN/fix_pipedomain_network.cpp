@@ -436,7 +436,10 @@ double FixPipedomainNetwork::memory_usage()
 {
   double bytes = 2.0 * nmax_lists * (1 + 2 * maxslot) * sizeof(double);
   bytes += (incoming_found.capacity() + incoming.capacity()) * sizeof(IncomingBond) +
-           (incoming_first.capacity() + incoming_fill.capacity()) * sizeof(int);
+           (incoming_first.capacity() + incoming_fill.capacity() + record_list_of.capacity() +
+            record_copy_first.capacity()) *
+               sizeof(int) +
+           record_copy.capacity() * sizeof(pipedomain::FaceRecord);
   bytes += side_tag.size() * (2 * sizeof(std::int64_t) + sizeof(int) * 2 + 1) +
            side_xy.capacity() * sizeof(double);
   bytes += dom_id.size() * (sizeof(std::int64_t) + 4 * sizeof(double) + sizeof(int));

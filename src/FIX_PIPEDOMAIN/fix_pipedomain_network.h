@@ -142,6 +142,10 @@ class FixPipedomainNetwork : public Fix {
   };
   std::vector<IncomingBond> incoming_found, incoming;
   std::vector<int> incoming_first, incoming_fill;
+  // the face records at a rebuild: the owners' old ones copied (CSR by atom), and per owned
+  // atom its list among the new ones
+  std::vector<pipedomain::FaceRecord> record_copy;
+  std::vector<int> record_copy_first, record_list_of;
 
   // ---- the rebuild (fix_pipedomain_network_build.cpp): the glue around the core pipeline ----
   // the group's atoms this rank holds, owned or ghost, as the pipeline's graph

@@ -51,36 +51,40 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
  public:
   explicit AtomFaceRecords(FixPipedomainNetwork &fix) : fix(fix) {}
 
+  // From a copy of all owners' records, made at the first call in one pass over the rows: the
+  // build asks for them one anchor at a time between other work, and each row (some hundred
+  // bytes from the next) would be a miss from memory of its own; in one pass the misses overlap.
   void previous(std::int64_t tag, std::vector<FaceRecord> &out) override
   {
-    out.clear();
+    if (!copied) copy_owned_records();
     const int i = fix.atom->map(static_cast<tagint>(tag));
-    const double *row = fix.state->row(i);
-    for (int k = 0, n = fix.state->used_slots(i); k < n; ++k) {
-      const double *r = row + k * State::NFIELD;
-      out.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
-                     static_cast<std::int64_t>(r[State::ID]) - 1});
-    }
+    out.assign(fix.record_copy.begin() + fix.record_copy_first[i],
+               fix.record_copy.begin() + fix.record_copy_first[i + 1]);
   }
 
-  // the owners' rows: their used records cleared, the new ones written; the ghosts' rows are
-  // then replaced by the owners' (forward communication)
+  // the owners' rows: the new records written over the old, the old ones left cleared; one
+  // visit per row (rows are some hundred bytes apart: each visit is a miss from memory). The
+  // ghosts' rows are then replaced by the owners' (forward communication).
   void replace(const AnchoredFaceLists &faces) override
   {
-    for (int i = 0; i < fix.atom->nlocal; ++i) {
+    const int nlocal = fix.atom->nlocal;
+    std::vector<int> &list_of = fix.record_list_of;
+    list_of.assign(nlocal, -1);
+    for (std::size_t n = 0; n < faces.size(); ++n)
+      list_of[fix.atom->map(static_cast<tagint>(faces.tag[n]))] = static_cast<int>(n);
+    for (int i = 0; i < nlocal; ++i) {
       double *row = fix.state->row(i);
-      std::fill(row, row + fix.state->used_slots(i) * State::NFIELD, 0.0);
-    }
-    for (std::size_t n = 0; n < faces.size(); ++n) {
-      double *row = fix.state->row(fix.atom->map(static_cast<tagint>(faces.tag[n])));
-      for (int k = faces.first[n]; k < faces.first[n + 1]; ++k) {
-        const AnchoredFace &a = faces.faces[k];
-        double *r = row + (k - faces.first[n]) * State::NFIELD;
+      const int used = fix.state->used_slots(i), n = list_of[i];
+      const int now = n < 0 ? 0 : faces.first[n + 1] - faces.first[n];
+      for (int k = 0; k < now; ++k) {
+        const AnchoredFace &a = faces.faces[faces.first[n] + k];
+        double *r = row + k * State::NFIELD;
         r[State::ID] = static_cast<double>(a.id + 1);
         r[State::TARGET] = static_cast<double>(a.target);
         r[State::HASH] = hash_as_double(a.hash);
         r[State::CLASS] = a.cls;
       }
+      if (used > now) std::fill(row + now * State::NFIELD, row + used * State::NFIELD, 0.0);
     }
     fix.comm_mode = COMM_RECORDS;
     compat::forward_comm(fix.comm, &fix);
@@ -101,6 +105,27 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
 
  private:
   FixPipedomainNetwork &fix;
+  bool copied = false;
+
+  void copy_owned_records()
+  {
+    const int nlocal = fix.atom->nlocal;
+    std::vector<FaceRecord> &copy = fix.record_copy;
+    std::vector<int> &first = fix.record_copy_first;
+    copy.clear();
+    first.resize(nlocal + 1);
+    first[0] = 0;
+    for (int i = 0; i < nlocal; ++i) {
+      const double *row = fix.state->row(i);
+      for (int k = 0, n = fix.state->used_slots(i); k < n; ++k) {
+        const double *r = row + k * State::NFIELD;
+        copy.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
+                        static_cast<std::int64_t>(r[State::ID]) - 1});
+      }
+      first[i + 1] = static_cast<int>(copy.size());
+    }
+    copied = true;
+  }
 };
 
 void FixPipedomainNetwork::rebuild()

@@ -165,7 +165,7 @@ namespace {
     auto entry_of = [&](std::size_t n) {
       const int k = live[n];
       PlanarityBuffers::CellEntry c;
-      std::copy(&box[4 * k], &box[4 * k] + 4, c.box);
+      for (int q = 0; q < 4; ++q) c.box[q] = static_cast<float>(box[4 * k + q]);
       c.cx = range[4 * n];
       c.cy = range[4 * n + 2];
       c.edge = k;

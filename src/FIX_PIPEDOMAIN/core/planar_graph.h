@@ -49,9 +49,10 @@ struct PlanarityReport {
 struct PlanarityBuffers {
   // one entry of a cell's list, with what the pair test reads: the edge, its ends, its box and
   // the cell of the box's lower-left corner (in cell order, a cell's pairs read one run of
-  // memory)
+  // memory). The box is in floats: it only filters the pairs for the exact test, and rounding
+  // is monotone (a <= b gives float(a) <= float(b)), so boxes that meet still meet.
   struct CellEntry {
-    double box[4];
+    float box[4];
     std::uint32_t cx, cy;
     int edge, u, v;
   };
