@@ -58,6 +58,11 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
   {
     if (!copied) copy_owned_records();
     const int i = fix.atom->map(static_cast<tagint>(tag));
+    out.clear();
+    if (i >= fix.atom->nlocal) { // not an owner's (LAMMPS maps a tag to its owned atom)
+      append_records(i, out);
+      return;
+    }
     out.assign(fix.record_copy.begin() + fix.record_copy_first[i],
                fix.record_copy.begin() + fix.record_copy_first[i + 1]);
   }
@@ -116,15 +121,20 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
     first.resize(nlocal + 1);
     first[0] = 0;
     for (int i = 0; i < nlocal; ++i) {
-      const double *row = fix.state->row(i);
-      for (int k = 0, n = fix.state->used_slots(i); k < n; ++k) {
-        const double *r = row + k * State::NFIELD;
-        copy.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
-                        static_cast<std::int64_t>(r[State::ID]) - 1});
-      }
+      append_records(i, copy);
       first[i + 1] = static_cast<int>(copy.size());
     }
     copied = true;
+  }
+
+  void append_records(int i, std::vector<FaceRecord> &out) const
+  {
+    const double *row = fix.state->row(i);
+    for (int k = 0, n = fix.state->used_slots(i); k < n; ++k) {
+      const double *r = row + k * State::NFIELD;
+      out.push_back({static_cast<std::int64_t>(r[State::TARGET]), double_as_hash(r[State::HASH]),
+                     static_cast<std::int64_t>(r[State::ID]) - 1});
+    }
   }
 };
 
