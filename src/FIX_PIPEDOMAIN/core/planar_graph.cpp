@@ -203,11 +203,12 @@ namespace {
         ++at[cx * ncy + cy + 1];
       });
     for (std::size_t c = 1; c < at.size(); ++c) at[c] += at[c - 1];
-    for (std::size_t c = 0; c + 1 < at.size(); ++c)
-      if (at[c + 1] > at[c]) {
-        buf.cell_key.push_back(((c / ncy) << 32) | (c % ncy));
-        buf.cell_first.push_back(at[c]);
-      }
+    for (std::uint64_t cx = 0, c = 0; cx < ncx; ++cx) // c = cx * ncy + cy, without a division
+      for (std::uint64_t cy = 0; cy < ncy; ++cy, ++c)
+        if (at[c + 1] > at[c]) {
+          buf.cell_key.push_back((cx << 32) | cy);
+          buf.cell_first.push_back(at[c]);
+        }
     buf.cell_first.push_back(static_cast<int>(nentries));
     for (std::size_t n = 0; n < live.size(); ++n) {
       const PlanarityBuffers::CellEntry c = entry_of(n);

@@ -101,9 +101,9 @@ class HalfEdgeGraph {
   // successor of h on the face to its left
   int next(int h) const
   {
-    const int t = h ^ 1, v = target_[h];
-    const int d = first_[v + 1] - first_[v];
-    return rotation_[first_[v] + (slot_[t] + d - 1) % d];
+    // the half-edge before the twin in v's rotation (a test, not a division, for the wrap)
+    const int v = target_[h], s = slot_[h ^ 1];
+    return rotation_[s > 0 ? first_[v] + s - 1 : first_[v + 1] - 1];
   }
 
  private:
