@@ -424,7 +424,9 @@ namespace {
         boundary_here += 1.0;
         return;
       }
-      const int across = trace_face_from(net.faces, graph, g.complete, HalfEdgeGraph::twin(h));
+      // traced already nearly always (from a seed); else traced now
+      const int across =
+          tw >= 0 ? tw : trace_face_from(net.faces, graph, g.complete, HalfEdgeGraph::twin(h));
       const std::int64_t other = id_of_face(across);
       if (other < 0)
         throw NetworkBuildError("the face beside domain " + std::to_string(dom) + " at atom " +
