@@ -8,6 +8,7 @@
 #include "input_reader.h"
 
 #include "contact_search.h"
+#include "group_by_key.h"
 
 #include "atom.h"
 #include "bond.h"
@@ -198,7 +199,6 @@ void FixPipedomainNetwork::fill_full_lists()
   for (int i = 0; i < nlocal; ++i) // the count and its pairs: a row is read no further
     std::memcpy(full[i], stored[i], sizeof(double) * (1 + 2 * static_cast<int>(stored[i][0])));
   incoming_found.clear();
-  incoming_first.assign(nlocal + 1, 0);
   for (int s = 0; s < nall; ++s) {
     if (!(atom->mask[s] & groupbit)) continue;
     const int n = static_cast<int>(stored[s][0]);
@@ -208,13 +208,14 @@ void FixPipedomainNetwork::fill_full_lists()
       if (j < 0 || j >= nlocal || j == s) continue;
       if (!include_bond(s, j)) continue; // another image of s
       incoming_found.push_back({j, atom->tag[s], stored[s][2 + 2 * k]});
-      ++incoming_first[j + 1];
     }
   }
-  for (int i = 0; i < nlocal; ++i) incoming_first[i + 1] += incoming_first[i];
-  incoming.resize(incoming_first[nlocal]);
-  incoming_fill.assign(incoming_first.begin(), incoming_first.end() - 1);
-  for (const IncomingBond &b : incoming_found) incoming[incoming_fill[b.atom]++] = b;
+  pipedomain::group_by_key(
+      nlocal,
+      [&](auto &&emit) {
+        for (const IncomingBond &b : incoming_found) emit(b.atom, b);
+      },
+      incoming_first, incoming_fill, incoming);
   for (int j = 0; j < nlocal; ++j) {
     double *list = full[j];
     for (int q = incoming_first[j]; q < incoming_first[j + 1]; ++q) {

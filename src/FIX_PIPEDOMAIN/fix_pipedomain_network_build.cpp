@@ -57,12 +57,7 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
   void previous(std::int64_t tag, std::vector<FaceRecord> &out) override
   {
     if (!copied) copy_owned_records();
-    const int i = fix.atom->map(static_cast<tagint>(tag));
-    out.clear();
-    if (i >= fix.atom->nlocal) { // not an owner's (LAMMPS maps a tag to its owned atom)
-      append_records(i, out);
-      return;
-    }
+    const int i = fix.atom->map(static_cast<tagint>(tag)); // a seed: an owned atom
     out.assign(fix.record_copy.begin() + fix.record_copy_first[i],
                fix.record_copy.begin() + fix.record_copy_first[i + 1]);
   }

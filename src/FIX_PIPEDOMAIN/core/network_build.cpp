@@ -1,6 +1,8 @@
 // The build pipeline of network_build.h, phase by phase.
 #include "network_build.h"
 
+#include "group_by_key.h"
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -312,11 +314,13 @@ namespace {
     // trace a face twice: the first traced of each (anchor, target) stays
     AnchorGroups group_by_anchor(const std::vector<std::pair<int, int>> &found) const
     {
-      std::vector<int> at(g.num_vertices() + 1, 0);
-      for (const auto &fa : found) ++at[fa.first + 1];
-      for (int v = 0; v < g.num_vertices(); ++v) at[v + 1] += at[v];
-      std::vector<int> fill(at.begin(), at.end() - 1), sorted(found.size());
-      for (const auto &fa : found) sorted[fill[fa.first]++] = fa.second;
+      std::vector<int> at, fill, sorted;
+      group_by_key(
+          g.num_vertices(),
+          [&](auto &&emit) {
+            for (const auto &fa : found) emit(fa.first, fa.second);
+          },
+          at, fill, sorted);
       AnchorGroups groups;
       groups.first.reserve(g.num_vertices() + 1);
       groups.first.push_back(0);

@@ -1,5 +1,7 @@
 #include "planar_graph.h"
 
+#include "group_by_key.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -58,23 +60,22 @@ namespace {
                                       PlanarityBuffers &buf)
   {
     const int ne = static_cast<int>(edges.size()), nv = static_cast<int>(x.size());
-    std::vector<int> &first = buf.first, &order = buf.order, &fill = buf.fill;
-    first.assign(nv + 1, 0);
+    std::vector<int> &first = buf.first, &order = buf.order;
     for (int k = 0; k < ne; ++k) {
       const auto &e = edges[k];
       if (e.u == e.v || (x[e.u] == x[e.v] && y[e.u] == y[e.v])) {
         rep.kept[k] = 0;
         rep.reason[k] = PlanarityReport::DEGENERATE;
         ++rep.degenerate;
-      } else {
-        ++first[std::min(e.u, e.v) + 1];
       }
     }
-    for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
-    order.resize(first[nv]);
-    fill.assign(first.begin(), first.end() - 1);
-    for (int k = 0; k < ne; ++k)
-      if (rep.kept[k]) order[fill[std::min(edges[k].u, edges[k].v)]++] = k;
+    group_by_key(
+        nv,
+        [&](auto &&emit) {
+          for (int k = 0; k < ne; ++k)
+            if (rep.kept[k]) emit(std::min(edges[k].u, edges[k].v), k);
+        },
+        first, buf.fill, order);
     auto other = [&](int k) {
       return std::max(edges[k].u, edges[k].v);
     };
@@ -226,20 +227,17 @@ namespace {
                                const std::vector<EdgeRank> &rank, PlanarityBuffers &buf)
   {
     const int nv = static_cast<int>(x.size());
-    std::vector<int> &first = buf.first, &at = buf.order, &fill = buf.fill;
+    std::vector<int> &first = buf.first, &at = buf.order;
     std::vector<char> &loses = buf.loses;
-    first.assign(nv + 1, 0);
-    for (int k : buf.live) {
-      ++first[edges[k].u + 1];
-      ++first[edges[k].v + 1];
-    }
-    for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
-    at.resize(first[nv]);
-    fill.assign(first.begin(), first.end() - 1);
-    for (int k : buf.live) {
-      at[fill[edges[k].u]++] = k;
-      at[fill[edges[k].v]++] = k;
-    }
+    group_by_key(
+        nv,
+        [&](auto &&emit) {
+          for (int k : buf.live) {
+            emit(edges[k].u, k);
+            emit(edges[k].v, k);
+          }
+        },
+        first, buf.fill, at);
     std::vector<double> &dx = buf.star_dx, &dy = buf.star_dy;
     for (int a = 0; a < nv; ++a) {
       const int n = first[a + 1] - first[a];
@@ -342,17 +340,17 @@ HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<dou
   const int nv = static_cast<int>(x.size());
   const int nh = 2 * static_cast<int>(edges.size());
   target_.resize(nh);
-  first_.assign(nv + 1, 0);
   for (std::size_t k = 0; k < edges.size(); ++k) {
     target_[2 * k] = edges[k].v;
     target_[2 * k + 1] = edges[k].u;
-    ++first_[edges[k].u + 1];
-    ++first_[edges[k].v + 1];
   }
-  for (int v = 0; v < nv; ++v) first_[v + 1] += first_[v];
-  rotation_.resize(nh);
-  std::vector<int> fill(first_.begin(), first_.end() - 1);
-  for (int h = 0; h < nh; ++h) rotation_[fill[target_[h ^ 1]]++] = h;
+  std::vector<int> fill;
+  group_by_key( // the half-edges by origin
+      nv,
+      [&](auto &&emit) {
+        for (int h = 0; h < nh; ++h) emit(target_[h ^ 1], h);
+      },
+      first_, fill, rotation_);
   // each vertex's half-edges by angle in (-pi, pi], in atan2's order but without it: by the
   // class of the direction (-pi; below the x axis; along +x; above; pi), then within the
   // open half-planes counter-clockwise (cross product); equal angles by index, as before
