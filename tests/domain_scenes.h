@@ -27,6 +27,30 @@ inline std::vector<std::string> bonded_model(double tol = 1e-6)
           "compute bp all bond/parallel"};
 }
 
+// The same with bond harmonic, which (unlike bond_style parallel) also runs with newton_bond
+// off, where every bond is stored on both of its atoms
+inline std::vector<std::string> harmonic_bonded_model(double tol = 1e-6)
+{
+  std::vector<std::string> m = bonded_model(tol);
+  m.erase(std::remove_if(m.begin(), m.end(),
+                         [](const std::string &c) {
+                           return c.rfind("bond_", 0) == 0 || c.rfind("compute bp", 0) == 0;
+                         }),
+          m.end());
+  const auto at = std::find_if(m.begin(), m.end(), [](const std::string &c) {
+    return c.rfind("create_bonds", 0) == 0;
+  });
+  m.insert(at, {"bond_style harmonic", "bond_coeff 1 1e6 0.02"});
+  return m;
+}
+
+// A scene's commands with another newton setting ("on", "on off": bonds stored twice)
+inline std::vector<std::string> with_newton(std::vector<std::string> scene, const std::string &n)
+{
+  std::replace(scene.begin(), scene.end(), std::string("newton on"), "newton " + n);
+  return scene;
+}
+
 inline std::vector<std::string> header(const std::string &boundary, double cutoff)
 {
   return {"units si",

@@ -6,6 +6,9 @@
 #include "disk_packing.h"
 #include "mpi_workdir.h"
 
+#include "atom.h"
+#include "force.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,4 +127,32 @@ TEST(MpiPolygon, RestartKeepsIdsOnManyRanks)
   LammpsSession s;
   s.cmds(restarted_scene(restart));
   expect_same(all_domains(network(s), MPI_COMM_WORLD), before);
+}
+
+// Bonds stored on both atoms (newton_bond off) on all ranks give the network of bonds stored
+// once on one rank: the same domains with the same ids.
+TEST(MpiPolygon, BondsStoredTwiceOnManyRanksGiveTheSameNetwork)
+{
+  const std::string data = packing();
+  auto build_with = [&](LammpsSession &s, const std::string &newton) {
+    s.cmds(with_newton(data_scene(data, "p f p", 0.15), newton));
+    s.cmds(harmonic_bonded_model());
+    s.cmds({"compute net all pipedomain/polygon", "thermo_style custom step c_net[*]", "run 0"});
+  };
+  std::vector<DomainRow> ref;
+  if (rank() == 0) {
+    LammpsSession one(MPI_COMM_SELF);
+    build_with(one, "on");
+    ref = all_domains(network(one), MPI_COMM_SELF);
+  }
+  ref = share(ref);
+  LammpsSession all;
+  build_with(all, "on off");
+  ASSERT_EQ(all.lmp->force->newton_bond, 0);
+  long long mine = 0, stored = 0;
+  for (int i = 0; i < all.lmp->atom->nlocal; ++i) mine += all.lmp->atom->num_bond[i];
+  MPI_Allreduce(&mine, &stored, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(stored, 2 * static_cast<long long>(all.lmp->atom->nbonds));
+  EXPECT_GT(ref.size(), 200u);
+  expect_same(all_domains(network(all), MPI_COMM_WORLD), ref);
 }

@@ -8,10 +8,12 @@
 #include "domain_network.h"
 #include "face_identity.h"
 
+#include "force.h"
 #include "library.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <unistd.h>
@@ -209,6 +211,44 @@ TEST(PipedomainPolygon, RebuildsOnlyWhenPipesChange)
   auto *fresh = network(s, "net2");
   EXPECT_EQ(fresh->num_domains(), net->num_domains());
   for (int t : fresh->side_type) EXPECT_EQ(t, 1);
+}
+
+// Without newton_bond every bond is stored on both of its atoms; the network must be the one
+// built from bonds stored once: the same domains (ids, areas, vertex counts) and counts. Also
+// across a periodic boundary, where atoms near it hold bonds to partners' images.
+TEST(PipedomainPolygon, BondsStoredTwiceGiveTheSameNetwork)
+{
+  const std::vector<std::vector<std::string>> scenes = {data_scene(random_packing(5, 0.3, 0.3)),
+                                                        hex_scene(20, 12, "p f p"),
+                                                        hex_scene(20, 12, "p p p")};
+  for (const auto &scene : scenes) {
+    std::vector<std::vector<DomainRow>> rows;
+    std::vector<std::vector<double>> counts;
+    for (const char *newton : {"on", "on off"}) {
+      LammpsSession s;
+      s.cmds(with_newton(scene, newton));
+      s.cmds(harmonic_bonded_model());
+      s.cmds({"compute net all pipedomain/polygon", "thermo_style custom step c_net[*]", "run 0"});
+      const int newton_bond = s.lmp->force->newton_bond;
+      ASSERT_EQ(newton_bond, std::string(newton) == "on" ? 1 : 0);
+      LAMMPS_NS::bigint stored = 0; // one rank: every bond on one end, or on both
+      for (int i = 0; i < s.lmp->atom->nlocal; ++i) stored += s.lmp->atom->num_bond[i];
+      ASSERT_GT(s.lmp->atom->nbonds, 0);
+      ASSERT_EQ(stored, (newton_bond ? 1 : 2) * s.lmp->atom->nbonds);
+      rows.push_back(all_domains(network(s), MPI_COMM_WORLD));
+      std::vector<double> c;
+      for (int k = 1; k <= 12; ++k) c.push_back(s.eval("c_net[" + std::to_string(k) + "]"));
+      counts.push_back(c);
+    }
+    ASSERT_GT(rows[0].size(), 100u);
+    ASSERT_EQ(rows[1].size(), rows[0].size());
+    for (std::size_t k = 0; k < rows[0].size(); ++k) {
+      EXPECT_EQ(rows[1][k].id, rows[0][k].id);
+      EXPECT_EQ(rows[1][k].n, rows[0][k].n);
+      EXPECT_EQ(rows[1][k].area, rows[0][k].area);
+    }
+    EXPECT_EQ(counts[1], counts[0]);
+  }
 }
 
 TEST(PipedomainPolygon, RestartKeepsIds)

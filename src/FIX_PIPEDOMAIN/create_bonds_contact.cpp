@@ -7,6 +7,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "group.h"
 #include "region.h"
 #include "special.h"
@@ -26,6 +27,26 @@ struct Rule {
   int btype;
 };
 } // namespace
+
+bool CreateBondsContact::bonded_to(int i, tagint partner) const
+{
+  bool bonded = false;
+  for (int k = 0; k < atom->nspecial[i][0]; k++) bonded |= atom->special[i][k] == partner;
+  for (int m = 0; m < atom->num_bond[i]; m++) bonded |= atom->bond_atom[i][m] == partner;
+  return bonded;
+}
+
+void CreateBondsContact::add_bond(int i, tagint partner, int type)
+{
+  if (atom->num_bond[i] == atom->bond_per_atom)
+    error->one(FLERR,
+               "Create_bonds/contact: atom {} already has {} bonds; reserve more slots "
+               "with extra/bond/per/atom",
+               atom->tag[i], atom->bond_per_atom);
+  const int m = atom->num_bond[i]++;
+  atom->bond_type[i][m] = type;
+  atom->bond_atom[i][m] = partner;
+}
 
 void CreateBondsContact::command(int narg, char **arg)
 {
@@ -117,15 +138,16 @@ void CreateBondsContact::command(int narg, char **arg)
   int *type = atom->type, *mask = atom->mask;
   bigint added = 0;
   for (auto [a, b] : pairs) {
-    // store each bond once, on the end with the smaller tag, where that end is owned here
+    // a bond is stored on the end with the smaller tag (newton_bond off, as LAMMPS expects: on
+    // both ends), by the rank owning that end; counted once, by the owner of the smaller tag
     int i = a, j = b;
     if (tag[j] < tag[i]) std::swap(i, j);
-    if (i >= nlocal || tag[i] == tag[j]) continue;
+    const bool store_i = i < nlocal, store_j = !force->newton_bond && j < nlocal;
+    if ((!store_i && !store_j) || tag[i] == tag[j]) continue;
     if (!(mask[i] & groupbit) || !(mask[j] & groupbit)) continue;
-    bool bonded = false;
-    for (int k = 0; k < atom->nspecial[i][0]; k++) bonded |= atom->special[i][k] == tag[j];
-    for (int m = 0; m < atom->num_bond[i]; m++) bonded |= atom->bond_atom[i][m] == tag[j];
-    if (bonded) continue;
+    // an owned end's special and bond lists say whether the pair is bonded already (also by an
+    // earlier image of the pair); a ghost's are not kept
+    if (store_i ? bonded_to(i, tag[j]) : bonded_to(j, tag[i])) continue;
 
     int bt = default_type;
     const double d = std::hypot(xs[j] - xs[i], ys[j] - ys[i]);
@@ -146,15 +168,11 @@ void CreateBondsContact::command(int narg, char **arg)
           bt = r.btype;
       }
     }
-    if (atom->num_bond[i] == atom->bond_per_atom)
-      error->one(FLERR,
-                 "Create_bonds/contact: atom {} already has {} bonds; reserve more slots "
-                 "with extra/bond/per/atom",
-                 tag[i], atom->bond_per_atom);
-    const int m = atom->num_bond[i]++;
-    atom->bond_type[i][m] = bt;
-    atom->bond_atom[i][m] = tag[j];
-    added++;
+    if (store_i) {
+      add_bond(i, tag[j], bt);
+      added++;
+    }
+    if (store_j) add_bond(j, tag[i], bt);
   }
 
   bigint total = 0;

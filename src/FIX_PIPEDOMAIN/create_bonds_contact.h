@@ -14,6 +14,7 @@ CommandStyle(create_bonds/contact,CreateBondsContact);
 #define LMP_CREATE_BONDS_CONTACT_H
 
 #include "command.h"
+#include "lmptype.h"
 
 namespace LAMMPS_NS {
 
@@ -21,6 +22,10 @@ class CreateBondsContact : public Command {
  public:
   CreateBondsContact(class LAMMPS *lmp) : Command(lmp) {}
   void command(int, char **) override;
+
+ private:
+  bool bonded_to(int i, tagint partner) const; // i owned: bonded or special already
+  void add_bond(int i, tagint partner, int type);
 };
 
 } // namespace LAMMPS_NS

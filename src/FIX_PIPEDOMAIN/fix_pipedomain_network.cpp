@@ -8,7 +8,6 @@
 #include "input_reader.h"
 
 #include "contact_search.h"
-#include "group_by_key.h"
 
 #include "atom.h"
 #include "bond.h"
@@ -35,7 +34,7 @@ using State = FixPipedomainPolygonState;
 FixPipedomainNetwork::FixPipedomainNetwork(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), maxslot(12), maxlength(2.0), contacts(0), contact_tol(1e-3),
     state(nullptr), topology(0), mapping(0), signature(0), edge_max(0.0), cutmin_all(INFINITY),
-    comm_mode(COMM_STORED), nmax_lists(0), stored(nullptr), full(nullptr)
+    comm_mode(COMM_STORED), nmax_lists(0), stored(nullptr)
 {
   if (narg < 4)
     error->all(
@@ -93,7 +92,6 @@ FixPipedomainNetwork::~FixPipedomainNetwork()
 {
   if (modify && !state_id.empty() && modify->find_fix(state_id) >= 0) modify->delete_fix(state_id);
   memory->destroy(stored);
-  memory->destroy(full);
 }
 
 int FixPipedomainNetwork::setmask()
@@ -145,9 +143,7 @@ void FixPipedomainNetwork::grow_lists()
   if (atom->nmax <= nmax_lists) return;
   nmax_lists = atom->nmax;
   memory->destroy(stored);
-  memory->destroy(full);
   memory->create(stored, nmax_lists, 1 + 2 * maxslot, "pipedomain/polygon:stored");
-  memory->create(full, nmax_lists, 1 + 2 * maxslot, "pipedomain/polygon:full");
 }
 
 // The pipe's material: the bond's type, also once it broke (type 0; bond_style parallel
@@ -163,9 +159,10 @@ int FixPipedomainNetwork::material_type(int i, int m) const
 
 // Bonds as stored by the owner of each atom (newton_bond: one end only), sent to ghosts.
 // Only the owner decides which bonds are pipes, so every rank sees the same pipe set.
-void FixPipedomainNetwork::fill_stored_lists()
+bigint FixPipedomainNetwork::fill_stored_lists()
 {
   const int nlocal = atom->nlocal;
+  bigint all = 0;
   for (int i = 0; i < nlocal; ++i) {
     double *list = stored[i];
     int n = 0;
@@ -184,57 +181,11 @@ void FixPipedomainNetwork::fill_stored_lists()
       }
     }
     list[0] = n;
+    all += n;
   }
   comm_mode = COMM_STORED;
   compat::forward_comm(comm, this);
-}
-
-// Each owner collects the bonds stored on its partners (owned or ghost), then sends the
-// complete list to its ghosts: afterwards every local atom knows all of its pipes. The bonds
-// are first grouped by the atom they end at (a stable counting sort, so each row gets them in
-// the order of the storing atoms): a row is then visited once, not once per bond at random.
-void FixPipedomainNetwork::fill_full_lists()
-{
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  for (int i = 0; i < nlocal; ++i) // the count and its pairs: a row is read no further
-    std::memcpy(full[i], stored[i], sizeof(double) * (1 + 2 * static_cast<int>(stored[i][0])));
-  incoming_found.clear();
-  for (int s = 0; s < nall; ++s) {
-    if (!(atom->mask[s] & groupbit)) continue;
-    const int n = static_cast<int>(stored[s][0]);
-    for (int k = 0; k < n; ++k) {
-      const tagint p = static_cast<tagint>(ubuf(stored[s][1 + 2 * k]).i);
-      const int j = partner_image(s, p);
-      if (j < 0 || j >= nlocal || j == s) continue;
-      if (!include_bond(s, j)) continue; // another image of s
-      incoming_found.push_back({j, atom->tag[s], stored[s][2 + 2 * k]});
-    }
-  }
-  pipedomain::group_by_key(
-      nlocal,
-      [&](auto &&emit) {
-        for (const IncomingBond &b : incoming_found) emit(b.atom, b);
-      },
-      incoming_first, incoming_fill, incoming);
-  for (int j = 0; j < nlocal; ++j) {
-    double *list = full[j];
-    for (int q = incoming_first[j]; q < incoming_first[j + 1]; ++q) {
-      const IncomingBond &b = incoming[q];
-      const int nj = static_cast<int>(list[0]);
-      bool seen = false;
-      for (int r = 0; r < nj && !seen; ++r) seen = ubuf(list[1 + 2 * r]).i == b.from;
-      if (seen) continue;
-      if (nj == maxslot)
-        error->one(FLERR,
-                   "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
-                   atom->tag[j], maxslot);
-      list[1 + 2 * nj] = ubuf(b.from).d;
-      list[2 + 2 * nj] = b.type;
-      list[0] = nj + 1;
-    }
-  }
-  comm_mode = COMM_FULL;
-  compat::forward_comm(comm, this);
+  return all;
 }
 
 std::vector<std::pair<int, int>>
@@ -401,10 +352,13 @@ int FixPipedomainNetwork::pack_forward_comm(int n, int *list, double *buf, int /
     }
     return m;
   }
+  if (comm_mode == COMM_DEGREE) {
+    for (int k = 0; k < n; ++k) buf[m++] = degree[list[k]];
+    return m;
+  }
   // a pipe list: its count and that many (tag, type) pairs, not the whole row
-  double **src = comm_mode == COMM_STORED ? stored : full;
   for (int k = 0; k < n; ++k) {
-    const double *row = src[list[k]];
+    const double *row = stored[list[k]];
     const int len = 1 + 2 * static_cast<int>(row[0]);
     std::memcpy(buf + m, row, sizeof(double) * len);
     m += len;
@@ -425,19 +379,22 @@ void FixPipedomainNetwork::unpack_forward_comm(int n, int first, double *buf)
     }
     return;
   }
-  double **dst = comm_mode == COMM_STORED ? stored : full;
+  if (comm_mode == COMM_DEGREE) {
+    for (int i = first; i < first + n; ++i) degree[i] = buf[m++];
+    return;
+  }
   for (int i = first; i < first + n; ++i) {
     const int len = 1 + 2 * static_cast<int>(buf[m]);
-    std::memcpy(dst[i], buf + m, sizeof(double) * len);
+    std::memcpy(stored[i], buf + m, sizeof(double) * len);
     m += len;
   }
 }
 
 double FixPipedomainNetwork::memory_usage()
 {
-  double bytes = 2.0 * nmax_lists * (1 + 2 * maxslot) * sizeof(double);
-  bytes += (incoming_found.capacity() + incoming.capacity()) * sizeof(IncomingBond) +
-           (incoming_first.capacity() + incoming_fill.capacity() + record_list_of.capacity() +
+  double bytes = 1.0 * nmax_lists * (1 + 2 * maxslot) * sizeof(double);
+  bytes += degree.capacity() * sizeof(double) + end_tag.capacity() * sizeof(std::int64_t) +
+           (end_first.capacity() + end_fill.capacity() + record_list_of.capacity() +
             record_copy_first.capacity()) *
                sizeof(int) +
            record_copy.capacity() * sizeof(pipedomain::FaceRecord);

@@ -112,7 +112,7 @@ class FixPipedomainNetwork : public Fix {
 
  private:
   template <bool FULL> void shoelace();
-  enum CommMode { COMM_STORED, COMM_FULL, COMM_RECORDS };
+  enum CommMode { COMM_STORED, COMM_DEGREE, COMM_RECORDS };
   std::string compute_id; // the compute users name in their input (and in our errors)
   pipedomain::VoidRule rule;
   int maxslot;      // pipes per atom
@@ -132,16 +132,12 @@ class FixPipedomainNetwork : public Fix {
 
   int comm_mode;
   int nmax_lists;
-  double **stored, **full; // [nmax][1 + 2 maxslot]: count, then (tag, type) pairs
-  // fill_full_lists: the bonds stored on another atom that end at an owned one, as found and
-  // then grouped by the owned atom (incoming_first); kept between rebuilds
-  struct IncomingBond {
-    int atom;    // the owned atom
-    tagint from; // the tag of the atom storing the bond
-    double type; // the bond's entry there: read while that row is at hand
-  };
-  std::vector<IncomingBond> incoming_found, incoming;
-  std::vector<int> incoming_first, incoming_fill;
+  double **stored; // [nmax][1 + 2 maxslot]: count, then (tag, type) pairs
+  // per atom (owned, then ghost): how many partners its owner found (forward-communicated)
+  std::vector<double> degree;
+  // the bond edges' ends grouped by vertex, each with the partner's tag; kept between rebuilds
+  std::vector<int> end_first, end_fill;
+  std::vector<std::int64_t> end_tag;
   // the face records at a rebuild: the owners' old ones copied (CSR by atom), and per owned
   // atom its list among the new ones
   std::vector<pipedomain::FaceRecord> record_copy;
@@ -157,6 +153,8 @@ class FixPipedomainNetwork : public Fix {
   class AtomFaceRecords;
   void rebuild();
   LocalGraph collect_edges();
+  void bond_edges(LocalGraph &lg);
+  void partners_and_completeness(LocalGraph &lg);
   void mark_incomplete_near_shell(LocalGraph &g);
   void rank_edges(LocalGraph &g);
   void take(pipedomain::RankNetwork &&rn, const LocalGraph &g);
@@ -164,8 +162,7 @@ class FixPipedomainNetwork : public Fix {
   void remap();
   std::uint64_t pipe_signature();
   void grow_lists();
-  void fill_stored_lists();
-  void fill_full_lists();
+  bigint fill_stored_lists(); // the number of bonds stored on owned atoms
   bool include_bond(int i, int j) const;
   int partner_image(int i, tagint partner) const;
   int material_type(int i, int m) const;
@@ -173,8 +170,8 @@ class FixPipedomainNetwork : public Fix {
   std::vector<std::pair<int, int>> local_contacts(const std::vector<int> &vertices) const;
 };
 
-// The two tests every bond passes at a rebuild (three times: the stored lists, the full lists
-// and the graph), inline for that reason.
+// The two tests every bond passes at a rebuild (twice: the stored lists and the graph),
+// inline for that reason.
 
 // The image of the atom with this tag nearest to atom i, -1 if none is here: LAMMPS's
 // closest_image, whose loop over the images is skipped where there is one only (most atoms)

@@ -7,6 +7,7 @@
 
 #include "fix_pipedomain_polygon_state.h"
 
+#include "group_by_key.h"
 #include "network_build.h"
 #include "rank_exchange_mpi.h"
 
@@ -136,13 +137,10 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
 void FixPipedomainNetwork::rebuild()
 {
   grow_lists();
-  bigint nbonds_here = 0, nbonds = 0;
-  fill_stored_lists();
-  for (int i = 0; i < atom->nlocal; ++i) nbonds_here += static_cast<int>(stored[i][0]);
+  bigint nbonds_here = fill_stored_lists(), nbonds = 0;
   MPI_Allreduce(&nbonds_here, &nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nbonds == 0 && !contacts)
     error->all(FLERR, "Compute pipedomain/polygon: group {} has no bonds", group->names[igroup]);
-  fill_full_lists();
 
   LocalGraph g = collect_edges();
   mark_incomplete_near_shell(g);
@@ -175,9 +173,9 @@ void FixPipedomainNetwork::rebuild()
                    static_cast<bigint>(global[DROPPED]));
 }
 
-// Every atom of the group this rank holds, owned or ghost, and the pipes among them: bonds
-// from the complete lists (a vertex whose partner is out of reach here is incomplete) and,
-// with contacts, the touching pairs. Each owned atom's sorted partner tags go along.
+// Every atom of the group this rank holds, owned or ghost, and the pipes among them: the bonds
+// of every atom's stored list and, with contacts, the touching pairs. Each owned atom's sorted
+// partner tags go along.
 FixPipedomainNetwork::LocalGraph FixPipedomainNetwork::collect_edges()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -191,42 +189,20 @@ FixPipedomainNetwork::LocalGraph FixPipedomainNetwork::collect_edges()
       lg.vertices.push_back(i);
     }
   const int nv = static_cast<int>(lg.vertices.size());
-  std::size_t entries = 0; // both ends of every bond held here: about twice the edges
-  for (int i : lg.vertices) entries += static_cast<std::size_t>(full[i][0]);
-  g.edges.reserve(entries / 2 + 1);
-  g.edge_type.reserve(entries / 2 + 1);
-  g.partners.reserve(entries);
   g.tag.resize(nv);
   g.x.resize(nv);
   g.y.resize(nv);
   g.complete.assign(nv, 1);
   g.seed.assign(nv, 0);
-  g.partner_first.assign(1, 0);
   for (int v = 0; v < nv; ++v) {
     const int i = lg.vertices[v];
     g.tag[v] = atom->tag[i];
     g.x[v] = x[i][0];
     g.y[v] = x[i][1];
     g.seed[v] = i < nlocal;
-    const int n = static_cast<int>(full[i][0]);
-    const std::size_t first_partner = g.partners.size();
-    for (int k = 0; k < n; ++k) {
-      const tagint p = static_cast<tagint>(ubuf(full[i][1 + 2 * k]).i);
-      if (i < nlocal) g.partners.push_back(p);
-      const int j = partner_image(i, p);
-      // the partner's image next to i may be beyond the shell, leaving one across the box
-      if (j < 0 || lg.vertex_of[j] < 0 || !include_bond(i, j)) {
-        g.complete[v] = 0;
-        continue;
-      }
-      if (i < j) {
-        g.edges.push_back({v, lg.vertex_of[j]});
-        g.edge_type.push_back(static_cast<int>(full[i][2 + 2 * k]));
-      }
-    }
-    std::sort(g.partners.begin() + first_partner, g.partners.end());
-    g.partner_first.push_back(static_cast<int>(g.partners.size()));
   }
+  bond_edges(lg);
+  partners_and_completeness(lg);
   if (contacts)
     for (const auto &p : local_contacts(lg.vertices)) {
       g.edges.push_back({p.first, p.second});
@@ -242,6 +218,73 @@ FixPipedomainNetwork::LocalGraph FixPipedomainNetwork::collect_edges()
   }
   MPI_Allreduce(&lmax_here, &edge_max, 1, MPI_DOUBLE, MPI_MAX, world);
   return lg;
+}
+
+// A bond is stored on one of its atoms (on both without newton_bond: the planarity rule drops
+// the second copy as a duplicate). Every image of that atom held here gives the edge to the
+// partner's image next to it; the stored lists passed the same tests on the owner, so only an
+// image missing here (beyond the shell) drops one, and the count below sees it.
+void FixPipedomainNetwork::bond_edges(LocalGraph &lg)
+{
+  RankGraph &g = lg.graph;
+  std::size_t entries = 0;
+  for (int i : lg.vertices) entries += static_cast<std::size_t>(stored[i][0]);
+  g.edges.reserve(entries);
+  g.edge_type.reserve(entries);
+  for (int v = 0; v < g.num_vertices(); ++v) {
+    const int i = lg.vertices[v];
+    const double *row = stored[i];
+    for (int k = 0, n = static_cast<int>(row[0]); k < n; ++k) {
+      const int j = partner_image(i, static_cast<tagint>(ubuf(row[1 + 2 * k]).i));
+      if (j < 0 || lg.vertex_of[j] < 0 || !include_bond(i, j)) continue;
+      const int w = lg.vertex_of[j];
+      g.edges.push_back({std::min(v, w), std::max(v, w)});
+      g.edge_type.push_back(static_cast<int>(row[2 + 2 * k]));
+    }
+  }
+}
+
+// Per vertex the distinct tags of its bond partners here. An owned atom sees all of its
+// partners (they are nearer than the ghost shell is deep): these are its partners, sorted for
+// fresh face ids, and their number is its degree, which its ghost copies receive by forward
+// communication. A ghost with fewer partners here is incomplete.
+void FixPipedomainNetwork::partners_and_completeness(LocalGraph &lg)
+{
+  RankGraph &g = lg.graph;
+  const int nv = g.num_vertices();
+  group_by_key(
+      nv,
+      [&](auto &&emit) {
+        for (const GraphEdge &e : g.edges) {
+          emit(e.u, g.tag[e.v]);
+          emit(e.v, g.tag[e.u]);
+        }
+      },
+      end_first, end_fill, end_tag);
+  degree.resize(atom->nlocal + atom->nghost);
+  g.partners.clear();
+  g.partners.reserve(end_tag.size());
+  g.partner_first.assign(1, 0);
+  for (int v = 0; v < nv; ++v) {
+    const auto b = end_tag.begin() + end_first[v];
+    std::sort(b, end_tag.begin() + end_first[v + 1]);
+    const auto e = std::unique(b, end_tag.begin() + end_first[v + 1]);
+    const int i = lg.vertices[v], n = static_cast<int>(e - b);
+    end_fill[v] = n; // the count here, for the ghosts below
+    if (g.seed[v]) {
+      if (n > maxslot)
+        error->one(FLERR,
+                   "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
+                   atom->tag[i], maxslot);
+      g.partners.insert(g.partners.end(), b, e);
+      degree[i] = n;
+    }
+    g.partner_first.push_back(static_cast<int>(g.partners.size()));
+  }
+  comm_mode = COMM_DEGREE;
+  compat::forward_comm(comm, this);
+  for (int v = 0; v < nv; ++v)
+    if (!g.seed[v] && end_fill[v] != static_cast<int>(degree[lg.vertices[v]])) g.complete[v] = 0;
 }
 
 // A vertex is complete when all edges near it are here: its partners, and every edge that
