@@ -149,12 +149,15 @@ class FixPipedomainNetwork : public Fix {
     std::vector<int> vertices, vertex_of; // vertex -> atom, atom -> vertex (-1: none)
     pipedomain::RankGraph graph;
     std::vector<double> length; // per edge of the graph
+    double longest = 0.0;       // of them
   };
   class AtomFaceRecords;
   void rebuild();
   LocalGraph collect_edges();
   void bond_edges(LocalGraph &lg);
   void partners_and_completeness(LocalGraph &lg);
+  bool reduce_limits(const LocalGraph &lg, bool bonds_here);
+  bool has_neighbour(int d, int side) const;
   void mark_incomplete_near_shell(LocalGraph &g);
   void rank_edges(LocalGraph &g);
   void take(pipedomain::RankNetwork &&rn, const LocalGraph &g);
@@ -162,7 +165,7 @@ class FixPipedomainNetwork : public Fix {
   void remap();
   std::uint64_t pipe_signature();
   void grow_lists();
-  bigint fill_stored_lists(); // the number of bonds stored on owned atoms
+  bigint fill_stored_lists(); // the number of pipes stored on owned atoms
   bool include_bond(int i, int j) const;
   int partner_image(int i, tagint partner) const;
   int material_type(int i, int m) const;

@@ -137,12 +137,10 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
 void FixPipedomainNetwork::rebuild()
 {
   grow_lists();
-  bigint nbonds_here = fill_stored_lists(), nbonds = 0;
-  MPI_Allreduce(&nbonds_here, &nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nbonds == 0 && !contacts)
-    error->all(FLERR, "Compute pipedomain/polygon: group {} has no bonds", group->names[igroup]);
-
+  const bool bonds_here = fill_stored_lists() > 0;
   LocalGraph g = collect_edges();
+  if (!reduce_limits(g, bonds_here) && !contacts)
+    error->all(FLERR, "Compute pipedomain/polygon: group {} has no bonds", group->names[igroup]);
   mark_incomplete_near_shell(g);
   rank_edges(g);
   NetworkBuildParams params;
@@ -208,16 +206,37 @@ FixPipedomainNetwork::LocalGraph FixPipedomainNetwork::collect_edges()
       g.edges.push_back({p.first, p.second});
       g.edge_type.push_back(CONTACT_PIPE);
     }
-  double lmax_here = 0.0;
   lg.length.resize(g.edges.size());
   for (std::size_t k = 0; k < g.edges.size(); ++k) {
     const GraphEdge &e = g.edges[k];
     const double dx = g.x[e.v] - g.x[e.u], dy = g.y[e.v] - g.y[e.u];
     lg.length[k] = std::sqrt(dx * dx + dy * dy); // not hypot: ~15 ns a call, no overflow here
-    lmax_here = std::max(lmax_here, lg.length[k]);
+    lg.longest = std::max(lg.longest, lg.length[k]);
   }
-  MPI_Allreduce(&lmax_here, &edge_max, 1, MPI_DOUBLE, MPI_MAX, world);
   return lg;
+}
+
+// The limits of the build over all ranks, in one reduction (each collective of the rebuild
+// waits for the slowest rank): the longest pipe, the smallest ghost cutoff towards a
+// neighbour, and whether any atom stores a pipe (returned).
+bool FixPipedomainNetwork::reduce_limits(const LocalGraph &lg, bool bonds_here)
+{
+  double cutmin = INFINITY;
+  for (int d = 0; d < 2; ++d)
+    if (has_neighbour(d, 0) || has_neighbour(d, 1)) cutmin = std::min(cutmin, comm->cutghost[d]);
+  const double mine[3] = {lg.longest, -cutmin, bonds_here ? 1.0 : 0.0};
+  double all[3];
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_MAX, world);
+  edge_max = all[0];
+  cutmin_all = -all[1];
+  return all[2] > 0.0;
+}
+
+// a subdomain face with atoms beyond it (a neighbour rank or a periodic image): side 0 low
+bool FixPipedomainNetwork::has_neighbour(int d, int side) const
+{
+  return domain->periodicity[d] ||
+         (side == 0 ? comm->myloc[d] > 0 : comm->myloc[d] < comm->procgrid[d] - 1);
 }
 
 // A bond is stored on one of its atoms (on both without newton_bond: the planarity rule drops
@@ -295,11 +314,8 @@ void FixPipedomainNetwork::mark_incomplete_near_shell(LocalGraph &lg)
   RankGraph &g = lg.graph;
   const double margin = 2.0 * edge_max + neighbor->skin;
   const int nv = g.num_vertices();
-  double cutmin = INFINITY;
   for (int d = 0; d < 2; ++d) {
-    const bool lo = domain->periodicity[d] || comm->myloc[d] > 0;
-    const bool hi = domain->periodicity[d] || comm->myloc[d] < comm->procgrid[d] - 1;
-    if (lo || hi) cutmin = std::min(cutmin, comm->cutghost[d]);
+    const bool lo = has_neighbour(d, 0), hi = has_neighbour(d, 1);
     for (int v = 0; v < nv; ++v) {
       const double p = d == 0 ? g.x[v] : g.y[v];
       if ((lo && p < domain->sublo[d] - comm->cutghost[d] + margin) ||
@@ -307,7 +323,6 @@ void FixPipedomainNetwork::mark_incomplete_near_shell(LocalGraph &lg)
         g.complete[v] = 0;
     }
   }
-  MPI_Allreduce(&cutmin, &cutmin_all, 1, MPI_DOUBLE, MPI_MIN, world);
   if (std::isfinite(cutmin_all) && cutmin_all < 3.0 * edge_max + neighbor->skin)
     error->all(FLERR,
                "Compute pipedomain/polygon: ghost cutoff {:.6g} is too small for pipes up to "

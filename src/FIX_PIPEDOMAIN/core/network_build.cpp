@@ -76,8 +76,10 @@ namespace {
     std::vector<FaceKey> void_keys;
     std::vector<OwnedFace> owned;
     std::vector<std::int64_t> id_by_face; // ids given here, by traced face (-1: not anchored here)
-    double pipes_here = 0.0, boundary_here = 0.0, inner_here = 0.0;
-    int largest_here = 0;
+    // counts of this rank, summed over the ranks at the end (one collective: each waits for
+    // the slowest rank); the largest domain over all ranks
+    double pipes_here = 0.0, boundary_here = 0.0, inner_here = 0.0, dropped_here = 0.0;
+    int largest = 0;
 
     // The seeds with these tags (-1 where none), in one pass over the vertices: few tags are
     // asked for (voids, faces traced from a periodic image), so no table of all seeds is built
@@ -101,7 +103,6 @@ namespace {
     void planar_faces()
     {
       net.planarity = make_planar(g.x, g.y, g.edges, g.rank, buffers.planarity);
-      double dropped_here = 0.0;
       for (std::size_t e = 0; e < g.edges.size(); ++e) {
         if (net.planarity.kept[e]) {
           net.kept_index.push_back(static_cast<int>(e));
@@ -112,8 +113,6 @@ namespace {
           if (g.seed[g.tag[u] < g.tag[v] ? u : v]) dropped_here += 1.0;
         }
       }
-      ex.sum(&dropped_here, 1);
-      net.counts.dropped = dropped_here;
       net.graph.emplace(g.x, g.y, net.kept);
       net.faces = trace_faces(*net.graph, g.complete, g.seed);
       net.face_class.assign(net.faces.num_faces(), 0);
@@ -390,10 +389,14 @@ namespace {
                   });
       }
       records.replace(published);
-      if (!net.voids.empty()) {
-        ex.max(void_id.data(), static_cast<int>(void_id.size()));
-        for (std::size_t v = 0; v < net.voids.size(); ++v) net.voids[v].id = void_id[v];
-      }
+      // each void's id from its anchor's rank, and the largest domain: one reduction
+      std::int64_t largest_here = 0;
+      for (const OwnedFace &o : owned)
+        largest_here = std::max<std::int64_t>(largest_here, net.faces.size(o.face));
+      void_id.push_back(largest_here);
+      ex.max(void_id.data(), static_cast<int>(void_id.size()));
+      for (std::size_t v = 0; v < net.voids.size(); ++v) net.voids[v].id = void_id[v];
+      largest = static_cast<int>(void_id.back());
     }
 
     // the id of a traced face: given here (its anchor is a seed), or from its anchor's
@@ -460,27 +463,28 @@ namespace {
       net.side_void.reserve(sides);
       net.dom_first.assign(1, 0);
       for (const OwnedFace &o : owned) {
-        const int f = o.face, n = net.faces.size(f);
+        const int f = o.face, n = net.faces.size(f), first = net.faces.first[f];
         net.dom_id.push_back(o.id);
-        largest_here = std::max(largest_here, n);
-        for (int k = 0; k < n; ++k) add_side(o.id, net.faces.cycle(f)[(o.key.start + k) % n]);
+        // the cycle from its anchor: two runs, not an index modulo n per side (a division);
+        // by index, since add_side may trace a face (half_edges has room for all: no move)
+        for (int k = o.key.start; k < n; ++k) add_side(o.id, net.faces.half_edges[first + k]);
+        for (int k = 0; k < o.key.start; ++k) add_side(o.id, net.faces.half_edges[first + k]);
         net.dom_first.push_back(static_cast<int>(net.side_vertex.size()));
       }
     }
 
     void count_globals()
     {
-      double sums[4] = {static_cast<double>(net.num_domains()), pipes_here, boundary_here,
-                        inner_here};
-      ex.sum(sums, 4);
+      double sums[5] = {static_cast<double>(net.num_domains()), pipes_here, boundary_here,
+                        inner_here, dropped_here};
+      ex.sum(sums, 5);
       NetworkCounts &c = net.counts;
       c.domains = sums[0];
       c.pipes = sums[1];
       c.boundary_pipes = sums[2];
       c.inner_edges = sums[3];
-      std::int64_t largest = largest_here;
-      ex.max(&largest, 1);
-      c.largest_domain = static_cast<int>(largest);
+      c.dropped = sums[4];
+      c.largest_domain = largest;
       int smallest = INT_MAX;
       for (const auto &v : net.voids) {
         if (v.face_class == CAVITY) {
