@@ -353,31 +353,41 @@ HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<dou
       first_, fill, rotation_);
   // each vertex's half-edges by angle in (-pi, pi], in atan2's order but without it: by the
   // class of the direction (-pi; below the x axis; along +x; above; pi), then within the
-  // open half-planes counter-clockwise (cross product); equal angles by index, as before
-  std::vector<double> dx(nh), dy(nh);
-  std::vector<char> cls(nh);
-  for (int h = 0; h < nh; ++h) {
-    const int u = target_[h ^ 1], v = target_[h];
-    dx[h] = x[v] - x[u];
-    dy[h] = y[v] - y[u];
-    if (dy[h] < 0.0)
-      cls[h] = 1;
-    else if (dy[h] > 0.0)
-      cls[h] = 3;
-    else if (dx[h] > 0.0)
-      cls[h] = 2; // atan2 gives +0 or -0, which compare equal
-    else
-      cls[h] = std::signbit(dy[h]) ? 0 : 4; // -pi or pi
-  }
-  auto before = [&](int a, int b) {
-    if (cls[a] != cls[b]) return cls[a] < cls[b];
-    const double cross = cls[a] == 1 || cls[a] == 3 ? dx[a] * dy[b] - dy[a] * dx[b] : 0.0;
-    return cross > 0.0 || (cross == 0.0 && a < b);
+  // open half-planes counter-clockwise (cross product); equal angles by index. One vertex's
+  // few half-edges at a time, their directions at hand while they are sorted.
+  struct Direction {
+    double dx, dy;
+    int cls, h;
+  };
+  auto before = [](const Direction &a, const Direction &b) {
+    if (a.cls != b.cls) return a.cls < b.cls;
+    const double cross = a.cls == 1 || a.cls == 3 ? a.dx * b.dy - a.dy * b.dx : 0.0;
+    return cross > 0.0 || (cross == 0.0 && a.h < b.h);
   };
   slot_.resize(nh);
-  for (int v = 0; v < nv; ++v) {
-    std::sort(rotation_.begin() + first_[v], rotation_.begin() + first_[v + 1], before);
-    for (int s = first_[v]; s < first_[v + 1]; ++s) slot_[rotation_[s]] = s - first_[v];
+  std::vector<Direction> star;
+  for (int u = 0; u < nv; ++u) {
+    const int b = first_[u], n = first_[u + 1] - b;
+    star.resize(n);
+    for (int k = 0; k < n; ++k) {
+      Direction &d = star[k];
+      d.h = rotation_[b + k];
+      d.dx = x[target_[d.h]] - x[u];
+      d.dy = y[target_[d.h]] - y[u];
+      if (d.dy < 0.0)
+        d.cls = 1;
+      else if (d.dy > 0.0)
+        d.cls = 3;
+      else if (d.dx > 0.0)
+        d.cls = 2; // atan2 gives +0 or -0, which compare equal
+      else
+        d.cls = std::signbit(d.dy) ? 0 : 4; // -pi or pi
+    }
+    std::sort(star.begin(), star.end(), before);
+    for (int k = 0; k < n; ++k) {
+      rotation_[b + k] = star[k].h;
+      slot_[star[k].h] = k;
+    }
   }
 }
 
