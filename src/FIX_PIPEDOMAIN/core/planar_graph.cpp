@@ -51,47 +51,17 @@ namespace {
     return false;
   }
 
-  // Loops and zero-length edges, then duplicates: the best rank of each vertex pair survives.
-  // Edges are bucketed by their smaller vertex and each bucket (a vertex's few edges) sorted
-  // by the other vertex.
-  void drop_degenerate_and_duplicates(const std::vector<double> &x, const std::vector<double> &y,
-                                      const std::vector<GraphEdge> &edges,
-                                      const std::vector<EdgeRank> &rank, PlanarityReport &rep,
-                                      PlanarityBuffers &buf)
+  // Loops and zero-length edges; they take no part in the tests
+  void drop_degenerate(const std::vector<double> &x, const std::vector<double> &y,
+                       const std::vector<GraphEdge> &edges, PlanarityReport &rep)
   {
-    const int ne = static_cast<int>(edges.size()), nv = static_cast<int>(x.size());
-    std::vector<int> &first = buf.first, &order = buf.order;
-    for (int k = 0; k < ne; ++k) {
+    for (std::size_t k = 0; k < edges.size(); ++k) {
       const auto &e = edges[k];
       if (e.u == e.v || (x[e.u] == x[e.v] && y[e.u] == y[e.v])) {
         rep.kept[k] = 0;
         rep.reason[k] = PlanarityReport::DEGENERATE;
         ++rep.degenerate;
       }
-    }
-    group_by_key(
-        nv,
-        [&](auto &&emit) {
-          for (int k = 0; k < ne; ++k)
-            if (rep.kept[k]) emit(std::min(edges[k].u, edges[k].v), k);
-        },
-        first, buf.fill, order);
-    auto other = [&](int k) {
-      return std::max(edges[k].u, edges[k].v);
-    };
-    for (int v = 0; v < nv; ++v) {
-      const auto b = order.begin() + first[v], e = order.begin() + first[v + 1];
-      std::sort(b, e, [&](int p, int q) {
-        if (other(p) != other(q)) return other(p) < other(q);
-        if (rank[p] < rank[q] || rank[q] < rank[p]) return rank[p] < rank[q];
-        return p < q; // of equal rank the first is kept
-      });
-      for (auto it = b + (b == e ? 0 : 1); it < e; ++it)
-        if (other(*it) == other(*(it - 1))) {
-          rep.kept[*it] = 0;
-          rep.reason[*it] = PlanarityReport::DUPLICATE;
-          ++rep.duplicates;
-        }
     }
   }
 
@@ -219,16 +189,19 @@ namespace {
     }
   }
 
-  // Every pair of live edges sharing a vertex, tested at that vertex (they share one only:
-  // duplicates are gone), the lower edge index first as in a cell. These are nearly all the
-  // pairs whose boxes overlap, and here they read a vertex's few edges once.
-  void shared_vertex_conflicts(const std::vector<double> &x, const std::vector<double> &y,
-                               const std::vector<GraphEdge> &edges,
-                               const std::vector<EdgeRank> &rank, PlanarityBuffers &buf)
+  // Every pair of live edges sharing a vertex, tested at that vertex, the lower edge index
+  // first as in a cell. These are nearly all the pairs whose boxes overlap, and here they read
+  // a vertex's few edges once. Two edges with both ends shared are duplicates: the better
+  // ranked stays (of equal rank the lower index), the other is marked in buf.duplicate and
+  // dropped as such. A duplicate's conflicts decide nothing its better copy does not: it has
+  // the same geometry and no better rank.
+  void shared_vertex_tests(const std::vector<double> &x, const std::vector<double> &y,
+                           const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank,
+                           PlanarityBuffers &buf)
   {
     const int nv = static_cast<int>(x.size());
     std::vector<int> &first = buf.first, &at = buf.order;
-    std::vector<char> &loses = buf.loses;
+    std::vector<char> &loses = buf.loses, &duplicate = buf.duplicate;
     group_by_key(
         nv,
         [&](auto &&emit) {
@@ -239,19 +212,29 @@ namespace {
         },
         first, buf.fill, at);
     std::vector<double> &dx = buf.star_dx, &dy = buf.star_dy;
+    std::vector<int> &other = buf.star_other;
+    auto worse = [&](int e, int f) { // of two edges the one that goes
+      return rank[e] < rank[f] || (!(rank[f] < rank[e]) && e < f) ? f : e;
+    };
     for (int a = 0; a < nv; ++a) {
       const int n = first[a + 1] - first[a];
       if (n < 2) continue;
       const int *e = at.data() + first[a];
       dx.resize(std::max<std::size_t>(dx.size(), n));
       dy.resize(std::max<std::size_t>(dy.size(), n));
+      other.resize(std::max<std::size_t>(other.size(), n));
       for (int i = 0; i < n; ++i) {
         const int b = edges[e[i]].u == a ? edges[e[i]].v : edges[e[i]].u;
+        other[i] = b;
         dx[i] = x[b] - x[a];
         dy[i] = y[b] - y[a];
       }
       for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {
+          if (other[i] == other[j]) {
+            duplicate[worse(e[i], e[j])] = 1;
+            continue;
+          }
           if (!overlap_from(dx[i], dy[i], dx[j], dy[j])) continue;
           loses[rank[e[i]] < rank[e[j]] ? e[j] : e[i]] = 1;
         }
@@ -268,8 +251,9 @@ namespace {
 std::size_t PlanarityBuffers::bytes() const
 {
   return capacity_bytes(first) + capacity_bytes(order) + capacity_bytes(fill) +
-         capacity_bytes(star_dx) + capacity_bytes(star_dy) + capacity_bytes(live) +
-         capacity_bytes(box) + capacity_bytes(range) + capacity_bytes(at) + capacity_bytes(sorted) +
+         capacity_bytes(star_dx) + capacity_bytes(star_dy) + capacity_bytes(star_other) +
+         capacity_bytes(duplicate) + capacity_bytes(live) + capacity_bytes(box) +
+         capacity_bytes(range) + capacity_bytes(at) + capacity_bytes(sorted) +
          capacity_bytes(cell_key) + capacity_bytes(cell_first) + capacity_bytes(entry) +
          capacity_bytes(loses);
 }
@@ -289,17 +273,31 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   PlanarityReport rep;
   rep.kept.assign(ne, 1);
   rep.reason.assign(ne, PlanarityReport::KEPT);
-  drop_degenerate_and_duplicates(x, y, edges, rank, rep, buf);
+  drop_degenerate(x, y, edges, rep);
   buf.live.clear();
   for (int k = 0; k < ne; ++k)
     if (rep.kept[k]) buf.live.push_back(k);
   if (buf.live.size() < 2) return rep;
   // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
-  // order of the tests. Pairs with a shared vertex are tested at that vertex, the others
-  // once each whose boxes overlap, in the cell of the overlap's lower-left corner.
+  // order of the tests. Pairs with a shared vertex are tested at that vertex (duplicates
+  // found there leave the live list), the others once each whose boxes overlap, in the cell
+  // of the overlap's lower-left corner.
   std::vector<char> &loses = buf.loses;
   loses.assign(ne, 0);
-  shared_vertex_conflicts(x, y, edges, rank, buf);
+  buf.duplicate.assign(ne, 0);
+  shared_vertex_tests(x, y, edges, rank, buf);
+  for (int k : buf.live)
+    if (buf.duplicate[k]) {
+      rep.kept[k] = 0;
+      rep.reason[k] = PlanarityReport::DUPLICATE;
+      ++rep.duplicates;
+    }
+  buf.live.erase(std::remove_if(buf.live.begin(), buf.live.end(),
+                                [&](int k) {
+                                  return buf.duplicate[k] != 0;
+                                }),
+                 buf.live.end());
+  if (buf.live.size() < 2) return rep;
   bounding_boxes(x, y, edges, buf);
   CellGrid grid;
   cell_lists(x, y, edges, grid, buf);

@@ -56,14 +56,16 @@ struct PlanarityBuffers {
     std::uint32_t cx, cy;
     int edge, u, v;
   };
-  // duplicates: the edges bucketed by smaller vertex; then the shared-vertex test: the live
-  // edges at each vertex
+  // the shared-vertex tests: the live edges at each vertex; one vertex's edges at a time
+  // (the other end, the direction); duplicates found there
   std::vector<int> first, order, fill;
-  std::vector<double> star_dx, star_dy; // the shared-vertex test: a vertex's edges
-  std::vector<int> live;                // edges left for the pair test
-  std::vector<double> box;              // per edge: x lo, x hi, y lo, y hi
-  std::vector<std::uint32_t> range;     // per live edge: its cells' range
-  std::vector<int> at;                  // counting sort over the grid's cells
+  std::vector<double> star_dx, star_dy;
+  std::vector<int> star_other;
+  std::vector<char> duplicate;
+  std::vector<int> live;                                     // edges left for the pair test
+  std::vector<double> box;                                   // per edge: x lo, x hi, y lo, y hi
+  std::vector<std::uint32_t> range;                          // per live edge: its cells' range
+  std::vector<int> at;                                       // counting sort over the grid's cells
   std::vector<std::pair<std::uint64_t, std::size_t>> sorted; // (cell, live edge): sparse grids
   std::vector<std::uint64_t> cell_key;                       // the occupied cells, in order
   std::vector<int> cell_first;                               // CSR into entry
