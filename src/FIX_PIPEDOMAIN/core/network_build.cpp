@@ -154,6 +154,15 @@ namespace {
       return c;
     }
 
+    // whether traced face f is closed here as a domain: from the byte per face once it is
+    // classified (the face records are 40 bytes apart, read at random here)
+    bool closed_domain(int f)
+    {
+      if (!net.faces.closed[f]) return false;
+      const char c = f < static_cast<int>(net.face_class.size()) ? net.face_class[f] : 0;
+      return (c != 0 ? static_cast<FaceClass>(c) : closed_face(f).cls) == DOMAIN;
+    }
+
     // The open half-edges leaving the seeds: those on faces not closed here as domains.
     std::vector<OpenHalfEdge> open_half_edges(std::vector<CornerCandidate> &candidates)
     {
@@ -164,7 +173,7 @@ namespace {
         const int *out = graph.outgoing(v);
         for (int k = 0; k < graph.degree(v); ++k) {
           const int h = out[k], f = net.faces.face_of[h];
-          if (net.faces.closed[f] && closed_face(f).cls == DOMAIN) continue;
+          if (closed_domain(f)) continue;
           const int t = graph.target(h);
           if (!g.complete[t])
             throw NetworkBuildError("pipe partner of atom " + std::to_string(g.tag[v]) +
@@ -421,7 +430,7 @@ namespace {
       // a void's half-edges lie on faces not closed here as domains (open_half_edges, and
       // the other ranks' alike, or the stitch fails): across a traced domain no lookup
       const int tw = net.faces.face_of[HalfEdgeGraph::twin(h)];
-      const bool domain_across = tw >= 0 && net.faces.closed[tw] && closed_face(tw).cls == DOMAIN;
+      const bool domain_across = tw >= 0 && closed_domain(tw);
       auto vit = domain_across ? void_of_half_edge.end()
                                : void_of_half_edge.find(pair_key(g.tag[t], g.tag[u]));
       if (vit != void_of_half_edge.end()) {
