@@ -672,8 +672,8 @@ void FixPipedomain::sync_state()
   inject_by.assign(nd, -1);
   inject_share.assign(nd, 0.0);
   cond.assign(nside, 0.0);
-  aperture.assign(nside, 0.0);
-  side_flow.assign(keeps_side_flows() ? nside : 0, 0.0);
+  aperture.assign(keeps_pipe_rows() ? nside : 0, 0.0);
+  side_flow.assign(keeps_pipe_rows() ? nside : 0, 0.0);
   void_bc.assign(nside, -1);
   own_slot.assign(nside, 0);
   tables_fresh = false;
@@ -966,6 +966,7 @@ void FixPipedomain::update_conductances()
   if (built_for.loads != net->mapping_version()) find_pipe_loads();
   const double *xy = net->side_xy.data(); // this step's positions (geometry() came first)
   const int np = static_cast<int>(pipes.side.size());
+  const bool keep_apertures = keeps_pipe_rows(); // 8 bytes per side written, else not
   capped_here = 0.0;
   for (int p = 0; p < np; ++p) {
     const int k = pipes.side[p];
@@ -979,14 +980,15 @@ void FixPipedomain::update_conductances()
     const double dist = std::sqrt(dx * dx + dy * dy), L = side_length[k];
     const double force = contact_kn == 0.0 ? fb : fb + contact_kn * std::max(0.0, L - dist);
     const double a = law_k.aperture(force, dist - L);
-    aperture[k] = a;
+    if (keep_apertures) aperture[k] = a;
     cond[k] = a * a * a * cond_factor[k]; // Eq. 2 with L = R1 + R2
     if (a >= law_k.amax && pipes.counted[p]) capped_here += 1.0;
   }
-  for (std::size_t c = 0; c < pipes.copy_side.size(); ++c) {
+  for (std::size_t c = 0; c < pipes.copy_side.size(); ++c)
     cond[pipes.copy_side[c]] = cond[pipes.copy_from[c]];
-    aperture[pipes.copy_side[c]] = aperture[pipes.copy_from[c]];
-  }
+  if (keep_apertures)
+    for (std::size_t c = 0; c < pipes.copy_side.size(); ++c)
+      aperture[pipes.copy_side[c]] = aperture[pipes.copy_from[c]];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1140,7 +1142,7 @@ double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
 // order), returned (infinite without).
 double FixPipedomain::measure_flows(std::vector<double> &sums, bool bound)
 {
-  const bool keep_side_flows = keeps_side_flows();
+  const bool keep_side_flows = keeps_pipe_rows();
   double dt_here = std::numeric_limits<double>::infinity();
   const int nd = net->num_domains(), nw = static_cast<int>(halo_pressure.size());
   // every pressure a side can see, in one array: this rank's domains, the halo's, the

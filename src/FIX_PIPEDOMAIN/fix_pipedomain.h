@@ -123,7 +123,8 @@ class FixPipedomain : public Fix {
   int forces_on, every;
   double safety, p_initial;
   int local_pipes; // local output per pipe (else per domain)
-  bool keeps_side_flows() const { return local_flag && local_pipes; }
+  // the per-side values only the local pipe rows read (apertures, flows) are kept only then
+  bool keeps_pipe_rows() const { return local_flag && local_pipes; }
   std::vector<Condition> conditions;
   std::vector<Monitor> monitors;
 
@@ -192,10 +193,11 @@ class FixPipedomain : public Fix {
   std::vector<int> fixed_by, inject_by;
   std::vector<double> inject_share;
   // per side
-  std::vector<double> cond, aperture;
-  // per side, only with local output: its pipe's flow into the domain at the last measure
-  // of the last fluid update (the flows that make up the domain's net inflow)
-  std::vector<double> side_flow;
+  std::vector<double> cond;
+  // per side, only with local pipe output: its pipe's aperture at the last fluid update, and
+  // its flow into the domain at the last measure of that update (the flows that make up the
+  // domain's net inflow)
+  std::vector<double> aperture, side_flow;
   std::vector<int> void_bc;   // condition index of a void side, -1 impermeable
   std::vector<int> corner_bc; // per void corner: conditions of its two void pipes (-1: none)
   // per side, from the radii (fixed): its pipe's length L = R_u + R_next and 1/(12 mu L), and
