@@ -191,6 +191,15 @@ const ErrorCase cases[] = {
      "every must be in 1-2147483647, not 99999999999"},
     {"BondCoeffInfiniteModulus", BONDED, "bond_coeff 1 1e400 2.5 1 1 2e8 1e8 80",
      "bond modulus must be a finite number"},
+    // atom 2 bonded to 1, 3, 4 and 5: three bonds stored on it (each on the smaller tag), the
+    // fourth on atom 1; with maxpipes 3 its stored row fits and its partners do not
+    {"PolygonMorePartnersThanMaxpipes", PLAIN,
+     "create_atoms 1 single 0.04 0 0\ncreate_atoms 1 single 0.02 0.02 0\n"
+     "create_atoms 1 single 0.02 -0.02 0\nset atom * diameter 0.02\n"
+     "set atom * density/disc 2500\nbond_style parallel\n"
+     "bond_coeff 1 20e9 2.5 1 1 2e8 1e8 80\ncreate_bonds/contact all btype 1\n"
+     "compute n all pipedomain/polygon maxpipes 3\nthermo_style custom step c_n[1]\nrun 0",
+     "atom 2 has more than 3 pipes; raise maxpipes"},
     {"PolygonMaxpipesTooLarge", BONDED, "compute n all pipedomain/polygon maxpipes 2000000000",
      "maxpipes must be in 3-64, not 2000000000"},
     {"CoincidentAtomsAreNotBonded", PLAIN,

@@ -157,6 +157,12 @@ int FixPipedomainNetwork::material_type(int i, int m) const
   return src ? src->original_type(i, m) : 0;
 }
 
+void FixPipedomainNetwork::too_many_pipes(int i) const
+{
+  error->one(FLERR, "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
+             atom->tag[i], maxslot);
+}
+
 // Bonds as stored by the owner of each atom (newton_bond: one end only), sent to ghosts.
 // Only the owner decides which bonds are pipes, so every rank sees the same pipe set.
 bigint FixPipedomainNetwork::fill_stored_lists()
@@ -171,10 +177,7 @@ bigint FixPipedomainNetwork::fill_stored_lists()
         const tagint p = atom->bond_atom[i][m];
         const int j = partner_image(i, p);
         if (j < 0 || !(atom->mask[j] & groupbit) || !include_bond(i, j)) continue;
-        if (n == maxslot)
-          error->one(FLERR,
-                     "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
-                     atom->tag[i], maxslot);
+        if (n == maxslot) too_many_pipes(i); // the row has maxslot slots
         list[1 + 2 * n] = ubuf(p).d;
         list[2 + 2 * n] = material_type(i, m);
         ++n;

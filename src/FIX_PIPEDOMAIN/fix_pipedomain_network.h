@@ -169,6 +169,7 @@ class FixPipedomainNetwork : public Fix {
   bool include_bond(int i, int j) const;
   int partner_image(int i, tagint partner) const;
   int material_type(int i, int m) const;
+  void too_many_pipes(int i) const; // the error: atom i has more than maxpipes
   bool within_reach(int i, int j) const;
   std::vector<std::pair<int, int>> local_contacts(const std::vector<int> &vertices) const;
 };

@@ -291,10 +291,7 @@ void FixPipedomainNetwork::partners_and_completeness(LocalGraph &lg)
     const int i = lg.vertices[v], n = static_cast<int>(e - b);
     end_fill[v] = n; // the count here, for the ghosts below
     if (g.seed[v]) {
-      if (n > maxslot)
-        error->one(FLERR,
-                   "Compute pipedomain/polygon: atom {} has more than {} pipes; raise maxpipes",
-                   atom->tag[i], maxslot);
+      if (n > maxslot) too_many_pipes(i); // its stored and its partners' bonds together
       g.partners.insert(g.partners.end(), b, e);
       degree[i] = n;
     }
