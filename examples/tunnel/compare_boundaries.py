@@ -1,14 +1,15 @@
 #!/usr/bin/python3
-"""The held outer band against rollers on the 20 MPa tunnel, per packing (seed), from
-ranks/series.s<seed>.np1.dat and ranks/cracks.s<seed>.np1.dump (run_ranks.sh, the held band)
-and ranks/*.s<seed>.rollers.* (run_boundaries.sh), at the end of the runs (1e5 s).
+"""The held outer band against rollers or an unbonded wall on the 20 MPa tunnel, per packing
+(seed), from ranks/series.s<seed>.np1.dat and ranks/cracks.s<seed>.np1.dump (the held band:
+run_ranks.sh or run_boundaries.sh) and ranks/*.s<seed>.KIND.* (run_boundaries.sh), at the end
+of the runs (1e5 s).
 
-    compare_boundaries.py 1 2 3      (from examples/tunnel/ranks)
+    compare_boundaries.py KIND 1 2 3      (KIND rollers or wall; from examples/tunnel/ranks)
 
 Per seed: the broken bonds, those along the band's edge (within 0.15 m: top, sides) and
 elsewhere, the liner's first damage and its first damage within 0.6 m of B, the tunnel's
 inflow, and the mechanical steps. With several seeds, whether the boundary shifts them: the
-paired differences of log(value) (rollers against held, per seed) against an exact sign-flip
+paired differences of log(value) (KIND against held, per seed) against an exact sign-flip
 permutation test."""
 import math
 import statistics
@@ -35,22 +36,26 @@ def summary(tag, g):
             "inflow": s["inflow"][-1], "steps": s["step"][-1]}
 
 
+if len(sys.argv) < 2 or sys.argv[1] not in ("rollers", "wall"):
+    sys.exit("usage: compare_boundaries.py rollers|wall [seeds...]")
+kind = sys.argv[1]
 g = geometry()
-seeds = sys.argv[1:] or ["1", "2", "3"]
-runs = {(s, b): summary(f"s{s}.{tag}", g) for s in seeds for b, tag in (("held", "np1"), ("rollers", "rollers"))}
-print("the 20 MPa tunnel at 1e5 s: held band against rollers, one rank, per packing")
+seeds = sys.argv[2:] or ["1", "2", "3"]
+runs = {(s, b): summary(f"s{s}.{tag}", g) for s in seeds for b, tag in (("held", "np1"), (kind, kind))}
+print(f"the 20 MPa tunnel at 1e5 s: held band against {'rollers' if kind == 'rollers' else 'an unbonded wall'}, "
+      "one rank, per packing")
 cols = ["breaks", "top", "sides", "elsewhere", "liner", "B", "inflow", "steps"]
 heads = ["broken", "band top", "band sides", "elsewhere", "liner 1st (s)", "near B (s)", "inflow", "steps"]
 print(f"{'seed':>4} {'boundary':>8} " + " ".join(f"{h:>13}" for h in heads))
 for s in seeds:
-    for b in ("held", "rollers"):
+    for b in ("held", kind):
         r = runs[(s, b)]
         print(f"{s:>4} {b:>8} " + " ".join(f"{r[c]:13.4g}" for c in cols))
 if len(seeds) >= 3:
-    print("\nrollers against held, per seed, and p of the paired differences (exact sign flip):")
+    print(f"\n{kind} against held, per seed, and p of the paired differences (exact sign flip):")
     print("counts by their differences (zeros included), the rest by log ratios")
     for c, h in zip(cols, heads):
-        pairs = [(runs[(s, "held")][c], runs[(s, "rollers")][c]) for s in seeds]
+        pairs = [(runs[(s, "held")][c], runs[(s, kind)][c]) for s in seeds]
         if c in ("breaks", "top", "sides", "elsewhere", "steps"):
             d = [b - a for a, b in pairs]
             print(f"  {h:>13}: sum {sum(a for a, _ in pairs):9.4g} -> {sum(b for _, b in pairs):9.4g}, "

@@ -1,27 +1,42 @@
 #!/usr/bin/env bash
-# The held outer band against rollers (-var boundary rollers) on the 20 MPa tunnel, over the
-# packings of run_ranks.sh: the rollers' 1-rank runs beside the held band's (run_ranks.sh
-# must have run first, for its packings and 1-rank runs). Not a test; ~25 minutes on 2 cores
-# for the 10 seeds of doc/tunnel.md (./run_boundaries.sh 1 2 3 4 5 6 7 8 9 10).
-#   ./run_boundaries.sh [seeds...]    (default 1 2 3; writes ranks/*.rollers.*, prints
-#                                      ranks/boundaries.txt)
+# The held outer band against another mechanical boundary (-var boundary rollers or wall) on
+# the 20 MPa tunnel, over the packings of run_ranks.sh: 1-rank runs of both, paired by seed.
+# The packings and the held band's 1-rank runs are those of run_ranks.sh where it has run;
+# missing ones are made here, and runs whose series is there are not repeated (remove ranks/
+# to start over). Not a test; for the 10 seeds of doc/tunnel.md
+# (./run_boundaries.sh wall 1 2 3 4 5 6 7 8 9 10) ~20 minutes on 2 cores per kind, twice that
+# when the held runs are made too.
+#   ./run_boundaries.sh KIND [seeds...]   (KIND rollers or wall; default seeds 1 2 3; writes
+#                                         ranks/*.KIND.*, prints ranks/boundaries.KIND.txt)
 set -euo pipefail
 cd "$(dirname "$0")"
 LMP=../../../build/lmp_pipedomain
+kind=${1:-}
+case "$kind" in
+  rollers | wall) shift ;;
+  *) echo "usage: ./run_boundaries.sh rollers|wall [seeds...]"; exit 1 ;;
+esac
 seeds=${*:-1 2 3}
+mkdir -p ranks
 cd ranks
 vars=$(/usr/bin/python3 ../tunnel_geometry.py --emit lammps)
-run() { # seed
-  [ -f "s$1.data" ] && [ -f "series.s$1.np1.dat" ] || { echo "seed $1: run ./run_ranks.sh $1 first"; exit 1; }
+run() { # seed boundary tag
   $LMP -in ../in.tunnel $vars -var potentials ../../../potentials -var data "s$1.data" \
-    -var tag "s$1.rollers" -var p_top 20e6 -var boundary rollers -log "log.s$1.rollers" \
-    -screen none >/dev/null 2>&1 || { echo "seed $1 failed: see log.s$1.rollers"; exit 1; }
+    -var tag "s$1.$3" -var p_top 20e6 -var boundary "$2" -log "log.s$1.$3" \
+    -screen none >/dev/null 2>&1 || { echo "seed $1 ($2) failed: see log.s$1.$3"; exit 1; }
 }
-set -- $seeds
-while [ $# -gt 0 ]; do # two at a time
-  run "$1" &
-  if [ $# -gt 1 ]; then run "$2" & fi
-  wait
-  shift $(( $# > 1 ? 2 : 1 ))
+jobs=()
+for s in $seeds; do
+  [ -f "s$s.data" ] || eval ../../../build/pipedomain_pack \
+    "$(/usr/bin/python3 ../tunnel_geometry.py --emit pack --seed "$s" | sed "s/-o tunnel.data/-o s$s.data/")" >/dev/null
+  [ -f "series.s$s.np1.dat" ] || jobs+=("$s held np1")
+  [ -f "series.s$s.$kind.dat" ] || jobs+=("$s $kind $kind")
 done
-/usr/bin/python3 ../compare_boundaries.py $seeds | tee boundaries.txt ../boundaries.txt
+# two at a time
+for ((j = 0; j < ${#jobs[@]}; j += 2)); do
+  run ${jobs[j]} &
+  first=$!
+  if ((j + 1 < ${#jobs[@]})); then run ${jobs[j + 1]} & wait $!; fi
+  wait $first
+done
+/usr/bin/python3 ../compare_boundaries.py "$kind" $seeds | tee "boundaries.$kind.txt" "../boundaries.$kind.txt"

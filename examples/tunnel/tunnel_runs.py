@@ -1,6 +1,6 @@
 """What the tunnel's scripts read from a run of in.tunnel: the scene's geometry, the series,
-the last frame of the cracks dump, the liner's first damage, the breaks along the held band's
-edge, and an exact sign-flip test for paired runs over several packings."""
+the breaks in the last frame of the cracks dump, the liner's first damage, the breaks along
+the band's edge, and an exact sign-flip test for paired runs over several packings."""
 import itertools
 import json
 import os
@@ -56,8 +56,10 @@ def last_frame(path):
     starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: NUMBER OF ENTRIES")]
     i = starts[-1]
     n = int(lines[i + 1])
-    rows = [list(map(float, l.split())) for l in lines[i + 7:i + 7 + n]]
-    return np.array(rows).reshape(-1, 5)    # type, status, break_step, break_x, break_y
+    rows = np.array([list(map(float, l.split())) for l in lines[i + 7:i + 7 + n]]).reshape(-1, 5)
+    # type, status, break_step, break_x, break_y; status 1 tensile, 2 shear. The bonds a deck
+    # turned off (boundary wall: the band's bonds to the rock) are listed with status 0.
+    return rows[rows[:, 1] > 0]
 
 
 def break_times(cracks, s):
