@@ -130,7 +130,8 @@ inline std::vector<double> gather_rows(const std::vector<double> &mine, MPI_Comm
   return all;
 }
 
-// Every domain of the network, from all ranks, sorted by id (on every rank).
+// Every domain of the network, from all ranks, sorted by id (on every rank); the split ones
+// (the same on every rank) from the first.
 inline std::vector<DomainRow> all_domains(LAMMPS_NS::FixPipedomainNetwork *net, MPI_Comm comm)
 {
   net->geometry(true);
@@ -139,6 +140,12 @@ inline std::vector<DomainRow> all_domains(LAMMPS_NS::FixPipedomainNetwork *net, 
     mine.insert(mine.end(),
                 {static_cast<double>(net->dom_id[d]), net->dom_area[d], net->dom_cx[d],
                  net->dom_cy[d], static_cast<double>(net->dom_first[d + 1] - net->dom_first[d])});
+  int me = 0;
+  MPI_Comm_rank(comm, &me);
+  for (int s = 0; s < net->num_splits() && me == 0; ++s)
+    mine.insert(mine.end(),
+                {static_cast<double>(net->splits[s].id), net->split_area[s], net->split_cx[s],
+                 net->split_cy[s], static_cast<double>(net->splits[s].x.size())});
   const std::vector<double> all = gather_rows(mine, comm);
   std::vector<DomainRow> rows;
   for (std::size_t k = 0; k < all.size(); k += 5)

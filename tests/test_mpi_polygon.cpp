@@ -1,6 +1,7 @@
 // compute pipedomain/polygon on all ranks of this run against one rank: the same domains
 // with the same ids and areas, also after every particle has drifted across every
-// subdomain (periodic box), and after a restart written and read on these ranks.
+// subdomain (periodic box), after a restart written and read on these ranks, and with a
+// domain larger than the ghost shell (split over the ranks).
 #include "domain_scenes.h"
 
 #include "disk_packing.h"
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
@@ -155,4 +157,55 @@ TEST(MpiPolygon, BondsStoredTwiceOnManyRanksGiveTheSameNetwork)
   EXPECT_EQ(stored, 2 * static_cast<long long>(all.lmp->atom->nbonds));
   EXPECT_GT(ref.size(), 200u);
   expect_same(all_domains(network(all), MPI_COMM_WORLD), ref);
+}
+
+// A cavity of 0.2 m made a domain (void/vertices raised) in a 0.15 m ghost shell: on several
+// ranks no rank holds it whole, and it is split over them. The network is the one rank's:
+// the same domains, ids, areas, centroids and counts, also after a drift that re-maps the
+// atoms without a rebuild.
+TEST(MpiPolygon, DomainLargerThanTheShellIsSplitOverRanks)
+{
+  const std::string data = shared_packing("hole.data", 0.5, 0.4, 5);
+  auto scene = [&](LammpsSession &s) {
+    s.cmds(data_scene(data, "s s p", 0.15)); // shrink-wrapped: the drift stays in the box
+    s.cmds({"region hole cylinder z 0.25 0.2 0.1 INF INF units box", "delete_atoms region hole"});
+    s.cmds(bonded_model());
+    s.cmds({"compute net all pipedomain/polygon void/vertices 1000",
+            "thermo_style custom step c_net[*]", "neigh_modify every 1 delay 0 check yes",
+            "timestep 1e-3", "run 0"});
+  };
+  auto move = [](LammpsSession &s) {
+    s.cmds({"fix drift all move linear 0.3 0.1 0.0", "run 40", "unfix drift"});
+  };
+  std::vector<DomainRow> ref0, ref1;
+  double counts[4] = {0, 0, 0, 0};
+  if (rank() == 0) {
+    LammpsSession one(MPI_COMM_SELF);
+    scene(one);
+    EXPECT_EQ(network(one)->num_splits(), 0);
+    ref0 = all_domains(network(one), MPI_COMM_SELF);
+    for (int c = 0; c < 4; ++c) counts[c] = one.eval("c_net[" + std::to_string(c + 1) + "]");
+    move(one);
+    ref1 = all_domains(network(one), MPI_COMM_SELF);
+  }
+  ref0 = share(ref0);
+  ref1 = share(ref1);
+  MPI_Bcast(counts, 4, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  double largest = 0.0;
+  for (const DomainRow &r : ref0) largest = std::max(largest, r.n);
+  ASSERT_GT(largest, 20.0); // the cavity, a domain on one rank
+
+  LammpsSession all;
+  scene(all);
+  int np = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  if (np > 1) { EXPECT_EQ(network(all)->num_splits(), 1); }
+  expect_same(all_domains(network(all), MPI_COMM_WORLD), ref0);
+  for (int c = 0; c < 4; ++c)
+    EXPECT_EQ(all.eval("c_net[" + std::to_string(c + 1) + "]"), counts[c])
+        << "c_net[" << c + 1 << "]";
+  const double rebuilds = all.eval("c_net[9]");
+  move(all);
+  EXPECT_EQ(all.eval("c_net[9]"), rebuilds) << "the drift re-maps, it does not rebuild";
+  expect_same(all_domains(network(all), MPI_COMM_WORLD), ref1);
 }

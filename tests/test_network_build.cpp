@@ -26,7 +26,7 @@ struct Packing {
   double edge_max = 0.0;
 };
 
-Packing packing()
+Packing packing(double hole = 0.12)
 {
   PackingSpec s;
   s.xhi = 1.2;
@@ -34,7 +34,7 @@ Packing packing()
   s.rmin = 0.02;
   s.rmax = 0.03;
   s.seed = 7;
-  s.holes.push_back({0.6, 0.3, 0.12});
+  s.holes.push_back({0.6, 0.3, hole});
   Packing p;
   for (const Disk &d : pack_disks(s)) {
     p.x.push_back(d.x);
@@ -138,6 +138,33 @@ std::map<std::int64_t, DomainRecord> domains_of(const RankNetwork &n)
   return out;
 }
 
+// Every rank's values, in rank order
+template <class T> std::vector<T> all_ranks(const std::vector<T> &mine, MPI_Datatype type)
+{
+  int np = 1, n = static_cast<int>(mine.size());
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  std::vector<int> counts(np), displs(np, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (int r = 1; r < np; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  std::vector<T> all(displs.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, type, all.data(), counts.data(), displs.data(), type,
+                 MPI_COMM_WORLD);
+  return all;
+}
+
+// each domain of a rank is the serial build's: vertices, faces across and their kinds
+void expect_serial_domains(const std::map<std::int64_t, DomainRecord> &mine,
+                           const std::map<std::int64_t, DomainRecord> &ref)
+{
+  for (const auto &[id, d] : mine) {
+    auto it = ref.find(id);
+    ASSERT_NE(it, ref.end()) << "domain " << id << " is not in the serial build";
+    EXPECT_EQ(d.tags, it->second.tags);
+    EXPECT_EQ(d.other, it->second.other);
+    EXPECT_EQ(d.is_void, it->second.is_void);
+  }
+}
+
 } // namespace
 
 TEST(NetworkBuild, RankSlabsGiveTheSerialNetwork)
@@ -182,47 +209,101 @@ TEST(NetworkBuild, RankSlabsGiveTheSerialNetwork)
   // every domain here is the serial one, vertex for vertex and face across for face across
   const auto ref = domains_of(whole);
   const auto mine = domains_of(part);
-  for (const auto &[id, d] : mine) {
-    auto it = ref.find(id);
-    ASSERT_NE(it, ref.end()) << "domain " << id << " is not in the serial build";
-    EXPECT_EQ(d.tags, it->second.tags);
-    EXPECT_EQ(d.other, it->second.other);
-    EXPECT_EQ(d.is_void, it->second.is_void);
-  }
+  expect_serial_domains(mine, ref);
   // and each one is on exactly one rank
   std::vector<std::int64_t> ids;
   for (const auto &kv : mine) ids.push_back(kv.first);
-  int n = static_cast<int>(ids.size());
-  std::vector<int> counts(np), displs(np, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int r = 1; r < np; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  std::vector<std::int64_t> all(displs.back() + counts.back());
-  MPI_Allgatherv(ids.data(), n, MPI_INT64_T, all.data(), counts.data(), displs.data(), MPI_INT64_T,
-                 MPI_COMM_WORLD);
+  const std::vector<std::int64_t> all = all_ranks(ids, MPI_INT64_T);
   EXPECT_EQ(std::set<std::int64_t>(all.begin(), all.end()).size(), ref.size());
   EXPECT_EQ(all.size(), ref.size());
 }
 
-TEST(NetworkBuild, ShellTooThinForTheCavityIsAnErrorOnEveryRank)
+// A cavity of 0.4 m as a domain (vertex limit raised), in a ghost shell of 0.3 m: no rank
+// holds it whole, and it must come out as one split domain, the serial
+// build's, with each of its sides on exactly one rank. Slab borders shifted by `shift`: at
+// -0.1 the rank right of the cavity's left edge holds all of it and closes it as a domain,
+// which the ranks that cannot must overrule (the faces are stitched twice).
+void expect_split_cavity(double shift)
 {
-  int np = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
-  if (np == 1) GTEST_SKIP() << "one rank traces every face itself";
-  int me = 0;
+  int me = 0, np = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  const Packing p = packing();
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  const Packing p = packing(0.2);
   NetworkBuildParams params;
-  params.rule.max_vertices = 1000;       // the cavity is a domain now, bigger than the shell
-  params.shell = {0.2, 0.0, p.edge_max}; // 3 edge lengths, less than the cavity's span
+  params.rule.max_vertices = 1000;
+  params.shell = {0.3, 0.0, p.edge_max};
+  SerialExchange serial;
+  MemoryFaceRecords memory;
+  const RankNetwork whole =
+      build_rank_network(rank_graph(p, -1.0, 2.0, 0.0), params, serial, memory);
+  ASSERT_EQ(whole.voids.size(), 1u); // the outer boundary; the cavity is a domain
+  EXPECT_EQ(whole.num_splits(), 0);  // one rank holds every face
+
   const double w = 1.2 / np;
+  const double lo = me == 0 ? -1.0 : me * w + shift, hi = me == np - 1 ? 2.0 : (me + 1) * w + shift;
   MpiExchange mpi(MPI_COMM_WORLD);
   SharedRecords shared;
-  const RankGraph g = rank_graph(p, me * w, me == np - 1 ? 2.0 : (me + 1) * w, 0.2);
-  try {
-    build_rank_network(g, params, mpi, shared);
-    FAIL() << "no error";
-  } catch (const NetworkBuildError &e) {
-    EXPECT_TRUE(e.all_ranks);
-    EXPECT_NE(std::string(e.what()).find("use comm_modify cutoff"), std::string::npos) << e.what();
+  const RankNetwork part = build_rank_network(rank_graph(p, lo, hi, 0.3), params, mpi, shared);
+  EXPECT_EQ(part.counts.domains, whole.counts.domains);
+  EXPECT_EQ(part.counts.pipes, whole.counts.pipes);
+  EXPECT_EQ(part.counts.boundary_pipes, whole.counts.boundary_pipes);
+  EXPECT_EQ(part.counts.inner_edges, whole.counts.inner_edges);
+  EXPECT_EQ(part.counts.largest_domain, whole.counts.largest_domain);
+  ASSERT_EQ(part.voids.size(), 1u);
+  EXPECT_EQ(part.voids[0].id, whole.voids[0].id);
+  if (np == 1) {
+    EXPECT_EQ(part.num_splits(), 0);
+    return;
   }
+  ASSERT_EQ(part.num_splits(), 1);
+  const VoidFace &sp = part.splits[0];
+  const auto ref = domains_of(whole);
+  auto it = ref.find(sp.id);
+  ASSERT_NE(it, ref.end()) << "split " << sp.id << " is no serial domain";
+  const DomainRecord &cav = it->second;
+  EXPECT_EQ(sp.x.size(), cav.tags.size());
+
+  // the ordinary domains: the serial ones, those beside the cavity naming it across
+  const auto mine = domains_of(part);
+  expect_serial_domains(mine, ref);
+  for (int k = 0; k < part.dom_first.back(); ++k)
+    EXPECT_EQ(part.side_split[k] == 0, part.side_other[k] == sp.id);
+  std::vector<std::int64_t> ids;
+  for (const auto &kv : mine) ids.push_back(kv.first);
+  EXPECT_EQ(all_ranks(ids, MPI_INT64_T).size(), ref.size() - 1); // all but the split one
+
+  // the split's sides over the ranks: the serial domain's, each once, with its faces across
+  std::vector<std::int64_t> sides; // (tag, index, other, void) per side
+  ASSERT_EQ(part.split_first.size(), 2u);
+  ASSERT_EQ(part.split_first[0], part.dom_first.back());
+  for (int k = part.split_first[0]; k < part.split_first[1]; ++k) {
+    const int j = k - part.split_first[0];
+    sides.insert(sides.end(), {part.side_tag[k], static_cast<std::int64_t>(j), part.side_other[k],
+                               part.side_void[k]});
+  }
+  std::vector<std::int64_t> all = all_ranks(sides, MPI_INT64_T);
+  std::map<std::int64_t, std::vector<std::int64_t>> got; // by origin tag: (other, void)
+  for (std::size_t k = 0; k < all.size(); k += 4) got[all[k]] = {all[k + 2], all[k + 3]};
+  EXPECT_EQ(all.size() / 4, cav.tags.size());
+  ASSERT_EQ(got.size(), cav.tags.size()); // each vertex of the cycle once
+  for (std::size_t k = 0; k < cav.tags.size(); ++k) {
+    auto g = got.find(cav.tags[k]);
+    ASSERT_NE(g, got.end());
+    EXPECT_EQ(g->second[0], cav.other[k]) << "across the side from " << cav.tags[k];
+    EXPECT_EQ(g->second[1], cav.is_void[k]);
+  }
+  // a corner for every vertex of the cycle, over the ranks
+  int corners = static_cast<int>(part.split_corner_split.size()), corners_all = 0;
+  MPI_Allreduce(&corners, &corners_all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(corners_all, static_cast<int>(cav.tags.size()));
+}
+
+TEST(NetworkBuild, DomainBiggerThanTheShellIsOneSplitDomain)
+{
+  expect_split_cavity(0.0);
+}
+
+TEST(NetworkBuild, SplitDomainClosedByOneRankIsSplitEverywhere)
+{
+  expect_split_cavity(-0.1);
 }

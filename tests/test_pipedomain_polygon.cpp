@@ -297,7 +297,8 @@ TEST(PipedomainPolygonDeath, DomainLargerThanGhostShell)
   if (std::getenv("OMPI_COMM_WORLD_SIZE") && std::atoi(std::getenv("OMPI_COMM_WORLD_SIZE")) > 1)
     GTEST_SKIP() << "death tests run serially";
   // periodic in x: a 16-vertex pore across x = 0 is traced through ghost images and does not
-  // fit in a 0.1 m shell
+  // fit in a 0.1 m shell: on one rank it is split over its periodic images, which needs a box
+  // not periodic in x or y
   auto scene = hex_scene(30, 10, "p f p", 0.1);
   scene.push_back("region hole cylinder z 0 0.17 0.05 INF INF units box");
   scene.push_back("delete_atoms region hole");
@@ -306,7 +307,9 @@ TEST(PipedomainPolygonDeath, DomainLargerThanGhostShell)
         LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
         start(s, scene);
       },
-      "a domain .* does not fit in the ghost shell .* use comm_modify cutoff 0.2");
+      "a domain of [0-9]+ vertices spans .* more than the ghost shell \\(cutoff 0.1\\) holds; a "
+      "domain split over ranks or periodic images needs a box that is not periodic in x or y; "
+      "use comm_modify cutoff 0.2");
 }
 
 TEST(PipedomainPolygon, ContactsKeywordMakesTouchingPairsPipes)

@@ -60,10 +60,13 @@ void ComputePipedomainPolygon::compute_vector()
   // the total area is output only: summed here, not on the per-step path
   double area = 0.0;
   for (double a : net->dom_area) area += a;
+  if (comm->me == 0) // the split domains' areas are the same on every rank
+    for (double a : net->split_area) area += a;
   MPI_Allreduce(&area, &values[Network::DOMAIN_AREA], 1, MPI_DOUBLE, MPI_SUM, world);
 }
 
-// one row per owned domain, and the voids once (on rank 0): id, centroid, area, vertices, class
+// one row per owned domain, and the split domains and voids once (on rank 0): id, centroid,
+// area, vertices, class
 void ComputePipedomainPolygon::compute_local()
 {
   invoked_local = update->ntimestep;
@@ -73,7 +76,8 @@ void ComputePipedomainPolygon::compute_local()
   net->geometry(true);
   const int nd = net->num_domains();
   const int nv = comm->me == 0 ? static_cast<int>(net->voids.size()) : 0;
-  const int nrows = nd + nv;
+  const int ns = comm->me == 0 ? net->num_splits() : 0;
+  const int nrows = nd + ns + nv;
   if (nrows > maxrows_local) {
     maxrows_local = nrows;
     memory->destroy(local_rows);
@@ -88,9 +92,18 @@ void ComputePipedomainPolygon::compute_local()
     r[4] = net->dom_first[d + 1] - net->dom_first[d];
     r[5] = pipedomain::DOMAIN;
   }
+  for (int sp = 0; sp < ns; ++sp) {
+    double *r = local_rows[nd + sp];
+    r[0] = static_cast<double>(net->splits[sp].id);
+    r[1] = net->split_cx[sp];
+    r[2] = net->split_cy[sp];
+    r[3] = net->split_area[sp];
+    r[4] = static_cast<double>(net->splits[sp].x.size());
+    r[5] = pipedomain::DOMAIN;
+  }
   for (int v = 0; v < nv; ++v) {
     const auto &vd = net->voids[v];
-    double *r = local_rows[nd + v];
+    double *r = local_rows[nd + ns + v];
     r[0] = static_cast<double>(vd.id);
     r[1] = vd.cx;
     r[2] = vd.cy;

@@ -660,6 +660,12 @@ void FixPipedomain::sync_state()
 {
   if (built_for.state == net->topology_version()) return;
   built_for.state = net->topology_version();
+  if (net->num_splits() > 0)
+    error->all(FLERR,
+               "Fix pipedomain: {} domains are split over ranks: {}; fix pipedomain needs every "
+               "domain on one rank: use comm_modify cutoff {:.6g} or more",
+               net->num_splits(), net->largest_split(net->splits),
+               net->cutoff_for_splits(net->splits));
   const int nd = net->num_domains();
   const int nside = net->dom_first[nd];
   pressure.assign(nd, p_initial);

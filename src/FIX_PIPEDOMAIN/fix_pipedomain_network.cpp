@@ -264,28 +264,51 @@ void FixPipedomainNetwork::remap()
       dom_ref[2 * d + 1] = atom->x[side_atom[dom_first[d]]][1];
     }
   }
-  // void corners: the corner by tag (the prev atom is owned here), its neighbours next to it
-  for (int cn = 0; cn < num_corners() && !missing; ++cn) {
-    const int prev = atom->map(static_cast<tagint>(corner_tag[3 * cn]));
-    const int mid =
-        prev < 0
-            ? -1
-            : domain->closest_image(prev, atom->map(static_cast<tagint>(corner_tag[3 * cn + 1])));
-    const int next =
-        mid < 0
-            ? -1
-            : domain->closest_image(mid, atom->map(static_cast<tagint>(corner_tag[3 * cn + 2])));
-    if (next < 0 || !within_reach(prev, mid) || !within_reach(mid, next)) {
-      missing = 1;
-      break;
-    }
-    corner_atom[3 * cn] = prev;
-    corner_atom[3 * cn + 1] = mid;
-    corner_atom[3 * cn + 2] = next;
-  }
+  if (!missing)
+    missing = !remap_corners(corner_tag, corner_atom) ||
+              !remap_corners(split_corner_tag, split_corner_atom) || !remap_split_sides();
   int any = 0;
   MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) rebuild();
+}
+
+// Corners (void or split): the corner by tag next to the prev atom, which is owned here at
+// the rebuild; the next atom next to the corner. False if one is not within reach.
+bool FixPipedomainNetwork::remap_corners(const std::vector<std::int64_t> &tags,
+                                         std::vector<int> &atoms) const
+{
+  for (std::size_t c = 0; c < tags.size(); c += 3) {
+    const int prev = atom->map(static_cast<tagint>(tags[c]));
+    const int mid =
+        prev < 0 ? -1 : domain->closest_image(prev, atom->map(static_cast<tagint>(tags[c + 1])));
+    const int next =
+        mid < 0 ? -1 : domain->closest_image(mid, atom->map(static_cast<tagint>(tags[c + 2])));
+    if (next < 0 || !within_reach(prev, mid) || !within_reach(mid, next)) return false;
+    atoms[c] = prev;
+    atoms[c + 1] = mid;
+    atoms[c + 2] = next;
+  }
+  return true;
+}
+
+// Split sides: the origin nearest to where it was at the last re-map, the other end next to it
+bool FixPipedomainNetwork::remap_split_sides()
+{
+  const int k0 = split_first.empty() ? 0 : split_first.front();
+  for (int k = k0; k < num_sides(); ++k) {
+    double *ref = split_ref.data() + 2 * (k - k0);
+    const double c[3] = {ref[0], ref[1], 0.0};
+    const int u = domain->closest_image(c, atom->map(static_cast<tagint>(side_tag[k])));
+    const int e = split_end(k);
+    const int v = u < 0 ? -1
+                        : domain->closest_image(u, atom->map(static_cast<tagint>(side_tag[e])));
+    if (v < 0 || !within_reach(u, v)) return false;
+    side_atom[k] = u;
+    side_atom[e] = v;
+    ref[0] = atom->x[u][0];
+    ref[1] = atom->x[u][1];
+  }
+  return true;
 }
 
 // Shoelace sums relative to each domain's first vertex (see polygon_geometry.h), straight
@@ -297,6 +320,50 @@ void FixPipedomainNetwork::geometry(bool full)
     shoelace<true>();
   else
     shoelace<false>();
+  if (!splits.empty()) split_geometry(full);
+}
+
+// The split domains' shoelace sums: each rank's sides' terms about the cycle's first vertex
+// at the rebuild (a point every rank knows), summed over the ranks. Collective. The positions
+// of the split sides' atoms and ends go to side_xy, as the domains' do.
+void FixPipedomainNetwork::split_geometry(bool full)
+{
+  double **x = atom->x;
+  const int ns = num_splits(), nfield = full ? 4 : 1;
+  std::vector<double> sums(static_cast<std::size_t>(nfield) * ns, 0.0), all(sums.size());
+  side_xy.resize(2 * side_atom.size());
+  double *xy = side_xy.data();
+  for (int s = 0; s < ns; ++s) {
+    const double x0 = splits[s].x.front(), y0 = splits[s].y.front();
+    double *sum = sums.data() + nfield * s;
+    for (int k = split_first[s]; k < split_first[s + 1]; ++k) {
+      const int e = split_end(k);
+      const double *p = x[side_atom[k]], *q = x[side_atom[e]];
+      xy[2 * k] = p[0];
+      xy[2 * k + 1] = p[1];
+      xy[2 * e] = q[0];
+      xy[2 * e + 1] = q[1];
+      const double px = p[0] - x0, py = p[1] - y0, qx = q[0] - x0, qy = q[1] - y0;
+      const double cr = px * qy - qx * py;
+      sum[0] += cr;
+      if (full) {
+        sum[1] += (px + qx) * cr;
+        sum[2] += (py + qy) * cr;
+        sum[3] += std::sqrt((qx - px) * (qx - px) + (qy - py) * (qy - py));
+      }
+    }
+  }
+  MPI_Allreduce(sums.data(), all.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, world);
+  for (int s = 0; s < ns; ++s) {
+    const double *sum = all.data() + nfield * s;
+    const double x0 = splits[s].x.front(), y0 = splits[s].y.front();
+    split_area[s] = 0.5 * sum[0];
+    if (full) {
+      split_cx[s] = sum[0] != 0.0 ? x0 + sum[1] / (3.0 * sum[0]) : x0;
+      split_cy[s] = sum[0] != 0.0 ? y0 + sum[2] / (3.0 * sum[0]) : y0;
+      split_perimeter[s] = sum[3];
+    }
+  }
 }
 
 // the sums of geometry(); without centroids and perimeters (FULL false) the per-step loop

@@ -93,7 +93,9 @@ class FixPipedomainNetwork : public Fix {
   std::vector<double> dom_area, dom_cx, dom_cy, dom_perimeter;
   std::vector<int> dom_first;         // CSR offsets into the per-side arrays
   std::vector<std::int64_t> side_tag; // vertex tag (origin of the side's pipe)
-  std::vector<int> side_atom;         // its local index (the image closest along the cycle)
+  // its local index (the image closest along the cycle); after the last side (split sides
+  // included), the other end of each split side's pipe (split_end)
+  std::vector<int> side_atom;
   // its position (x, y) at the last geometry(): the per-update passes over the sides read
   // positions in side order from here, one stream instead of a gather from the atom arrays
   std::vector<double> side_xy;
@@ -101,6 +103,7 @@ class FixPipedomainNetwork : public Fix {
   std::vector<char> side_void;          // 1 if that face is a void
   std::vector<int> side_type;           // pipe material: bond type (original type of a broken
                                         // or turned-off bond), CONTACT_PIPE for a contact
+  std::vector<int> side_split;          // the split domain across (index into splits), or -1
   std::vector<Void> voids;              // all voids, the same on every rank
   // void corners of this rank (the void half-edge prev -> corner leaves an owned atom):
   // a corner particle between two void pipes, where a void pressure pushes it (Eq. 1)
@@ -108,10 +111,38 @@ class FixPipedomainNetwork : public Fix {
   std::vector<std::int64_t> corner_tag; // 3 per corner: prev, corner, next
   std::vector<int> corner_atom;         // 3 per corner, local indices
   std::vector<int> corner_void;         // index into voids
+
+  // ---- split domains: domains no rank holds whole (a crack's merged pores, larger than the
+  // ghost shell; doc/pipedomain_network.md). The same list on every rank, with the cycle at
+  // the last rebuild; their geometry, summed over the ranks by geometry(), likewise. This
+  // rank has the sides of split s that leave its atoms: split_first[s] .. split_first[s+1]-1
+  // of the side arrays (after the owned domains' sides, from dom_first[num_domains()]); the
+  // other end of side k's pipe is side_atom[split_end(k)]. Every side of a split domain is
+  // on one rank only.
+  int num_splits() const { return static_cast<int>(splits.size()); }
+  std::vector<Void> splits;
+  std::vector<int> split_first;
+  int num_sides() const { return split_first.empty() ? 0 : split_first.back(); }
+  int split_end(int k) const { return k + num_sides() - split_first.front(); }
+  std::vector<double> split_area, split_cx, split_cy, split_perimeter;
+  // split corners: like the void corners (3 atoms each), and the split they belong to
+  int num_split_corners() const { return static_cast<int>(split_corner_split.size()); }
+  std::vector<std::int64_t> split_corner_tag;
+  std::vector<int> split_corner_atom;
+  std::vector<int> split_corner_split;
+  // what an error says of them: the largest one, and the ghost cutoff that holds all whole
+  std::string largest_split(const std::vector<Void> &list) const;
+  double cutoff_for_splits(const std::vector<Void> &list) const;
   double global[NOUTPUT];
 
  private:
   template <bool FULL> void shoelace();
+  void split_geometry(bool full);
+  void no_periodic_splits(const pipedomain::RankNetwork &rn) const;
+  static double span_of(const Void &sp);
+  bool remap_corners(const std::vector<std::int64_t> &tags, std::vector<int> &atoms) const;
+  bool remap_split_sides();
+  std::vector<double> split_ref; // per split side: its atom's position at the last re-map
   enum CommMode { COMM_STORED, COMM_DEGREE, COMM_RECORDS };
   std::string compute_id; // the compute users name in their input (and in our errors)
   pipedomain::VoidRule rule;

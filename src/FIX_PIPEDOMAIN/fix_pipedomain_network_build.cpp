@@ -342,6 +342,45 @@ void FixPipedomainNetwork::rank_edges(LocalGraph &lg)
 }
 
 // The pipeline's network with local atom indices in place of vertices.
+// A split domain's sides are summed with the positions its ranks hold; in a box periodic in x
+// or y they would need each atom's image along the cycle, which is not kept: such a domain
+// (split over ranks, or over the periodic images on one rank) is an error that says which
+// ghost cutoff holds it whole.
+void FixPipedomainNetwork::no_periodic_splits(const RankNetwork &rn) const
+{
+  if (rn.splits.empty() || (!domain->xperiodic && !domain->yperiodic)) return;
+  error->all(FLERR,
+             "Compute pipedomain/polygon: {}; a domain split over ranks or periodic images "
+             "needs a box that is not periodic in x or y; use comm_modify cutoff {:.6g} or more",
+             largest_split(rn.splits), cutoff_for_splits(rn.splits));
+}
+
+// The ghost cutoff that holds every split domain whole: its span, the shell's margin of three
+// pipe lengths and the skin on both sides
+double FixPipedomainNetwork::cutoff_for_splits(const std::vector<Void> &list) const
+{
+  double need = 0.0;
+  for (const Void &sp : list) need = std::max(need, span_of(sp));
+  return need + 3.0 * edge_max + 2.0 * neighbor->skin;
+}
+
+std::string FixPipedomainNetwork::largest_split(const std::vector<Void> &list) const
+{
+  const Void *big = &list.front();
+  for (const Void &sp : list)
+    if (span_of(sp) > span_of(*big)) big = &sp;
+  return fmt::format("a domain of {} vertices spans {:.6g} m, more than the ghost shell (cutoff "
+                     "{:.6g}) holds",
+                     big->x.size(), span_of(*big), cutmin_all);
+}
+
+double FixPipedomainNetwork::span_of(const Void &sp)
+{
+  const auto [xlo, xhi] = std::minmax_element(sp.x.begin(), sp.x.end());
+  const auto [ylo, yhi] = std::minmax_element(sp.y.begin(), sp.y.end());
+  return std::hypot(*xhi - *xlo, *yhi - *ylo);
+}
+
 void FixPipedomainNetwork::take(RankNetwork &&rn, const LocalGraph &lg)
 {
   dom_id = std::move(rn.dom_id);
@@ -350,16 +389,41 @@ void FixPipedomainNetwork::take(RankNetwork &&rn, const LocalGraph &lg)
   side_other = std::move(rn.side_other);
   side_void = std::move(rn.side_void);
   side_type = std::move(rn.side_type);
-  side_atom.resize(rn.side_vertex.size());
-  for (std::size_t k = 0; k < side_atom.size(); ++k) side_atom[k] = lg.vertices[rn.side_vertex[k]];
-  voids = std::move(rn.voids);
-  corner_atom.resize(rn.corner_vertex.size());
-  corner_tag.resize(rn.corner_vertex.size());
-  for (std::size_t k = 0; k < corner_atom.size(); ++k) {
-    corner_atom[k] = lg.vertices[rn.corner_vertex[k]];
-    corner_tag[k] = lg.graph.tag[rn.corner_vertex[k]];
+  side_split = std::move(rn.side_split);
+  // the sides' atoms, then the split sides' other ends
+  const std::size_t nside = rn.side_vertex.size();
+  side_atom.resize(nside + rn.split_next.size());
+  for (std::size_t k = 0; k < nside; ++k) side_atom[k] = lg.vertices[rn.side_vertex[k]];
+  for (std::size_t j = 0; j < rn.split_next.size(); ++j) {
+    side_atom[nside + j] = lg.vertices[rn.split_next[j]];
+    side_tag.push_back(lg.graph.tag[rn.split_next[j]]);
   }
+  voids = std::move(rn.voids);
+  auto corner_atoms = [&](const std::vector<int> &vertex, std::vector<int> &atoms,
+                          std::vector<std::int64_t> &tags) {
+    atoms.resize(vertex.size());
+    tags.resize(vertex.size());
+    for (std::size_t k = 0; k < vertex.size(); ++k) {
+      atoms[k] = lg.vertices[vertex[k]];
+      tags[k] = lg.graph.tag[vertex[k]];
+    }
+  };
+  corner_atoms(rn.corner_vertex, corner_atom, corner_tag);
   corner_void = std::move(rn.corner_void);
+  no_periodic_splits(rn);
+  splits = std::move(rn.splits);
+  split_first = std::move(rn.split_first);
+  corner_atoms(rn.split_corner_vertex, split_corner_atom, split_corner_tag);
+  split_corner_split = std::move(rn.split_corner_split);
+  const int nss = num_sides() - split_first.front();
+  split_ref.resize(2 * nss);
+  for (int j = 0; j < nss; ++j)
+    for (int c = 0; c < 2; ++c)
+      split_ref[2 * j + c] = atom->x[side_atom[split_first.front() + j]][c];
+  split_area.assign(num_splits(), 0.0);
+  split_cx.assign(num_splits(), 0.0);
+  split_cy.assign(num_splits(), 0.0);
+  split_perimeter.assign(num_splits(), 0.0);
 
   const int nd = num_domains();
   dom_area.assign(nd, 0.0);

@@ -74,6 +74,15 @@ void WritePipedomain::command(int narg, char **arg)
     domains.push_back(std::move(c));
     m += 5 + 2 * n;
   }
+  // split domains (the same on every rank): their cycle where it was at the last rebuild
+  for (int sp = 0; sp < net->num_splits(); ++sp) {
+    pipedomain::VtkCell c;
+    c.x = net->splits[sp].x;
+    c.y = net->splits[sp].y;
+    c.fields = {static_cast<double>(net->splits[sp].id), 1.0, net->split_area[sp],
+                static_cast<double>(c.x.size()), 0.0};
+    domains.push_back(std::move(c));
+  }
   for (const auto &v : net->voids) {
     pipedomain::VtkCell c;
     c.x = v.x;

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <string>
+#include <unordered_set>
 
 namespace pipedomain {
 
@@ -57,7 +58,9 @@ namespace {
       planar_faces();
       stitch_voids();
       assign_ids();
+      separate_splits();
       fill_domain_arrays();
+      fill_split_sides();
       count_globals();
       return std::move(net);
     }
@@ -74,6 +77,12 @@ namespace {
     std::vector<double> scratch_x, scratch_y;
     std::unordered_map<std::uint64_t, int> void_of_half_edge; // (origin, target) tags -> void
     std::vector<FaceKey> void_keys;
+    std::vector<char> demoted; // per traced face: closed here as a domain, but split
+    // this rank's stitched half-edges (those leaving its seeds), and which stitched face each
+    // is on; after separate_splits, a stitched face's index among the voids (>= 0) or the
+    // splits (-1 - s)
+    std::vector<int> stitched_half_edge, stitched_face_of;
+    std::vector<int> stitched_as;
     std::vector<OwnedFace> owned;
     std::vector<std::int64_t> id_by_face; // ids given here, by traced face (-1: not anchored here)
     // counts of this rank, summed over the ranks at the end (one collective: each waits for
@@ -158,7 +167,8 @@ namespace {
     // classified (the face records are 40 bytes apart, read at random here)
     bool closed_domain(int f)
     {
-      if (!net.faces.closed[f]) return false;
+      if (!net.faces.closed[f] || (f < static_cast<int>(demoted.size()) && demoted[f]))
+        return false;
       const char c = f < static_cast<int>(net.face_class.size()) ? net.face_class[f] : 0;
       return (c != 0 ? static_cast<FaceClass>(c) : closed_face(f).cls) == DOMAIN;
     }
@@ -179,29 +189,80 @@ namespace {
             throw NetworkBuildError("pipe partner of atom " + std::to_string(g.tag[v]) +
                                         " beyond the ghost shell",
                                     false);
-          const int w = graph.target(graph.next(h));
-          mine.push_back(
-              {g.tag[v], g.tag[t], g.tag[w], g.x[v], g.y[v], g.x[t] - g.x[v], g.y[t] - g.y[v]});
-          candidates.push_back({v, t, w});
+          add_open(h, mine, candidates);
         }
       }
       return mine;
     }
 
+    // half-edge h (leaving a seed) as a stitching record, and the corner it makes
+    void add_open(int h, std::vector<OpenHalfEdge> &mine, std::vector<CornerCandidate> &candidates)
+    {
+      const HalfEdgeGraph &graph = *net.graph;
+      const int v = graph.origin(h), t = graph.target(h), w = graph.target(graph.next(h));
+      mine.push_back(
+          {g.tag[v], g.tag[t], g.tag[w], g.x[v], g.y[v], g.x[t] - g.x[v], g.y[t] - g.y[v]});
+      candidates.push_back({v, t, w});
+      stitched_half_edge.push_back(h);
+    }
+
+    // A face this rank closed as a domain whose cycle other ranks could not hold (their open
+    // half-edges lie on it): it is split, and its half-edges leaving the seeds here complete
+    // the stitch. Every rank that closed it finds this, since each holds the whole cycle.
+    std::vector<OpenHalfEdge> demote_split_faces(const std::vector<OpenHalfEdge> &open,
+                                                 std::vector<CornerCandidate> &candidates)
+    {
+      std::unordered_set<std::uint64_t> open_keys;
+      for (const OpenHalfEdge &r : open) open_keys.insert(pair_key(r.origin, r.target));
+      const HalfEdgeGraph &graph = *net.graph;
+      demoted.assign(net.faces.num_faces(), 0);
+      std::unordered_set<std::uint64_t> added; // a periodic image traces a face twice
+      std::vector<OpenHalfEdge> more;
+      for (int f = 0; f < net.faces.num_faces(); ++f) {
+        if (!closed_domain(f)) continue;
+        const int *cyc = net.faces.cycle(f);
+        bool split = false;
+        for (int k = 0; k < net.faces.size(f) && !split; ++k)
+          split =
+              open_keys.count(pair_key(g.tag[graph.origin(cyc[k])], g.tag[graph.target(cyc[k])]));
+        if (!split) continue;
+        demoted[f] = 1;
+        for (int k = 0; k < net.faces.size(f); ++k) {
+          const int h = cyc[k];
+          if (g.seed[graph.origin(h)] &&
+              added.insert(pair_key(g.tag[graph.origin(h)], g.tag[graph.target(h)])).second)
+            add_open(h, more, candidates);
+        }
+      }
+      return more;
+    }
+
     // The faces no rank can close alone are voids (cavities, the outer boundary, faces around
-    // a periodic box): every rank stitches the same cycles from all ranks' open half-edges. A
-    // stitched face that classifies as a domain did not fit the ghost shell: an error.
+    // a periodic box) or split domains: every rank stitches the same cycles from all ranks'
+    // open half-edges. A chain that breaks is a face some rank closed as a domain: those ranks
+    // add its half-edges (demote_split_faces) and the faces are stitched again. The stitched
+    // faces are kept with the voids until their ids are given (separate_splits).
     void stitch_voids()
     {
       std::vector<CornerCandidate> candidates;
-      std::vector<OpenHalfEdge> open = ex.gather(open_half_edges(candidates));
-      for (const auto &s : stitch_faces(open)) {
+      std::vector<OpenHalfEdge> mine = open_half_edges(candidates);
+      std::vector<OpenHalfEdge> open = ex.gather(mine);
+      std::vector<StitchedFace> stitched = stitch_faces(open);
+      const bool broken = std::any_of(stitched.begin(), stitched.end(), [](const StitchedFace &f) {
+        return !f.closed;
+      });
+      if (broken) { // the same on every rank: the same records
+        const std::vector<OpenHalfEdge> more = demote_split_faces(open, candidates);
+        mine.insert(mine.end(), more.begin(), more.end());
+        std::vector<OpenHalfEdge> all_more = ex.gather(more);
+        open.insert(open.end(), all_more.begin(), all_more.end());
+        stitched = stitch_faces(open);
+      }
+      for (const auto &s : stitched) {
         const int n = static_cast<int>(s.members.size());
+        if (!s.closed) shell_too_small(s, open);
         const FaceClass cls =
-            !s.closed ? DOMAIN
-            : s.wraps ? OUTER
-                      : classify_face(n, s.geometry.area, s.geometry.perimeter, params.rule);
-        if (cls == DOMAIN) shell_too_small(s, open);
+            s.wraps ? OUTER : classify_face(n, s.geometry.area, s.geometry.perimeter, params.rule);
         std::vector<std::int64_t> tags(n);
         VoidFace vd;
         vd.face_class = cls;
@@ -226,15 +287,16 @@ namespace {
       }
       for (const auto &cr : candidates) {
         auto it = void_of_half_edge.find(pair_key(g.tag[cr.prev], g.tag[cr.corner]));
+        stitched_face_of.push_back(it == void_of_half_edge.end() ? -1 : it->second);
         if (it == void_of_half_edge.end()) continue;
         net.corner_vertex.insert(net.corner_vertex.end(), {cr.prev, cr.corner, cr.next});
         net.corner_void.push_back(it->second);
       }
     }
 
-    // A face some rank could not close is a void or too big for the ghost shell; a broken
-    // chain means another rank closed it as a domain: the shell is too small there too. The
-    // error says what cutoff would do.
+    // A chain that still breaks after the split faces completed it has a half-edge no rank
+    // holds with its face: the shell is too small for the build itself. The error says what
+    // cutoff would do.
     [[noreturn]] void shell_too_small(const StitchedFace &s, const std::vector<OpenHalfEdge> &open)
     {
       const OpenHalfEdge &first = open[s.members.front()];
@@ -251,22 +313,13 @@ namespace {
       const ShellLimits &sh = params.shell;
       const double span = std::hypot(xhi - xlo, yhi - ylo);
       // a broken chain is only a piece of the face: its span says little, double the shell
-      const double need =
-          std::max(span + 3.0 * sh.edge_max + 2.0 * sh.skin, s.closed ? 0.0 : 2.0 * sh.cutoff);
-      const std::string advice =
-          "; use comm_modify cutoff " + fmt_g(need) + " or more, or lower void/vertices";
-      const std::string shell = "the ghost shell (cutoff " + fmt_g(sh.cutoff) + ")";
-      if (!s.closed)
-        throw NetworkBuildError("a domain near atom " + std::to_string(first.origin) +
-                                    " does not fit in " + shell + ": only a piece of it (" +
-                                    std::to_string(s.members.size()) + " vertices spanning " +
-                                    fmt_g(span) + ") is held here" + advice,
-                                true);
-      throw NetworkBuildError("a domain of " + std::to_string(s.members.size()) +
-                                  " vertices near atom " + std::to_string(first.origin) +
-                                  " spans " + fmt_g(span) + ", more than " + shell + " can hold" +
-                                  advice,
-                              true);
+      const double need = std::max(span + 3.0 * sh.edge_max + 2.0 * sh.skin, 2.0 * sh.cutoff);
+      throw NetworkBuildError(
+          "a face near atom " + std::to_string(first.origin) +
+              " is not held whole by any rank within the ghost shell (cutoff " + fmt_g(sh.cutoff) +
+              "): only a piece of it (" + std::to_string(s.members.size()) + " vertices spanning " +
+              fmt_g(span) + ") is stitched; use comm_modify cutoff " + fmt_g(need) + " or more",
+          true);
     }
 
     // The faces anchored at each seed, grouped by anchor vertex (first[v] .. first[v+1]-1 of
@@ -284,9 +337,8 @@ namespace {
       std::vector<std::int64_t> tags;
       std::vector<std::size_t> at;
       for (int f = 0; f < net.faces.num_faces(); ++f) {
-        if (!net.faces.closed[f]) continue;
+        if (!closed_domain(f)) continue;
         const ClosedFace c = closed_face(f);
-        if (c.cls != DOMAIN) continue;
         // the anchor's vertex in the cycle, if a seed (the only one with its tag), or the
         // seed of its tag (a periodic image's face)
         const int v = net.graph->origin(net.faces.cycle(f)[c.key.start]);
@@ -434,8 +486,18 @@ namespace {
       auto vit = domain_across ? void_of_half_edge.end()
                                : void_of_half_edge.find(pair_key(g.tag[t], g.tag[u]));
       if (vit != void_of_half_edge.end()) {
+        const int as = stitched_as[vit->second];
+        if (as < 0) { // a split domain across: a pipe between two domains
+          const std::int64_t other = net.splits[-1 - as].id;
+          net.side_void.push_back(0);
+          net.side_other.push_back(other);
+          net.side_split.push_back(-1 - as);
+          count_pipe(dom, other);
+          return;
+        }
         net.side_void.push_back(1);
-        net.side_other.push_back(net.voids[vit->second].id);
+        net.side_other.push_back(net.voids[as].id);
+        net.side_split.push_back(-1);
         pipes_here += 1.0;
         boundary_here += 1.0;
         return;
@@ -452,6 +514,14 @@ namespace {
                                 false);
       net.side_void.push_back(0);
       net.side_other.push_back(other);
+      net.side_split.push_back(-1);
+      count_pipe(dom, other);
+    }
+
+    // a pipe between two domains is counted by the side in the domain of the smaller id; an
+    // edge with one domain on both sides by its two sides
+    void count_pipe(std::int64_t dom, std::int64_t other)
+    {
       if (other == dom)
         inner_here += 0.5;
       else if (other > dom)
@@ -470,6 +540,7 @@ namespace {
       net.side_tag.reserve(sides);
       net.side_other.reserve(sides);
       net.side_void.reserve(sides);
+      net.side_split.reserve(sides);
       net.dom_first.assign(1, 0);
       for (const OwnedFace &o : owned) {
         const int f = o.face, n = net.faces.size(f), first = net.faces.first[f];
@@ -482,18 +553,73 @@ namespace {
       }
     }
 
+    // The stitched faces that classify as domains leave the voids for the splits (ids are
+    // given alike to both); void indices and corners are renumbered.
+    void separate_splits()
+    {
+      std::vector<VoidFace> stitched = std::move(net.voids);
+      net.voids.clear();
+      stitched_as.resize(stitched.size());
+      for (std::size_t i = 0; i < stitched.size(); ++i) {
+        const bool split = stitched[i].face_class == DOMAIN;
+        std::vector<VoidFace> &to = split ? net.splits : net.voids;
+        stitched_as[i] = split ? -1 - static_cast<int>(to.size()) : static_cast<int>(to.size());
+        to.push_back(std::move(stitched[i]));
+      }
+      std::vector<int> corner_vertex, corner_void;
+      for (std::size_t c = 0; c < net.corner_void.size(); ++c) {
+        const int as = stitched_as[net.corner_void[c]];
+        const int *v = net.corner_vertex.data() + 3 * c;
+        if (as >= 0) {
+          corner_vertex.insert(corner_vertex.end(), v, v + 3);
+          corner_void.push_back(as);
+        } else {
+          net.split_corner_vertex.insert(net.split_corner_vertex.end(), v, v + 3);
+          net.split_corner_split.push_back(-1 - as);
+        }
+      }
+      net.corner_vertex = std::move(corner_vertex);
+      net.corner_void = std::move(corner_void);
+    }
+
+    // This rank's sides of the split domains (its stitched half-edges on them), grouped by
+    // split, after the owned domains' sides
+    void fill_split_sides()
+    {
+      const HalfEdgeGraph &graph = *net.graph;
+      std::vector<std::pair<int, int>> by_split; // (split, stitched half-edge)
+      for (std::size_t j = 0; j < stitched_half_edge.size(); ++j) {
+        const int f = stitched_face_of[j];
+        if (f >= 0 && stitched_as[f] < 0)
+          by_split.push_back({-1 - stitched_as[f], static_cast<int>(j)});
+      }
+      std::sort(by_split.begin(), by_split.end());
+      net.split_first.assign(1, static_cast<int>(net.side_vertex.size()));
+      std::size_t at = 0;
+      for (int sp = 0; sp < net.num_splits(); ++sp) {
+        for (; at < by_split.size() && by_split[at].first == sp; ++at) {
+          const int h = stitched_half_edge[by_split[at].second];
+          add_side(net.splits[sp].id, h);
+          net.split_next.push_back(graph.target(h));
+        }
+        net.split_first.push_back(static_cast<int>(net.side_vertex.size()));
+      }
+    }
+
     void count_globals()
     {
       double sums[5] = {static_cast<double>(net.num_domains()), pipes_here, boundary_here,
                         inner_here, dropped_here};
       ex.sum(sums, 5);
       NetworkCounts &c = net.counts;
-      c.domains = sums[0];
+      c.domains = sums[0] + static_cast<double>(net.num_splits());
       c.pipes = sums[1];
       c.boundary_pipes = sums[2];
       c.inner_edges = sums[3];
       c.dropped = sums[4];
       c.largest_domain = largest;
+      for (const auto &sp : net.splits)
+        c.largest_domain = std::max(c.largest_domain, static_cast<int>(sp.x.size()));
       int smallest = INT_MAX;
       for (const auto &v : net.voids) {
         if (v.face_class == CAVITY) {

@@ -7,7 +7,8 @@
      planar faces  crossing pipes dropped (planar_graph.h), faces traced from the seeds
                    (face_tracing.h), the closed ones classified (face_classification.h)
      voids         faces no rank closes alone, and the closed non-domains, stitched from
-                   every rank's open half-edges (face_stitching.h): the same voids everywhere
+                   every rank's open half-edges (face_stitching.h): the same voids everywhere;
+                   a stitched face that classifies as a domain is a split domain (below)
      ids           stable ids from the anchors' records of the last build (face_identity.h)
      arrays        the domains anchored on seeds as flat arrays, CSR over their sides, with
                    the face across each side; the void corners; the global counts
@@ -122,6 +123,7 @@ class MemoryFaceRecords : public FaceRecordStore {
   std::unordered_map<std::int64_t, std::vector<AnchoredFace>> by_tag;
 };
 
+// A face stitched from every rank's half-edges: a void, or a split domain.
 struct VoidFace {
   std::int64_t id;
   int face_class;
@@ -130,7 +132,7 @@ struct VoidFace {
   std::vector<double> x, y; // vertex cycle (positions at the build)
 };
 
-struct NetworkCounts { // over all ranks
+struct NetworkCounts { // over all ranks; domains include the split ones
   double domains = 0, pipes = 0, boundary_pipes = 0, inner_edges = 0, dropped = 0;
   int largest_domain = 0, smallest_void = 0;
   double cavity_area = 0, outer_area = 0;
@@ -155,12 +157,26 @@ struct RankNetwork {
   std::vector<std::int64_t> side_other; // id of the face across
   std::vector<char> side_void;          // 1 if that face is a void
   std::vector<int> side_type;           // pipe type
+  std::vector<int> side_split;          // the split domain across (index into splits), or -1
   std::vector<VoidFace> voids;          // all voids, the same on every rank
+  // Split domains: domains no rank holds whole, stitched like the voids (a crack's merged
+  // pores, larger than the ghost shell). The same list on every rank. Each rank keeps the
+  // sides that leave its seeds, after the owned domains' sides in the side arrays: those of
+  // split s are split_first[s] .. split_first[s + 1] - 1, and split_next[j] is the target
+  // vertex of the j-th of them (the pipe's other end). Every side of a split domain is on
+  // exactly one rank; the flow model sums over the ranks what a domain sums over its sides.
+  std::vector<VoidFace> splits;
+  std::vector<int> split_first; // size splits + 1, from dom_first.back()
+  std::vector<int> split_next;
+  // split corners: like the void corners, 3 vertices each, and the split they belong to
+  std::vector<int> split_corner_vertex;
+  std::vector<int> split_corner_split;
   // void corners: the void half-edge prev -> corner leaves a seed (3 vertices per corner)
   std::vector<int> corner_vertex;
   std::vector<int> corner_void;
   NetworkCounts counts;
   int num_domains() const { return static_cast<int>(dom_id.size()); }
+  int num_splits() const { return static_cast<int>(splits.size()); }
 };
 
 struct NetworkBuildParams {
