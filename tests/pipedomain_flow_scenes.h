@@ -48,6 +48,10 @@ inline std::vector<DomainPressure> all_pressures(LammpsSession &s, MPI_Comm comm
   std::vector<double> mine;
   for (int d = 0; d < net->num_domains(); ++d)
     mine.insert(mine.end(), {static_cast<double>(net->dom_id[d]), p[d]});
+  int me = 0; // split domains (the same on every rank) from the first
+  MPI_Comm_rank(comm, &me);
+  for (int s = 0; s < net->num_splits() && me == 0; ++s)
+    mine.insert(mine.end(), {static_cast<double>(net->splits[s].id), p[net->num_domains() + s]});
   const std::vector<double> all = gather_rows(mine, comm);
   std::vector<DomainPressure> rows;
   for (std::size_t k = 0; k < all.size(); k += 2) rows.push_back({all[k], all[k + 1]});

@@ -1,5 +1,6 @@
 // fix pipedomain on all ranks of this run against one rank, coupled to the particles:
 // the same pressures by domain id and the same trajectories, to round-off.
+#include "disk_packing.h"
 #include "mpi_workdir.h"
 #include "pipedomain_flow_scenes.h"
 
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 namespace {
 
@@ -19,13 +21,16 @@ std::string packing()
 
 // A fast fluid (mu 1e-9 Pa s) so that pressures and their forces change within a short
 // mechanical run: ~30 fluid sub-steps per step of 2e-7 s.
-void build(LammpsSession &s, const std::string &data, const std::string &solver = "")
+// compute_keywords: of compute pipedomain/polygon (the split-domain scene raises
+// void/vertices)
+void build(LammpsSession &s, const std::string &data, const std::string &solver = "",
+           const std::string &compute_keywords = "")
 {
   s.cmds(data_scene(data, "f f p", 0.15));
   s.cmds({"region top block INF INF 0.37 INF INF INF units box",
           "region bot block INF INF INF 0.03 INF INF units box"});
   s.cmds(bonded_model());
-  s.cmds({"compute net all pipedomain/polygon",
+  s.cmds({"compute net all pipedomain/polygon" + compute_keywords,
           "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot "
           "0 boundary top 5e6 " +
               solver,
@@ -43,26 +48,26 @@ std::vector<double> positions(LammpsSession &s)
 // The largest pressure difference, relative to the largest pressure, between a run of 200
 // steps and the same run restarted from a file written at step 100, on all ranks.
 double restart_difference(const std::string &data, const std::string &name,
-                          const std::string &solver)
+                          const std::string &solver, const std::string &compute_keywords = "")
 {
   const std::string restart = mpi_workdir() + "/" + name;
   std::vector<DomainPressure> cont;
   {
     LammpsSession s;
-    build(s, data, solver);
+    build(s, data, solver, compute_keywords);
     s.cmd("run 100");
     cont = all_pressures(s, MPI_COMM_WORLD);
   }
   {
     LammpsSession s;
-    build(s, data, solver);
+    build(s, data, solver, compute_keywords);
     s.cmd("write_restart " + restart);
   }
   LammpsSession s;
   s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
           "pair_coeff * *", "region top block INF INF 0.37 INF INF INF units box",
           "region bot block INF INF INF 0.03 INF INF units box",
-          "compute net all pipedomain/polygon",
+          "compute net all pipedomain/polygon" + compute_keywords,
           "fix flow all pipedomain net mu 1e-9 aperture 1e-5 1e5 0.1 pressure top 5e6 pressure bot "
           "0 boundary top 5e6 " +
               solver,
@@ -80,15 +85,22 @@ double restart_difference(const std::string &data, const std::string &name,
 }
 } // namespace
 
-TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
+// The largest differences between a run on one rank (rank 0, MPI_COMM_SELF) and the same
+// run on all ranks: pressures by domain id, positions by atom; and how far the fluid pushed
+// the particles. on_all sees the all-ranks session at the end.
+struct Agreement {
+  double pmax = 0.0, dp = 0.0, moved = 0.0, dx = 0.0;
+};
+Agreement agreement_with_one_rank(const std::string &data, const std::string &solver_one,
+                                  const std::string &solver_all, const std::string &keywords,
+                                  const std::function<void(LammpsSession &)> &on_all)
 {
-  const std::string data = packing();
   std::vector<DomainPressure> ref;
   std::vector<double> xref;
   int n = 0, nx = 0;
   if (world_rank() == 0) {
     LammpsSession one(MPI_COMM_SELF);
-    build(one, data);
+    build(one, data, solver_one, keywords);
     ref = all_pressures(one, MPI_COMM_SELF);
     xref = positions(one);
     n = static_cast<int>(ref.size());
@@ -101,16 +113,16 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
   MPI_Bcast(ref.data(), n * static_cast<int>(sizeof(DomainPressure)), MPI_BYTE, 0, MPI_COMM_WORLD);
   MPI_Bcast(xref.data(), nx, MPI_DOUBLE, 0, MPI_COMM_WORLD);
 
+  Agreement a;
   LammpsSession all;
-  build(all, data);
+  build(all, data, solver_all, keywords);
   const auto par = all_pressures(all, MPI_COMM_WORLD);
   const auto x = positions(all);
-  ASSERT_EQ(par.size(), ref.size());
-  double pmax = 0.0, dp = 0.0, dx = 0.0, moved = 0.0;
-  for (std::size_t k = 0; k < par.size(); ++k) {
-    ASSERT_EQ(par[k].id, ref[k].id);
-    pmax = std::max(pmax, std::fabs(ref[k].p));
-    dp = std::max(dp, std::fabs(par[k].p - ref[k].p));
+  EXPECT_EQ(par.size(), ref.size());
+  for (std::size_t k = 0; k < par.size() && k < ref.size(); ++k) {
+    EXPECT_EQ(par[k].id, ref[k].id);
+    a.pmax = std::max(a.pmax, std::fabs(ref[k].p));
+    a.dp = std::max(a.dp, std::fabs(par[k].p - ref[k].p));
   }
   std::vector<double> x0;
   {
@@ -119,16 +131,24 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
     x0 = positions(start);
   }
   for (std::size_t k = 0; k < x.size(); ++k) {
-    dx = std::max(dx, std::fabs(x[k] - xref[k]));
-    moved = std::max(moved, std::fabs(xref[k] - x0[k]));
+    a.dx = std::max(a.dx, std::fabs(x[k] - xref[k]));
+    a.moved = std::max(a.moved, std::fabs(xref[k] - x0[k]));
   }
-  EXPECT_GT(pmax, 1e5);    // the fluid got in
-  EXPECT_GT(moved, 1e-12); // and pushed the particles
+  on_all(all);
+  return a;
+}
+
+TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
+{
+  const Agreement a = agreement_with_one_rank(packing(), "", "", "", [](LammpsSession &) {
+  });
+  EXPECT_GT(a.pmax, 1e5);    // the fluid got in
+  EXPECT_GT(a.moved, 1e-12); // and pushed the particles
   // only the order of sums can differ between decompositions (measured: 0)
-  EXPECT_LT(dp, 1e-12 * pmax);
-  EXPECT_LT(dx, 1e-12 * moved);
-  RecordProperty("rel_diff_pressure", sci(dp / pmax));
-  RecordProperty("rel_diff_positions", sci(moved > 0 ? dx / moved : 0.0));
+  EXPECT_LT(a.dp, 1e-12 * a.pmax);
+  EXPECT_LT(a.dx, 1e-12 * a.moved);
+  RecordProperty("rel_diff_pressure", sci(a.dp / a.pmax));
+  RecordProperty("rel_diff_positions", sci(a.moved > 0 ? a.dx / a.moved : 0.0));
 }
 
 TEST(MpiFlow, RestartOnManyRanksContinuesTheRun)
@@ -213,4 +233,73 @@ TEST(MpiFlow, CappedPipesAreCountedOnceOnAnyRanks)
   const double all = capped(MPI_COMM_WORLD);
   EXPECT_EQ(all, one);
   EXPECT_GT(one, 0.0);
+}
+
+// A cavity of 0.2 m made a domain (void/vertices raised) in the flow path, in a 0.15 m ghost
+// shell: on several ranks it is split over them. Coupled runs on all ranks against one rank
+// (where it is an ordinary domain): the same pressures and trajectories, explicit to
+// round-off, implicit to the solver's tolerance, and the fluid volume balanced.
+std::string packing_with_hole()
+{
+  const std::string path = mpi_workdir() + "/split.data";
+  if (world_rank() == 0) {
+    pipedomain::PackingSpec s;
+    s.xhi = 0.5;
+    s.yhi = 0.4;
+    s.seed = 5;
+    s.holes.push_back({0.25, 0.2, 0.1});
+    pipedomain::write_lammps_data(path, s, pipedomain::pack_disks(s), 2500.0, "split.data");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return path;
+}
+
+void expect_split_flow_like_one_rank(const std::string &solver_one, const std::string &solver_all,
+                                     double tol)
+{
+  int np = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  double psplit = 0.0, balance = 0.0, stored = 0.0;
+  const Agreement a = agreement_with_one_rank(
+      packing_with_hole(), solver_one, solver_all, " void/vertices 1000", [&](LammpsSession &all) {
+        EXPECT_EQ(network(all)->num_splits(), np > 1 ? 1 : 0);
+        if (np > 1) psplit = flow_fix(all)->domain_pressures()[network(all)->num_domains()];
+        balance = all.eval("f_flow[4]");
+        stored = all.eval("f_flow[1]");
+      });
+  EXPECT_GT(a.moved, 1e-12); // the fluid pushed the particles
+  EXPECT_GT(a.pmax, 1e5);
+  if (np > 1) {
+    EXPECT_GT(psplit, 1e3); // the fluid reached the split domain
+  }
+  EXPECT_LT(a.dp, tol * a.pmax);
+  EXPECT_LT(a.dx, tol * a.moved);
+  EXPECT_NEAR(balance, 0.0, 1e-10 * stored);
+  ::testing::Test::RecordProperty("rel_diff_pressure", sci(a.dp / a.pmax));
+  ::testing::Test::RecordProperty("rel_diff_positions", sci(a.dx / a.moved));
+}
+
+TEST(MpiFlow, SplitDomainExplicitGivesTheOneRankRun)
+{
+  expect_split_flow_like_one_rank("", "", 1e-12);
+}
+
+TEST(MpiFlow, SplitDomainImplicitGivesTheOneRankRunToTheTolerance)
+{
+  expect_split_flow_like_one_rank("solver implicit linear eigen", "solver implicit tolerance 1e-13",
+                                  1e-10);
+}
+
+// a run with a split domain restarted halfway continues the uninterrupted run: the split
+// domain's pressure and BDF2 history come back by id from its vertices' tables
+TEST(MpiFlow, SplitDomainRestartContinuesTheRun)
+{
+  const double d =
+      restart_difference(packing_with_hole(), "split.restart", "", " void/vertices 1000");
+  EXPECT_LT(d, 1e-12);
+  RecordProperty("rel_diff_pressure", sci(d));
+  const double b = restart_difference(packing_with_hole(), "split_bdf2.restart",
+                                      "solver implicit order 2", " void/vertices 1000");
+  EXPECT_LT(b, 1e-8); // as the restarts without split domains: the solver's tolerance
+  RecordProperty("rel_diff_pressure_bdf2", sci(b));
 }

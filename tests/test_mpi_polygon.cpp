@@ -199,7 +199,8 @@ TEST(MpiPolygon, DomainLargerThanTheShellIsSplitOverRanks)
   scene(all);
   int np = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &np);
-  if (np > 1) { EXPECT_EQ(network(all)->num_splits(), 1); }
+  EXPECT_EQ(network(all)->num_splits(), np > 1 ? 1 : 0);
+  EXPECT_EQ(all.eval("c_net[13]"), np > 1 ? 1.0 : 0.0); // output 13: the split domains
   expect_same(all_domains(network(all), MPI_COMM_WORLD), ref0);
   for (int c = 0; c < 4; ++c)
     EXPECT_EQ(all.eval("c_net[" + std::to_string(c + 1) + "]"), counts[c])

@@ -218,15 +218,91 @@ TEST(NetworkBuild, RankSlabsGiveTheSerialNetwork)
   EXPECT_EQ(all.size(), ref.size());
 }
 
-// A cavity of 0.4 m as a domain (vertex limit raised), in a ghost shell of 0.3 m: no rank
-// holds it whole, and it must come out as one split domain, the serial
-// build's, with each of its sides on exactly one rank. Slab borders shifted by `shift`: at
-// -0.1 the rank right of the cavity's left edge holds all of it and closes it as a domain,
-// which the ranks that cannot must overrule (the faces are stitched twice).
-void expect_split_cavity(double shift)
+// The network of the ranks is the serial one: counts and voids; every ordinary domain the
+// serial build's, each on one rank; every split domain a serial domain, the union of its
+// sides over the ranks the serial domain's sides, each once, with the faces across, and a
+// corner for each of its vertices. Returns the number of split domains.
+int expect_serial_network(const RankNetwork &part, const RankNetwork &whole)
+{
+  EXPECT_EQ(part.counts.domains, whole.counts.domains);
+  EXPECT_EQ(part.counts.pipes, whole.counts.pipes);
+  EXPECT_EQ(part.counts.boundary_pipes, whole.counts.boundary_pipes);
+  EXPECT_EQ(part.counts.inner_edges, whole.counts.inner_edges);
+  EXPECT_EQ(part.counts.largest_domain, whole.counts.largest_domain);
+  EXPECT_EQ(part.voids.size(), whole.voids.size());
+  for (std::size_t v = 0; v < part.voids.size() && v < whole.voids.size(); ++v)
+    EXPECT_EQ(part.voids[v].id, whole.voids[v].id);
+  const auto ref = domains_of(whole);
+  const auto mine = domains_of(part);
+  expect_serial_domains(mine, ref);
+  for (int k = 0; k < part.dom_first.back(); ++k) {
+    if (part.side_split[k] >= 0) {
+      EXPECT_EQ(part.side_other[k], part.splits[part.side_split[k]].id);
+    }
+  }
+  std::vector<std::int64_t> ids;
+  for (const auto &kv : mine) ids.push_back(kv.first);
+  for (const auto &sp : part.splits) ids.push_back(sp.id); // the same on every rank
+  const std::vector<std::int64_t> all_ids = all_ranks(ids, MPI_INT64_T);
+  const std::set<std::int64_t> distinct(all_ids.begin(), all_ids.end());
+  EXPECT_EQ(distinct.size(), ref.size());
+  int np = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  // each ordinary domain on one rank, the split ones on all
+  EXPECT_EQ(all_ids.size(), ref.size() + (np - 1) * part.splits.size());
+
+  // (split, tag, other, void) per split side here, from every rank
+  std::vector<std::int64_t> sides;
+  for (int s = 0; s < part.num_splits(); ++s)
+    for (int k = part.split_first[s]; k < part.split_first[s + 1]; ++k)
+      sides.insert(sides.end(), {s, part.side_tag[k], part.side_other[k], part.side_void[k]});
+  const std::vector<std::int64_t> all = all_ranks(sides, MPI_INT64_T);
+  std::vector<int> corners(part.num_splits(), 0);
+  for (int c : part.split_corner_split) ++corners[c];
+  MPI_Allreduce(MPI_IN_PLACE, corners.data(), part.num_splits(), MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  for (int s = 0; s < part.num_splits(); ++s) {
+    auto it = ref.find(part.splits[s].id);
+    EXPECT_NE(it, ref.end()) << "split " << part.splits[s].id << " is no serial domain";
+    if (it == ref.end()) continue;
+    const DomainRecord &d = it->second;
+    EXPECT_EQ(part.splits[s].x.size(), d.tags.size());
+    std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> got; // by tag: other, void
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < all.size(); k += 4)
+      if (all[k] == s) got[all[k + 1]] = {all[k + 2], all[k + 3]}, ++count;
+    EXPECT_EQ(count, d.tags.size());
+    EXPECT_EQ(got.size(), d.tags.size()); // each vertex of the cycle once
+    for (std::size_t k = 0; k < d.tags.size(); ++k) {
+      auto g = got.find(d.tags[k]);
+      EXPECT_NE(g, got.end());
+      if (g == got.end()) continue;
+      EXPECT_EQ(g->second.first, d.other[k]) << "across the side from " << d.tags[k];
+      EXPECT_EQ(g->second.second, d.is_void[k]);
+    }
+    EXPECT_EQ(corners[s], static_cast<int>(d.tags.size()));
+  }
+  return part.num_splits();
+}
+
+RankNetwork slab_network(const Packing &p, const NetworkBuildParams &params, double shift)
 {
   int me = 0, np = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  const double w = 1.2 / np;
+  const double lo = me == 0 ? -1.0 : me * w + shift, hi = me == np - 1 ? 2.0 : (me + 1) * w + shift;
+  MpiExchange mpi(MPI_COMM_WORLD);
+  SharedRecords shared;
+  return build_rank_network(rank_graph(p, lo, hi, params.shell.cutoff), params, mpi, shared);
+}
+
+// A cavity of 0.4 m as a domain (vertex limit raised), in a ghost shell of 0.3 m: no rank
+// holds it whole, and it must come out as one split domain, the serial build's. Slab
+// borders shifted by `shift`: at -0.1 the rank right of the cavity's left edge holds all of
+// it and closes it as a domain, which the ranks that cannot must overrule (a second stitch).
+void expect_split_cavity(double shift)
+{
+  int np = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &np);
   const Packing p = packing(0.2);
   NetworkBuildParams params;
@@ -238,64 +314,7 @@ void expect_split_cavity(double shift)
       build_rank_network(rank_graph(p, -1.0, 2.0, 0.0), params, serial, memory);
   ASSERT_EQ(whole.voids.size(), 1u); // the outer boundary; the cavity is a domain
   EXPECT_EQ(whole.num_splits(), 0);  // one rank holds every face
-
-  const double w = 1.2 / np;
-  const double lo = me == 0 ? -1.0 : me * w + shift, hi = me == np - 1 ? 2.0 : (me + 1) * w + shift;
-  MpiExchange mpi(MPI_COMM_WORLD);
-  SharedRecords shared;
-  const RankNetwork part = build_rank_network(rank_graph(p, lo, hi, 0.3), params, mpi, shared);
-  EXPECT_EQ(part.counts.domains, whole.counts.domains);
-  EXPECT_EQ(part.counts.pipes, whole.counts.pipes);
-  EXPECT_EQ(part.counts.boundary_pipes, whole.counts.boundary_pipes);
-  EXPECT_EQ(part.counts.inner_edges, whole.counts.inner_edges);
-  EXPECT_EQ(part.counts.largest_domain, whole.counts.largest_domain);
-  ASSERT_EQ(part.voids.size(), 1u);
-  EXPECT_EQ(part.voids[0].id, whole.voids[0].id);
-  if (np == 1) {
-    EXPECT_EQ(part.num_splits(), 0);
-    return;
-  }
-  ASSERT_EQ(part.num_splits(), 1);
-  const VoidFace &sp = part.splits[0];
-  const auto ref = domains_of(whole);
-  auto it = ref.find(sp.id);
-  ASSERT_NE(it, ref.end()) << "split " << sp.id << " is no serial domain";
-  const DomainRecord &cav = it->second;
-  EXPECT_EQ(sp.x.size(), cav.tags.size());
-
-  // the ordinary domains: the serial ones, those beside the cavity naming it across
-  const auto mine = domains_of(part);
-  expect_serial_domains(mine, ref);
-  for (int k = 0; k < part.dom_first.back(); ++k)
-    EXPECT_EQ(part.side_split[k] == 0, part.side_other[k] == sp.id);
-  std::vector<std::int64_t> ids;
-  for (const auto &kv : mine) ids.push_back(kv.first);
-  EXPECT_EQ(all_ranks(ids, MPI_INT64_T).size(), ref.size() - 1); // all but the split one
-
-  // the split's sides over the ranks: the serial domain's, each once, with its faces across
-  std::vector<std::int64_t> sides; // (tag, index, other, void) per side
-  ASSERT_EQ(part.split_first.size(), 2u);
-  ASSERT_EQ(part.split_first[0], part.dom_first.back());
-  for (int k = part.split_first[0]; k < part.split_first[1]; ++k) {
-    const int j = k - part.split_first[0];
-    sides.insert(sides.end(), {part.side_tag[k], static_cast<std::int64_t>(j), part.side_other[k],
-                               part.side_void[k]});
-  }
-  std::vector<std::int64_t> all = all_ranks(sides, MPI_INT64_T);
-  std::map<std::int64_t, std::vector<std::int64_t>> got; // by origin tag: (other, void)
-  for (std::size_t k = 0; k < all.size(); k += 4) got[all[k]] = {all[k + 2], all[k + 3]};
-  EXPECT_EQ(all.size() / 4, cav.tags.size());
-  ASSERT_EQ(got.size(), cav.tags.size()); // each vertex of the cycle once
-  for (std::size_t k = 0; k < cav.tags.size(); ++k) {
-    auto g = got.find(cav.tags[k]);
-    ASSERT_NE(g, got.end());
-    EXPECT_EQ(g->second[0], cav.other[k]) << "across the side from " << cav.tags[k];
-    EXPECT_EQ(g->second[1], cav.is_void[k]);
-  }
-  // a corner for every vertex of the cycle, over the ranks
-  int corners = static_cast<int>(part.split_corner_split.size()), corners_all = 0;
-  MPI_Allreduce(&corners, &corners_all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  EXPECT_EQ(corners_all, static_cast<int>(cav.tags.size()));
+  EXPECT_EQ(expect_serial_network(slab_network(p, params, shift), whole), np > 1 ? 1 : 0);
 }
 
 TEST(NetworkBuild, DomainBiggerThanTheShellIsOneSplitDomain)
@@ -306,4 +325,24 @@ TEST(NetworkBuild, DomainBiggerThanTheShellIsOneSplitDomain)
 TEST(NetworkBuild, SplitDomainClosedByOneRankIsSplitEverywhere)
 {
   expect_split_cavity(-0.1);
+}
+
+// A shell of 0.2 m (3.3 pipe lengths): ordinary pores beside a rank's domains reach beyond
+// what it can close. Each rank asks for them, and they come out as split domains; the
+// network is still the serial one.
+TEST(NetworkBuild, PoresBeyondAThinShellAreSplit)
+{
+  int np = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  const Packing p = packing();
+  NetworkBuildParams params;
+  params.rule.max_area = 0.01; // the cavity is a void
+  params.shell = {0.2, 0.0, p.edge_max};
+  SerialExchange serial;
+  MemoryFaceRecords memory;
+  const RankNetwork whole =
+      build_rank_network(rank_graph(p, -1.0, 2.0, 0.0), params, serial, memory);
+  const int splits = expect_serial_network(slab_network(p, params, 0.0), whole);
+  if (np > 1) { EXPECT_GT(splits, 0); }
+  RecordProperty("split_domains", splits);
 }

@@ -465,8 +465,8 @@ void FixPipedomain::init()
 void FixPipedomain::apply_conditions()
 {
   for (auto &c : conditions) c.current = value_of(c);
-  const int nd = net->num_domains();
-  for (int d = 0; d < nd; ++d)
+  const int nr = std::min(num_rows(), static_cast<int>(fixed.size()));
+  for (int d = 0; d < nr; ++d)
     if (fixed[d]) pressure[d] = conditions[fixed_by[d]].current;
 }
 
@@ -514,7 +514,8 @@ void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
   net->geometry(false);
   sync_state();
   prepare_update();
-  update_bound(pipedomain::stable_dt(domain_set())); // for output before the first update
+  // for output before the first update
+  update_bound(std::min(pipedomain::stable_dt(domain_set()), split_setup_bound()));
   publish();
   pre_reverse_forces();
   (void)eflag;
@@ -567,12 +568,12 @@ void FixPipedomain::fluid_update()
       std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
   used = choose_solver(nexp);
   substeps = used == EXPLICIT ? nexp : 1;
-  const int nd = net->num_domains();
+  const int nd = net->num_domains(), nr = num_rows();
   // the classic law's dV per sub-step: the change of the area since the last update
   if (law == UpdateLaw::CLASSIC)
-    for (int d = 0; d < nd; ++d) {
-      dvolume[d] = (net->dom_area[d] - volume_prev[d]) / substeps;
-      volume_prev[d] = net->dom_area[d];
+    for (int d = 0; d < nr; ++d) {
+      dvolume[d] = (area_of(d) - volume_prev[d]) / substeps;
+      volume_prev[d] = area_of(d);
     }
   // per condition its volume in; then the volume stored, the classic law's dV, the storage
   // set by steady solves, the count of values that are not finite and of capped pipes
@@ -589,8 +590,9 @@ void FixPipedomain::fluid_update()
     implicit_update(dtf, used == STEADY);
   }
   // one global sum per update
-  for (int d = 0; d < nd; ++d)
-    if (!std::isfinite(pressure[d]) || !std::isfinite(net->dom_area[d])) update_sums[nb + 3] += 1.0;
+  for (int d = 0; d < nr; ++d)
+    if ((d < nd || comm->me == 0) && (!std::isfinite(pressure[d]) || !std::isfinite(area_of(d))))
+      update_sums[nb + 3] += 1.0;
   update_sums[nb + 4] = capped_here;
   std::vector<double> all(nb + 5);
   MPI_Allreduce(update_sums.data(), all.data(), nb + 5, MPI_DOUBLE, MPI_SUM, world);
@@ -660,48 +662,49 @@ void FixPipedomain::sync_state()
 {
   if (built_for.state == net->topology_version()) return;
   built_for.state = net->topology_version();
-  if (net->num_splits() > 0)
-    error->all(FLERR,
-               "Fix pipedomain: {} domains are split over ranks: {}; fix pipedomain needs every "
-               "domain on one rank: use comm_modify cutoff {:.6g} or more",
-               net->num_splits(), net->largest_split(net->splits),
-               net->cutoff_for_splits(net->splits));
-  const int nd = net->num_domains();
-  const int nside = net->dom_first[nd];
-  pressure.assign(nd, p_initial);
-  volume_prev.assign(net->dom_area.begin(), net->dom_area.end());
-  storage.assign(nd, 0.0);
-  inflow.assign(nd, 0.0);
-  dvolume.assign(nd, 0.0);
-  fixed.assign(nd, 0);
-  fixed_by.assign(nd, -1);
-  inject_by.assign(nd, -1);
-  inject_share.assign(nd, 0.0);
+  const int nd = net->num_domains(), nr = num_rows();
+  const int nside = net->num_sides();
+  row_first.assign(net->dom_first.begin(), net->dom_first.end());
+  row_first.insert(row_first.end(), net->split_first.begin() + 1, net->split_first.end());
+  pressure.assign(nr, p_initial);
+  volume_prev.resize(nr);
+  for (int d = 0; d < nr; ++d) volume_prev[d] = area_of(d);
+  storage.assign(nr, 0.0);
+  inflow.assign(nr, 0.0);
+  dvolume.assign(nr, 0.0);
+  fixed.assign(nr, 0);
+  fixed_by.assign(nr, -1);
+  inject_by.assign(nr, -1);
+  inject_share.assign(nr, 0.0);
   cond.assign(nside, 0.0);
   aperture.assign(keeps_pipe_rows() ? nside : 0, 0.0);
   side_flow.assign(keeps_pipe_rows() ? nside : 0, 0.0);
   void_bc.assign(nside, -1);
   own_slot.assign(nside, 0);
   tables_fresh = false;
-  // neighbours on this rank are read directly; only domains next to another rank's need
-  // their pressure sent on every sub-step
+  // neighbours on this rank are read directly (a split domain is on every rank); only
+  // domains next to another rank's need their pressure sent on every sub-step
   {
     std::unordered_map<std::int64_t, int> local_of;
     for (int d = 0; d < nd; ++d) local_of[net->dom_id[d]] = d;
     other_local.assign(nside, -1);
     twin_side.assign(nside, -1);
     built_for.loads = -1;
-    for (int d = 0; d < nd; ++d)
-      for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
-        if (net->side_void[k]) continue;
-        auto it = local_of.find(net->side_other[k]);
-        if (it != local_of.end()) other_local[k] = it->second;
+    for (int k = 0; k < nside; ++k) {
+      if (net->side_void[k]) continue;
+      if (net->side_split[k] >= 0) {
+        other_local[k] = nd + net->side_split[k];
+        continue;
       }
-    // the side of the same pipe in the other domain: u -> v here is v -> u there
+      auto it = local_of.find(net->side_other[k]);
+      if (it != local_of.end()) other_local[k] = it->second;
+    }
+    // the side of the same pipe in the other domain: u -> v here is v -> u there (split
+    // domains' sides are evaluated on their own: no twins)
     for (int d = 0; d < nd; ++d)
       for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
         const int o = other_local[k];
-        if (o < 0) continue;
+        if (o < 0 || o >= nd) continue;
         const int kn = k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d];
         for (int q = net->dom_first[o]; q < net->dom_first[o + 1]; ++q) {
           const int qn = q + 1 < net->dom_first[o + 1] ? q + 1 : net->dom_first[o];
@@ -731,6 +734,7 @@ void FixPipedomain::sync_state()
     }
     if (nfound) pressure[d] = sum / nfound;
   }
+  if (nr > nd) split_pressures_from_tables();
   if (history_from_restart && history_table) restore_history();
   classify_sides();
   double *radius = atom->radius;
@@ -750,6 +754,11 @@ void FixPipedomain::sync_state()
       frac_next[k] = ru / (ru + rn);
     }
   }
+  // a split side's pipe ends at the atom the network names (the corners are its own)
+  for (int k = row_first[nd]; k < nside; ++k) {
+    side_length[k] = radius[net->side_atom[k]] + radius[net->side_atom[net->split_end(k)]];
+    cond_factor[k] = 1.0 / (12.0 * mu * side_length[k]);
+  }
   list_pipes();
 }
 
@@ -759,39 +768,38 @@ void FixPipedomain::classify_sides()
 {
   net->geometry(true); // centroids
   double **x = atom->x;
-  const int nd = net->num_domains();
+  const int nd = net->num_domains(), nr = num_rows();
   std::vector<double> region_area(conditions.size(), 0.0);
   for (auto &c : conditions) compat::find_region(domain, c.region)->prematch();
   for (int d = 0; d < nd; ++d) {
     double s = 0.0;
     int n = 0;
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k, ++n) {
-      const int t = net->side_type[k];
-      const Storage &st =
-          t > 0 && t < static_cast<int>(storage_type.size()) && storage_type[t].ks > 0
-              ? storage_type[t]
-              : storage_all;
-      s += st.coefficient(law);
-    }
+    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k, ++n) s += side_storage(k);
     storage[d] = s / std::max(n, 1);
+  }
+  if (nr > nd) split_storage();
+  for (int d = 0; d < nr; ++d) {
+    const bool split = d >= nd;
+    const double cx = split ? net->split_cx[d - nd] : net->dom_cx[d];
+    const double cy = split ? net->split_cy[d - nd] : net->dom_cy[d];
     for (std::size_t b = 0; b < conditions.size(); ++b) {
       const auto &c = conditions[b];
       Region *r = compat::find_region(domain, c.region);
-      if (c.kind == BC_VOID || !r->match(net->dom_cx[d], net->dom_cy[d], 0.0)) continue;
+      if (c.kind == BC_VOID || !r->match(cx, cy, 0.0)) continue;
       if (c.kind == BC_DOMAIN && !fixed[d]) {
         fixed[d] = 1;
         fixed_by[d] = static_cast<int>(b);
       } else if (c.kind == BC_INJECT && inject_by[d] < 0) {
         inject_by[d] = static_cast<int>(b);
-        region_area[b] += net->dom_area[d];
+        if (!split || comm->me == 0) region_area[b] += area_of(d);
       }
     }
   }
   std::vector<double> all_area(conditions.size(), 0.0);
   MPI_Allreduce(region_area.data(), all_area.data(), static_cast<int>(conditions.size()),
                 MPI_DOUBLE, MPI_SUM, world);
-  for (int d = 0; d < nd; ++d)
-    if (inject_by[d] >= 0) inject_share[d] = net->dom_area[d] / all_area[inject_by[d]];
+  for (int d = 0; d < nr; ++d)
+    if (inject_by[d] >= 0) inject_share[d] = area_of(d) / all_area[inject_by[d]];
   // the boundary condition of a void pipe between atoms i and j: the first region holding
   // its midpoint, -1 (impermeable) if none
   auto void_condition = [&](int i, int j) {
@@ -802,12 +810,9 @@ void FixPipedomain::classify_sides()
         return static_cast<int>(b);
     return -1;
   };
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
-      if (net->side_void[k])
-        void_bc[k] = void_condition(
-            net->side_atom[k],
-            net->side_atom[k + 1 < net->dom_first[d + 1] ? k + 1 : net->dom_first[d]]);
+  for (int d = 0; d < nr; ++d)
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k)
+      if (net->side_void[k]) void_bc[k] = void_condition(net->side_atom[k], end_of_side(d, k));
   // void corners: the conditions of their two void pipes
   const int nc = net->num_corners();
   corner_bc.assign(2 * nc, -1);
@@ -824,13 +829,14 @@ void FixPipedomain::classify_sides()
 // one holds nothing: a region that catches 2 of 257 boundary domains is then seen at once.
 void FixPipedomain::report_conditions()
 {
-  const int nd = net->num_domains(), nb = static_cast<int>(conditions.size());
+  const int nd = net->num_domains(), nr = num_rows(), nb = static_cast<int>(conditions.size());
   // per condition its domains or void sides; then all void sides and the impermeable ones
   std::vector<double> hits(nb + 2, 0.0), all_hits(nb + 2, 0.0);
-  for (int d = 0; d < nd; ++d) {
-    if (fixed_by[d] >= 0) hits[fixed_by[d]] += 1.0;
-    if (inject_by[d] >= 0) hits[inject_by[d]] += 1.0;
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+  for (int d = 0; d < nr; ++d) {
+    const bool counted = d < nd || comm->me == 0;
+    if (fixed_by[d] >= 0 && counted) hits[fixed_by[d]] += 1.0;
+    if (inject_by[d] >= 0 && counted) hits[inject_by[d]] += 1.0;
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
       if (!net->side_void[k]) continue;
       hits[nb] += 1.0;
       if (void_bc[k] >= 0)
@@ -914,11 +920,11 @@ double FixPipedomain::bond_force(int i, int m) const
 // domain order, as the twin it copies from may itself be a copy).
 void FixPipedomain::list_pipes()
 {
-  const int nd = net->num_domains();
+  const int nd = net->num_domains(), nr = num_rows();
   const bool typed = !a0_type.empty();
   pipes = PipeList{};
-  for (int d = 0; d < nd; ++d) {
-    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
+  for (int d = 0; d < nr; ++d) {
+    const int k0 = row_first[d], k1 = row_first[d + 1];
     for (int k = k0; k < k1; ++k) {
       if (net->side_void[k] && void_bc[k] < 0) continue; // impermeable: cond stays 0
       const int tw = twin_side[k];
@@ -929,11 +935,12 @@ void FixPipedomain::list_pipes()
       }
       const int t = net->side_type[k];
       pipes.side.push_back(k);
-      pipes.next.push_back(k + 1 < k1 ? k + 1 : k0);
+      pipes.next.push_back(d >= nd ? net->split_end(k) : k + 1 < k1 ? k + 1 : k0);
       pipes.law.push_back(typed && t > 0 && t < static_cast<int>(law_type.size()) ? t : 0);
-      // each pipe counted once: a void side, one evaluated here, or the lower id across ranks
-      pipes.counted.push_back(net->side_void[k] || other_local[k] >= 0 ||
-                              net->dom_id[d] < net->side_other[k]);
+      // each pipe counted once: a void side, one evaluated here (a twin copies it), or the
+      // lower id across ranks; a split domain's pipes are evaluated from both sides
+      const bool twins = other_local[k] >= 0 && other_local[k] < nd && d < nd;
+      pipes.counted.push_back(net->side_void[k] || twins || id_of_row(d) < net->side_other[k]);
     }
   }
 }
@@ -1015,10 +1022,10 @@ void FixPipedomain::publish_values(const std::vector<double> &value)
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = tables_fresh ? nlocal : 0; i < nall; ++i) table->clear(i);
-  const int nd = net->num_domains();
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
-      if (!table->put(net->side_atom[k], net->dom_id[d], value[d], own_slot[k]))
+  const int nr = num_rows();
+  for (int d = 0; d < nr; ++d)
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k)
+      if (!table->put(net->side_atom[k], id_of_row(d), value[d], own_slot[k]))
         error->one(FLERR,
                    "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
                    "of compute {}",
@@ -1035,14 +1042,14 @@ void FixPipedomain::publish_values(const std::vector<double> &value)
 // halo agrees with each neighbouring rank which values it sends (domain_halo.h).
 void FixPipedomain::build_halo()
 {
-  const int nd = net->num_domains(), nside = net->dom_first[nd];
-  publish_values(std::vector<double>(nd, static_cast<double>(comm->me)));
+  const int nr = num_rows(), nside = net->num_sides();
+  publish_values(std::vector<double>(nr, static_cast<double>(comm->me)));
   std::unordered_map<std::int64_t, int> slot_of;
   std::vector<std::int64_t> wanted;
   std::vector<int> owner;
   side_halo.assign(nside, -1);
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+  for (int d = 0; d < nr; ++d)
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
       if (net->side_void[k] || other_local[k] >= 0) continue;
       const auto it = slot_of.emplace(net->side_other[k], static_cast<int>(wanted.size()));
       if (it.second) {
@@ -1064,11 +1071,11 @@ void FixPipedomain::build_halo()
   // a boundary value, or (an impermeable void side, conductance 0) its own domain
   const int nw = static_cast<int>(wanted.size());
   side_source.assign(nside, 0);
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
-      side_source[k] = net->side_void[k]     ? (void_bc[k] >= 0 ? nd + nw + void_bc[k] : d)
+  for (int d = 0; d < nr; ++d)
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k)
+      side_source[k] = net->side_void[k]     ? (void_bc[k] >= 0 ? nr + nw + void_bc[k] : d)
                        : other_local[k] >= 0 ? other_local[k]
-                                             : nd + side_halo[k];
+                                             : nr + side_halo[k];
   built_for.halo = net->topology_version();
 }
 
@@ -1085,11 +1092,11 @@ void FixPipedomain::publish_by_tag()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = nlocal; i < nall; ++i) table->clear(i);
-  const int nd = static_cast<int>(pressure.size());
-  for (int d = 0; d < nd && d < net->num_domains(); ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+  const int nr = std::min(static_cast<int>(pressure.size()), num_rows());
+  for (int d = 0; d < nr; ++d)
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
       const int i = atom->map(static_cast<tagint>(net->side_tag[k]));
-      if (i >= 0) table->put(i, net->dom_id[d], pressure[d]);
+      if (i >= 0) table->put(i, id_of_row(d), pressure[d]);
     }
   comm_mode = COMM_TABLE;
   compat::reverse_comm(comm, this);
@@ -1103,11 +1110,11 @@ void FixPipedomain::publish_history()
 {
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; ++i) history_table->clear(i);
-  const int nd = net->num_domains();
-  if (history_valid && static_cast<int>(p_history.size()) == nd)
-    for (int d = 0; d < nd; ++d)
-      for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
-        history_table->put(net->side_atom[k], net->dom_id[d], p_history[d]);
+  const int nr = num_rows();
+  if (history_valid && static_cast<int>(p_history.size()) == nr)
+    for (int d = 0; d < nr; ++d)
+      for (int k = row_first[d]; k < row_first[d + 1]; ++k)
+        history_table->put(net->side_atom[k], id_of_row(d), p_history[d]);
   comm_mode = COMM_HISTORY;
   compat::reverse_comm(comm, this);
   compat::forward_comm(comm, this);
@@ -1118,14 +1125,25 @@ void FixPipedomain::publish_history()
 void FixPipedomain::restore_history()
 {
   history_from_restart = false;
-  const int nd = net->num_domains();
-  p_history.assign(nd, 0.0);
+  const int nd = net->num_domains(), nr = num_rows();
+  p_history.assign(nr, 0.0);
   int missing = 0, missing_all = 0;
-  for (int d = 0; d < nd; ++d) {
+  std::vector<double> found_split(nr - nd, -INFINITY); // a split row's, where found
+  for (int d = 0; d < nr; ++d) {
     bool found = false;
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1] && !found; ++k)
-      found = history_table->get(net->side_atom[k], net->dom_id[d], p_history[d]);
-    missing += !found;
+    for (int k = row_first[d]; k < row_first[d + 1] && !found; ++k)
+      found = history_table->get(net->side_atom[k], id_of_row(d), p_history[d]);
+    if (d < nd)
+      missing += !found;
+    else if (found)
+      found_split[d - nd] = p_history[d];
+  }
+  if (nr > nd) {
+    MPI_Allreduce(MPI_IN_PLACE, found_split.data(), nr - nd, MPI_DOUBLE, MPI_MAX, world);
+    for (int s = 0; s < nr - nd; ++s) {
+      p_history[nd + s] = found_split[s];
+      missing += comm->me == 0 && !std::isfinite(found_split[s]);
+    }
   }
   MPI_Allreduce(&missing, &missing_all, 1, MPI_INT, MPI_SUM, world);
   history_valid = missing_all == 0;
@@ -1150,34 +1168,51 @@ double FixPipedomain::measure_flows(std::vector<double> &sums, bool bound)
 {
   const bool keep_side_flows = keeps_pipe_rows();
   double dt_here = std::numeric_limits<double>::infinity();
-  const int nd = net->num_domains(), nw = static_cast<int>(halo_pressure.size());
-  // every pressure a side can see, in one array: this rank's domains, the halo's, the
-  // boundary values (side_source indexes it)
-  p_seen.resize(nd + nw + conditions.size());
+  const int nd = net->num_domains(), nr = num_rows(), nw = static_cast<int>(halo_pressure.size());
+  // every pressure a side can see, in one array: this rank's domains and the split ones, the
+  // halo's, the boundary values (side_source indexes it)
+  p_seen.resize(nr + nw + conditions.size());
   std::copy(pressure.begin(), pressure.end(), p_seen.begin());
-  std::copy(halo_pressure.begin(), halo_pressure.end(), p_seen.begin() + nd);
-  for (std::size_t b = 0; b < conditions.size(); ++b) p_seen[nd + nw + b] = conditions[b].current;
+  std::copy(halo_pressure.begin(), halo_pressure.end(), p_seen.begin() + nr);
+  for (std::size_t b = 0; b < conditions.size(); ++b) p_seen[nr + nw + b] = conditions[b].current;
   const int *src = side_source.data();
-  for (int d = 0; d < nd; ++d) {
+  // the sides of row d: its net inflow q and conductance sum c; void sides' flows into their
+  // conditions' rates
+  auto sides = [&](int d, double &q, double &c) {
     const double pd = pressure[d];
-    double q = 0.0, c = 0.0;
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
       const double dq = cond[k] * (p_seen[src[k]] - pd);
       if (keep_side_flows) side_flow[k] = dq;
       q += dq;
       c += cond[k];
       if (void_bc[k] >= 0 && !fixed[d]) sums[void_bc[k]] += dq;
     }
+  };
+  // the terms of the whole row: its stable step, its injection, what leaves it if fixed;
+  // into the conditions' rates where counted (a split row: on rank 0)
+  auto finish = [&](int d, double q, double c, bool counted) {
     if (bound && !fixed[d])
-      dt_here = std::min(dt_here, pipedomain::stable_dt(net->dom_area[d], storage[d], c));
+      dt_here = std::min(dt_here, pipedomain::stable_dt(area_of(d), storage[d], c));
     if (inject_by[d] >= 0 && !fixed[d]) {
       const double qi = conditions[inject_by[d]].current * inject_share[d];
       q += qi;
-      sums[inject_by[d]] += qi;
+      if (counted) sums[inject_by[d]] += qi;
     }
-    if (fixed[d]) sums[fixed_by[d]] -= q; // what leaves a fixed domain enters the sample
+    if (fixed[d] && counted) sums[fixed_by[d]] -= q; // what leaves a fixed domain enters the sample
     inflow[d] = q;
+  };
+  for (int d = 0; d < nd; ++d) {
+    double q = 0.0, c = 0.0;
+    sides(d, q, c);
+    finish(d, q, c, true);
   }
+  if (nr == nd) return dt_here;
+  // split rows: each rank's sides, then the sums over the ranks (one collective)
+  split_part.assign(2 * (nr - nd), 0.0);
+  for (int d = nd; d < nr; ++d) sides(d, split_part[2 * (d - nd)], split_part[2 * (d - nd) + 1]);
+  sum_over_ranks(split_part);
+  for (int d = nd; d < nr; ++d)
+    finish(d, split_part[2 * (d - nd)], split_part[2 * (d - nd) + 1], comm->me == 0);
   return dt_here;
 }
 
@@ -1201,6 +1236,7 @@ void FixPipedomain::advance_substep(double dt)
     for (int d = 0; d < nd; ++d)
       if (!fixed[d]) sums[nb + 1] += dvolume[d];
   sums[nb] = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data());
+  if (net->num_splits() > 0) split_explicit_update(dt, sums);
   // this rank's share of the update's volumes; summed over ranks once per update
   for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
   update_sums[nb] += sums[nb];
@@ -1247,6 +1283,7 @@ void FixPipedomain::pre_reverse_forces()
       xu = xv;
     }
   }
+  split_corner_forces();
   // a void at a boundary pressure pushes the particles on its rim (the mean of its two pipes)
   const int nc = net->num_corners();
   for (int cn = 0; cn < nc; ++cn) {
@@ -1278,28 +1315,32 @@ void FixPipedomain::pre_reverse_forces()
 
 void FixPipedomain::fill_local()
 {
-  const int nd = net->num_domains();
-  const int n = local_pipes ? net->dom_first[nd] : nd;
+  // rows: every owned domain, and the split ones on rank 0; or every side here
+  const int nd = net->num_domains(), nr = num_rows();
+  const int nout = comm->me == 0 ? nr : nd;
+  const int n = local_pipes ? net->num_sides() : nout;
   if (n > nrows) {
     nrows = n;
     memory->destroy(rows);
     memory->create(rows, nrows, size_local_cols, "pipedomain:local");
   }
   if (!local_pipes) net->geometry(true);
-  for (int d = 0; d < nd; ++d) {
+  for (int d = 0; d < nr; ++d) {
     if (!local_pipes) {
+      if (d >= nout) break;
+      const bool split = d >= nd;
       double *r = rows[d];
-      r[0] = static_cast<double>(net->dom_id[d]);
+      r[0] = static_cast<double>(id_of_row(d));
       r[1] = pressure[d];
-      r[2] = net->dom_area[d];
-      r[3] = net->dom_cx[d];
-      r[4] = net->dom_cy[d];
+      r[2] = area_of(d);
+      r[3] = split ? net->split_cx[d - nd] : net->dom_cx[d];
+      r[4] = split ? net->split_cy[d - nd] : net->dom_cy[d];
       r[5] = inflow[d];
       continue;
     }
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
       double *r = rows[k];
-      r[0] = static_cast<double>(net->dom_id[d]);
+      r[0] = static_cast<double>(id_of_row(d));
       r[1] = static_cast<double>(net->side_other[k]);
       r[2] = net->side_void[k];
       r[3] = aperture[k];
@@ -1316,12 +1357,15 @@ double FixPipedomain::compute_vector(int n)
   // output between a rebuild (post_neighbor) and this step's pre_reverse: follow it first
   if (built_for.state != net->topology_version()) sync_state();
   const int nd = net->num_domains();
+  // split rows are counted on rank 0
+  const int nr = comm->me == 0 ? num_rows() : nd;
   if (n == STORED || n == PMIN || n == PMAX || n == PMEAN || n == NDOMAINS || n == BALANCE_ERROR) {
     double s[3] = {0.0, 0.0, 0.0}, mm[2] = {-INFINITY, -INFINITY};
-    for (int d = 0; d < nd; ++d) {
-      if (!fixed[d]) s[0] += net->dom_area[d] * storage[d] * pressure[d];
-      s[1] += net->dom_area[d] * pressure[d];
-      s[2] += net->dom_area[d];
+    for (int d = 0; d < nr; ++d) {
+      const double a = area_of(d);
+      if (!fixed[d]) s[0] += a * storage[d] * pressure[d];
+      s[1] += a * pressure[d];
+      s[2] += a;
       mm[0] = std::max(mm[0], -pressure[d]);
       mm[1] = std::max(mm[1], pressure[d]);
     }
@@ -1390,6 +1434,17 @@ double FixPipedomain::compute_vector(int n)
         inside = !inside;
     }
     if (inside) best = std::max(best, pressure[d]);
+  }
+  // split domains: their cycle at the last rebuild
+  for (int sp = 0; sp < net->num_splits(); ++sp) {
+    const auto &v = net->splits[sp];
+    const int n = static_cast<int>(v.x.size());
+    bool inside = false;
+    for (int k = 0, j = n - 1; k < n; j = k++)
+      if ((v.y[k] > m.y) != (v.y[j] > m.y) &&
+          m.x < v.x[k] + (m.y - v.y[k]) * (v.x[j] - v.x[k]) / (v.y[j] - v.y[k]))
+        inside = !inside;
+    if (inside) best = std::max(best, pressure[nd + sp]);
   }
   double all;
   MPI_Allreduce(&best, &all, 1, MPI_DOUBLE, MPI_MAX, world);

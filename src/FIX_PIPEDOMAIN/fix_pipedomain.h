@@ -25,6 +25,7 @@ FixStyle(pipedomain,FixPipedomain);
 #define LMP_FIX_PIPEDOMAIN_H
 
 #include "fix.h"
+#include "fix_pipedomain_network.h"
 
 #include "domain_halo.h"
 #include "linear_solver.h"
@@ -84,7 +85,8 @@ class FixPipedomain : public Fix {
   void restart(char *) override;
   double memory_usage() override;
 
-  // pressure of each owned domain, aligned with the compute's domain arrays
+  // pressure of each owned domain, aligned with the compute's domain arrays, then of each
+  // split domain (the same on every rank), aligned with its splits
   const std::vector<double> &domain_pressures() const { return pressure; }
 
  private:
@@ -301,7 +303,65 @@ class FixPipedomain : public Fix {
   double update_bound(double here);
   double table_lookup(int atom_index, std::int64_t id, int &hint) const;
   void fill_local();
+
+  // ---- split domains (fix_pipedomain_split.cpp): domains no rank holds whole. They are the
+  // rows nd .. nd + ns - 1 of every per-domain array (nd owned domains, ns split ones), with
+  // the same values on every rank; this rank holds their sides that leave its atoms, after
+  // the domains' sides (compute pipedomain/polygon). Whatever a domain sums over its sides, a
+  // split one sums over each rank's sides and then over the ranks; what a domain adds to a
+  // total, a split one adds on rank 0.
+  std::vector<int> row_first; // CSR over all rows: the domains', then the split ones' sides
+  int num_rows() const;
+  double area_of(int row) const;
+  std::int64_t id_of_row(int row) const;
+  int end_of_side(int row, int k) const; // the atom at the pipe's other end
+  // the storage coefficient of side k's material (a domain's is the mean over its sides)
+  double side_storage(int k) const;
+  std::vector<double> split_part; // scratch of the sums over the ranks
+  void sum_over_ranks(std::vector<double> &v);
+  void split_pressures_from_tables();
+  void split_storage();
+  double split_setup_bound();
+  void split_explicit_update(double dt, std::vector<double> &sums);
+  void split_corner_forces();
+  int split_anchoring(); // the split rows this rank learned are anchored
+  double split_diagonals(double dt_eff);
+  const double *assemble_with_split_rows(pipedomain::PressureSystemInput &in);
+  // rank 0's system input with the split rows appended, whole (their sides from every rank);
+  // the per-row arrays of all rows (row, storage, source, old and steady) are the fix's own
+  struct SplitRowsInput {
+    std::vector<int> first;
+    std::vector<double> cond, side_known, side_diag, volume;
+    std::vector<std::int64_t> side_row;
+  } split_input;
+  void broadcast_split_rows(std::vector<double> &v);
 };
+
+inline int FixPipedomain::num_rows() const
+{
+  return net->num_domains() + net->num_splits();
+}
+
+inline double FixPipedomain::area_of(int row) const
+{
+  const int nd = net->num_domains();
+  return row < nd ? net->dom_area[row] : net->split_area[row - nd];
+}
+
+inline std::int64_t FixPipedomain::id_of_row(int row) const
+{
+  const int nd = net->num_domains();
+  return row < nd ? net->dom_id[row] : net->splits[row - nd].id;
+}
+
+inline double FixPipedomain::side_storage(int k) const
+{
+  const int t = net->side_type[k];
+  const pipedomain::Storage &st =
+      t > 0 && t < static_cast<int>(storage_type.size()) && storage_type[t].ks > 0 ? storage_type[t]
+                                                                                   : storage_all;
+  return st.coefficient(law);
+}
 
 } // namespace LAMMPS_NS
 

@@ -36,7 +36,7 @@ FixPipedomain::Solver FixPipedomain::choose_solver(int explicit_substeps) const
 void FixPipedomain::exchange_shared(const std::vector<double> &value)
 {
   halo.exchange(value.data(), halo_value.data());
-  const int nside = net->dom_first[net->num_domains()];
+  const int nside = net->num_sides();
   side_value.assign(nside, 0.0);
   for (int k = 0; k < nside; ++k)
     if (side_halo[k] >= 0) side_value[k] = halo_value[side_halo[k]];
@@ -44,25 +44,30 @@ void FixPipedomain::exchange_shared(const std::vector<double> &value)
 
 // Free domains numbered contiguously per rank (rank order), by domain id within a rank so that
 // the system does not depend on the order of atoms (a restart gives the same matrix), and the
-// row across every side.
+// row across every side. The free split domains are rank 0's first rows, in their order: every
+// rank numbers them alike.
 void FixPipedomain::number_rows()
 {
-  const int nd = net->num_domains();
+  const int nd = net->num_domains(), nr = num_rows();
   std::vector<std::pair<std::int64_t, int>> free_ids;
   for (int d = 0; d < nd; ++d)
     if (!fixed[d]) free_ids.push_back({net->dom_id[d], d});
   std::sort(free_ids.begin(), free_ids.end());
+  dom_row.assign(nr, KNOWN_PRESSURE);
+  std::int64_t split_rows = 0;
+  for (int d = nd; d < nr; ++d)
+    if (!fixed[d]) dom_row[d] = split_rows++;
   std::int64_t nfree = static_cast<std::int64_t>(free_ids.size()), offset = 0;
+  if (comm->me == 0) nfree += split_rows;
   MPI_Exscan(&nfree, &offset, 1, MPI_INT64_T, MPI_SUM, world);
-  if (comm->me == 0) offset = 0;
-  dom_row.assign(nd, KNOWN_PRESSURE);
-  dom_value.assign(nd, -1.0);
+  if (comm->me == 0) offset = split_rows;
+  dom_value.assign(nr, -1.0);
   for (const auto &f : free_ids)
     dom_value[f.second] = static_cast<double>(dom_row[f.second] = offset++);
   exchange_shared(dom_value);
-  side_row.assign(net->dom_first[nd], KNOWN_PRESSURE);
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+  side_row.assign(net->num_sides(), KNOWN_PRESSURE);
+  for (int d = 0; d < nr; ++d)
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
       if (net->side_void[k]) continue;
       const std::int64_t across = other_local[k] >= 0 ? dom_row[other_local[k]]
                                                       : static_cast<std::int64_t>(side_value[k]);
@@ -71,25 +76,29 @@ void FixPipedomain::number_rows()
 }
 
 // Domains joined through pipes to a prescribed pressure (domain_anchoring.h): within each
-// rank by a graph search, across ranks by exchanging the flag until no rank adds one.
+// rank by a graph search, across ranks by exchanging the flag until no rank adds one. A split
+// domain is anchored where any rank's sides anchor it.
 void FixPipedomain::find_anchored()
 {
-  const int nd = net->num_domains();
-  anchored.assign(nd, 0);
-  for (int d = 0; d < nd; ++d) {
+  const int nr = num_rows();
+  anchored.assign(nr, 0);
+  for (int d = 0; d < nr; ++d) {
     anchored[d] = fixed[d];
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k)
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k)
       if (net->side_void[k] ? void_bc[k] >= 0 : side_row[k] == KNOWN_PRESSURE) anchored[d] = 1;
   }
+  split_anchoring();
   for (int round = 0;; ++round) {
-    spread_anchoring(nd, net->dom_first.data(), other_local.data(), anchored);
-    for (int d = 0; d < nd; ++d) dom_value[d] = anchored[d];
+    spread_anchoring(nr, row_first.data(), other_local.data(), anchored);
+    for (int d = 0; d < nr; ++d) dom_value[d] = anchored[d];
     exchange_shared(dom_value);
     int added = 0, added_all = 0;
-    for (int d = 0; d < nd; ++d)
-      for (int k = net->dom_first[d]; k < net->dom_first[d + 1] && !anchored[d]; ++k)
+    for (int d = 0; d < nr; ++d)
+      for (int k = row_first[d]; k < row_first[d + 1] && !anchored[d]; ++k)
         if (!net->side_void[k] && other_local[k] < 0 && side_value[k] > 0.5)
           anchored[d] = 1, ++added;
+    // a split row anchored by one rank's sides: the others spread from it in the next round
+    added += split_anchoring();
     MPI_Allreduce(&added, &added_all, 1, MPI_INT, MPI_SUM, world);
     if (added_all == 0) break;
   }
@@ -126,7 +135,7 @@ const std::vector<double> &FixPipedomain::fixed_substeps(double dtf, bool steady
 {
   std::vector<double> &parts = substep_lengths;
   parts.clear();
-  const bool history = history_valid && static_cast<int>(p_history.size()) == net->num_domains();
+  const bool history = history_valid && static_cast<int>(p_history.size()) == num_rows();
   if (order != 2 || steady) {
     parts.push_back(dtf);
   } else if (!history) {
@@ -159,7 +168,7 @@ void FixPipedomain::add_report(SolveReport &total, const SolveReport &one)
 // left off.
 void FixPipedomain::adaptive_bdf2(double dtf, SolveReport &total)
 {
-  const bool history = history_valid && static_cast<int>(p_history.size()) == net->num_domains();
+  const bool history = history_valid && static_cast<int>(p_history.size()) == num_rows();
   double h = history && dt_next > 0.0 ? dt_next : dtf / 256.0;
   double rest = dtf;
   int accepted = 0;
@@ -199,8 +208,8 @@ double FixPipedomain::bdf2_error_estimate(double dt)
   const double l2 = h * (h + h1) / ((h1 + h2) * h2);
   const double share = h / (h + bdf2(h / h1).a * (h + h1 + h2));
   double m[2] = {0.0, 0.0}; // the estimate, the largest pressure
-  const int nd = net->num_domains();
-  for (int d = 0; d < nd; ++d) {
+  const int nr = num_rows();
+  for (int d = 0; d < nr; ++d) {
     m[1] = std::max(m[1], std::fabs(pressure[d]));
     if (fixed[d]) continue;
     const double pred = l0 * p_before[d] + l1 * p_history[d] + l2 * p_history2[d];
@@ -213,13 +222,13 @@ double FixPipedomain::bdf2_error_estimate(double dt)
 // One implicit solve over dt (a part of the update's dtf) from the current pressures.
 bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
 {
-  const int nd = net->num_domains(), nside = net->dom_first[nd];
+  const int nd = net->num_domains(), nr = num_rows(), nside = net->num_sides();
   const int nb = static_cast<int>(conditions.size());
   // a steady row drops the storage term; a cluster cut off from every prescribed pressure
   // has no steady state and takes a backward-Euler step instead
-  steady_row.assign(nd, 0);
-  source.assign(nd, 0.0);
-  for (int d = 0; d < nd; ++d) {
+  steady_row.assign(nr, 0);
+  source.assign(nr, 0.0);
+  for (int d = 0; d < nr; ++d) {
     steady_row[d] = steady && anchored[d];
     if (inject_by[d] >= 0) source[d] = conditions[inject_by[d]].current * inject_share[d];
     if (law == UpdateLaw::CLASSIC && !steady_row[d]) source[d] -= dvolume[d] / dtf;
@@ -235,24 +244,26 @@ bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
   in.source = source.data();
   // BDF2 needs the pressures of the update before, from a transient step on this network
   TimeWeights w = backward_euler();
-  if (order == 2 && !steady && history_valid && static_cast<int>(p_history.size()) == nd &&
+  if (order == 2 && !steady && history_valid && static_cast<int>(p_history.size()) == nr &&
       bdf2_ratio_ok(dt / dt_history))
     w = bdf2(dt / dt_history);
   const double dt_eff = dt / w.a;
   p_before = pressure;
-  p_start.resize(nd);
-  for (int d = 0; d < nd; ++d)
+  p_start.resize(nr);
+  for (int d = 0; d < nr; ++d)
     p_start[d] = w.c == 0.0 ? pressure[d] : (w.b * pressure[d] - w.c * p_history[d]) / w.a;
   in.p_old = p_start.data();
   in.steady = steady_row.data();
   system_diagonal(in, dt_eff, diag);
+  if (nr > nd) split_diagonals(dt_eff);
   // across every side: the diagonal of a free domain, or the pressure of a known face
-  for (int d = 0; d < nd; ++d) dom_value[d] = fixed[d] ? pressure[d] : diag[d];
+  dom_value.resize(nr);
+  for (int d = 0; d < nr; ++d) dom_value[d] = fixed[d] ? pressure[d] : diag[d];
   exchange_shared(dom_value);
   side_known.assign(nside, 0.0);
   side_diag.assign(nside, 0.0);
-  for (int d = 0; d < nd; ++d)
-    for (int k = net->dom_first[d]; k < net->dom_first[d + 1]; ++k) {
+  for (int d = 0; d < nr; ++d)
+    for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
       const int o = other_local[k];
       if (net->side_void[k])
         side_known[k] = void_bc[k] >= 0 ? conditions[void_bc[k]].current : 0.0;
@@ -262,15 +273,17 @@ bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
         (side_row[k] == KNOWN_PRESSURE ? side_known[k] : side_diag[k]) = side_value[k];
     }
   in.side_known = side_known.data();
-  const PressureSystem &sys = assembler.assemble(in, dt_eff, diag, side_diag.data());
+  const double *sdiag = nr > nd ? assemble_with_split_rows(in) : side_diag.data();
+  const PressureSystem &sys = assembler.assemble(in, dt_eff, diag, sdiag);
   std::vector<double> y = sys.guess;
   last_solve = linear->solve(sys, y);
   unscale_solution(sys, y, pressure.data());
+  if (nr > nd) broadcast_split_rows(pressure);
   exchange_pressures();
   // adaptive BDF2: a sub-step over the error is undone (nothing was counted yet)
   last_estimate = -1.0;
   if (step_error > 0.0 && w.c != 0.0 && history2_valid &&
-      static_cast<int>(p_history2.size()) == nd) {
+      static_cast<int>(p_history2.size()) == nr) {
     last_estimate = bdf2_error_estimate(dt);
     if (last_estimate > step_error && dt > 1e-6 * dtf) {
       pressure = p_before;
@@ -285,10 +298,12 @@ bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
   for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
   // stored volume: what the scheme balances against the flows (for BDF2 that is
   // V S (a P^(n+1) - b P^n + c P^(n-1)), which telescopes to the stored volume plus half the
-  // last change; doc/solvers.md), and for a steady row the jump to its steady state
-  for (int d = 0; d < nd; ++d) {
+  // last change; doc/solvers.md), and for a steady row the jump to its steady state; split
+  // rows on rank 0
+  const int counted = comm->me == 0 ? nr : nd;
+  for (int d = 0; d < counted; ++d) {
     if (fixed[d]) continue;
-    const double vs = net->dom_area[d] * storage[d];
+    const double vs = area_of(d) * storage[d];
     if (steady_row[d]) {
       const double jump = vs * (pressure[d] - p_before[d]);
       update_sums[nb] += jump;
@@ -299,7 +314,7 @@ bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
     if (law == UpdateLaw::CLASSIC) update_sums[nb + 1] += dvolume[d] * dt / dtf;
   }
   // P^n and P^(n-1) for the next BDF2 step and its error estimate
-  history2_valid = history_valid && static_cast<int>(p_history.size()) == nd;
+  history2_valid = history_valid && static_cast<int>(p_history.size()) == nr;
   p_history2.swap(p_history);
   p_history.swap(p_before);
   dt_history2 = dt_history;

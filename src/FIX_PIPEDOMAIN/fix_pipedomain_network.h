@@ -57,6 +57,7 @@ class FixPipedomainNetwork : public Fix {
     LARGEST_DOMAIN,
     SMALLEST_VOID,
     INNER_EDGES,
+    SPLIT_DOMAINS,
     NOUTPUT
   };
 

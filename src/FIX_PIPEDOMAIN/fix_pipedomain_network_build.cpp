@@ -163,12 +163,14 @@ void FixPipedomainNetwork::rebuild()
     utils::logmesg(lmp,
                    "Pipe-domain network of compute {}: {} domains (largest {} vertices), {} voids "
                    "(smallest cavity {} vertices, void/vertices {}), {} pipes, {} boundary pipes, "
-                   "{} crossing pipes dropped\n",
+                   "{} crossing pipes dropped{}\n",
                    compute_id, static_cast<bigint>(global[DOMAINS]),
                    static_cast<bigint>(global[LARGEST_DOMAIN]), voids.size(),
                    static_cast<bigint>(global[SMALLEST_VOID]), rule.max_vertices,
                    static_cast<bigint>(global[PIPES]), static_cast<bigint>(global[BOUNDARY_PIPES]),
-                   static_cast<bigint>(global[DROPPED]));
+                   static_cast<bigint>(global[DROPPED]),
+                   splits.empty() ? ""
+                                  : fmt::format("; {} domains split over ranks", splits.size()));
 }
 
 // Every atom of the group this rank holds, owned or ghost, and the pipes among them: the bonds
@@ -440,6 +442,7 @@ void FixPipedomainNetwork::take(RankNetwork &&rn, const LocalGraph &lg)
   global[PIPES] = c.pipes;
   global[BOUNDARY_PIPES] = c.boundary_pipes;
   global[INNER_EDGES] = c.inner_edges;
+  global[SPLIT_DOMAINS] = static_cast<double>(splits.size());
   global[DROPPED] = c.dropped;
   global[LARGEST_DOMAIN] = c.largest_domain;
   global[VOIDS] = static_cast<double>(voids.size());

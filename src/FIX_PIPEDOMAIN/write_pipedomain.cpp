@@ -2,6 +2,7 @@
 
 #include "compute_pipedomain_polygon.h"
 #include "fix_pipedomain.h"
+#include "rank_exchange_mpi.h"
 #include "vtk_polydata.h"
 
 #include "atom.h"
@@ -52,16 +53,7 @@ void WritePipedomain::command(int narg, char **arg)
     for (int c = 0; c < 2; ++c)
       for (int k = 0; k < n; ++k) mine.push_back(x[net->side_atom[net->dom_first[d] + k]][c]);
   }
-  int nmine = static_cast<int>(mine.size());
-  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
-  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  std::vector<double> all;
-  if (comm->me == 0) {
-    for (int p = 1; p < comm->nprocs; ++p) displs[p] = displs[p - 1] + counts[p - 1];
-    all.resize(displs.back() + counts.back());
-  }
-  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-              0, world);
+  const std::vector<double> all = pipedomain::gather_on_root(world, mine);
   if (comm->me != 0) return;
 
   std::vector<pipedomain::VtkCell> domains, voids;
@@ -79,8 +71,11 @@ void WritePipedomain::command(int narg, char **arg)
     pipedomain::VtkCell c;
     c.x = net->splits[sp].x;
     c.y = net->splits[sp].y;
+    const std::size_t row = net->num_domains() + sp; // the fix's rows: domains, then splits
+    const double p = flow && row < flow->domain_pressures().size() ? flow->domain_pressures()[row]
+                                                                   : 0.0;
     c.fields = {static_cast<double>(net->splits[sp].id), 1.0, net->split_area[sp],
-                static_cast<double>(c.x.size()), 0.0};
+                static_cast<double>(c.x.size()), p};
     domains.push_back(std::move(c));
   }
   for (const auto &v : net->voids) {

@@ -206,16 +206,61 @@ namespace {
       stitched_half_edge.push_back(h);
     }
 
+    // The faces beside this rank's sides that it cannot close (they reach beyond its shell)
+    // and whose half-edge beside the side leaves another rank's atom and is not in the stitch
+    // yet: that half-edge is asked for, into the next stitch. Its face is then a void, or a
+    // domain another rank closed, which becomes split (demote_split_faces); either way its id
+    // reaches this rank. This rank's sides: every side of a domain anchored here, and the
+    // sides leaving its atoms of the faces it demoted.
+    void unresolved_faces_across(const std::unordered_set<std::uint64_t> &open_keys,
+                                 std::vector<OpenHalfEdge> &asked)
+    {
+      const HalfEdgeGraph &graph = *net.graph;
+      std::unordered_set<std::uint64_t> added;
+      for (int f = 0; f < net.faces.num_faces(); ++f) {
+        const bool split = f < static_cast<int>(demoted.size()) && demoted[f];
+        if (!split && !closed_domain(f)) continue;
+        if (!split && !g.seed[graph.origin(net.faces.cycle(f)[closed_face(f).key.start])])
+          continue; // not anchored here
+        for (int k = 0; k < net.faces.size(f); ++k) {
+          const int h = net.faces.cycle(f)[k], tw = HalfEdgeGraph::twin(h);
+          const int t = graph.origin(tw), u = graph.target(tw);
+          if ((split && !g.seed[u]) || g.seed[t]) continue; // not a side here; or sent already
+          const std::uint64_t key = pair_key(g.tag[t], g.tag[u]);
+          if (open_keys.count(key) || added.count(key)) continue;
+          int across = net.faces.face_of[tw];
+          if (across < 0) across = trace_face_from(net.faces, graph, g.complete, tw);
+          if (closed_domain(across)) continue;
+          const int w = graph.target(graph.next(tw));
+          added.insert(key);
+          asked.push_back(
+              {g.tag[t], g.tag[u], g.tag[w], g.x[t], g.y[t], g.x[u] - g.x[t], g.y[u] - g.y[t]});
+        }
+      }
+    }
+
+    // each half-edge once (several ranks may send it), the same on every rank
+    static void unique_records(std::vector<OpenHalfEdge> &rec)
+    {
+      auto less = [](const OpenHalfEdge &a, const OpenHalfEdge &b) {
+        return a.origin < b.origin || (a.origin == b.origin && a.target < b.target);
+      };
+      std::stable_sort(rec.begin(), rec.end(), less);
+      rec.erase(std::unique(rec.begin(), rec.end(),
+                            [](const OpenHalfEdge &a, const OpenHalfEdge &b) {
+                              return a.origin == b.origin && a.target == b.target;
+                            }),
+                rec.end());
+    }
+
     // A face this rank closed as a domain whose cycle other ranks could not hold (their open
     // half-edges lie on it): it is split, and its half-edges leaving the seeds here complete
     // the stitch. Every rank that closed it finds this, since each holds the whole cycle.
-    std::vector<OpenHalfEdge> demote_split_faces(const std::vector<OpenHalfEdge> &open,
+    std::vector<OpenHalfEdge> demote_split_faces(const std::unordered_set<std::uint64_t> &open_keys,
                                                  std::vector<CornerCandidate> &candidates)
     {
-      std::unordered_set<std::uint64_t> open_keys;
-      for (const OpenHalfEdge &r : open) open_keys.insert(pair_key(r.origin, r.target));
       const HalfEdgeGraph &graph = *net.graph;
-      demoted.assign(net.faces.num_faces(), 0);
+      demoted.resize(net.faces.num_faces(), 0);
       std::unordered_set<std::uint64_t> added; // a periodic image traces a face twice
       std::vector<OpenHalfEdge> more;
       for (int f = 0; f < net.faces.num_faces(); ++f) {
@@ -239,23 +284,35 @@ namespace {
 
     // The faces no rank can close alone are voids (cavities, the outer boundary, faces around
     // a periodic box) or split domains: every rank stitches the same cycles from all ranks'
-    // open half-edges. A chain that breaks is a face some rank closed as a domain: those ranks
-    // add its half-edges (demote_split_faces) and the faces are stitched again. The stitched
-    // faces are kept with the voids until their ids are given (separate_splits).
+    // open half-edges. Then, in rounds until no rank adds a record (one collective each;
+    // none in a build without split faces): a chain that breaks is a face some rank closed
+    // as a domain, and those ranks add its half-edges (demote_split_faces); a face beside a
+    // domain here that this rank cannot close is asked for (unresolved_faces_across). The
+    // stitched faces are kept with the voids until their ids are given (separate_splits).
     void stitch_voids()
     {
       std::vector<CornerCandidate> candidates;
       std::vector<OpenHalfEdge> mine = open_half_edges(candidates);
       std::vector<OpenHalfEdge> open = ex.gather(mine);
       std::vector<StitchedFace> stitched = stitch_faces(open);
-      const bool broken = std::any_of(stitched.begin(), stitched.end(), [](const StitchedFace &f) {
-        return !f.closed;
-      });
-      if (broken) { // the same on every rank: the same records
-        const std::vector<OpenHalfEdge> more = demote_split_faces(open, candidates);
-        mine.insert(mine.end(), more.begin(), more.end());
-        std::vector<OpenHalfEdge> all_more = ex.gather(more);
-        open.insert(open.end(), all_more.begin(), all_more.end());
+      demoted.assign(net.faces.num_faces(), 0);
+      for (;;) {
+        const bool broken =
+            std::any_of(stitched.begin(), stitched.end(), [](const StitchedFace &f) {
+              return !f.closed;
+            });
+        std::unordered_set<std::uint64_t> open_keys;
+        for (const OpenHalfEdge &r : open) open_keys.insert(pair_key(r.origin, r.target));
+        std::vector<OpenHalfEdge> add;
+        if (broken) add = demote_split_faces(open_keys, candidates);
+        mine.insert(mine.end(), add.begin(), add.end());
+        unresolved_faces_across(open_keys, add);
+        std::int64_t any = add.empty() ? 0 : 1;
+        ex.max(&any, 1);
+        if (!any) break;
+        std::vector<OpenHalfEdge> all_add = ex.gather(add);
+        open.insert(open.end(), all_add.begin(), all_add.end());
+        unique_records(open);
         stitched = stitch_faces(open);
       }
       for (const auto &s : stitched) {

@@ -32,4 +32,21 @@ std::vector<OpenHalfEdge> MpiExchange::gather(const std::vector<OpenHalfEdge> &m
   return every;
 }
 
+std::vector<double> gather_on_root(MPI_Comm comm, const std::vector<double> &mine)
+{
+  int me = 0, np = 1, n = static_cast<int>(mine.size());
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &np);
+  std::vector<int> counts(np), displs(np, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  std::vector<double> all;
+  if (me == 0) {
+    for (int p = 1; p < np; ++p) displs[p] = displs[p - 1] + counts[p - 1];
+    all.resize(displs.back() + counts.back());
+  }
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
+              comm);
+  return all;
+}
+
 } // namespace pipedomain

@@ -10,6 +10,10 @@
 
 namespace pipedomain {
 
+// every rank's values concatenated in rank order on rank 0 (empty elsewhere); collective.
+// For what one rank writes or assembles (VTK files, the split domains' rows).
+std::vector<double> gather_on_root(MPI_Comm comm, const std::vector<double> &mine);
+
 class MpiExchange : public RankExchange {
  public:
   explicit MpiExchange(MPI_Comm comm) : comm(comm) {}
