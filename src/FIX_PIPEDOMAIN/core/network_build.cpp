@@ -211,32 +211,38 @@ namespace {
     // yet: that half-edge is asked for, into the next stitch. Its face is then a void, or a
     // domain another rank closed, which becomes split (demote_split_faces); either way its id
     // reaches this rank. This rank's sides: every side of a domain anchored here, and the
-    // sides leaving its atoms of the faces it demoted.
+    // sides leaving its atoms of the faces it demoted. Such a half-edge leaves a ghost, so
+    // only the ghosts' half-edges are looked at.
     void unresolved_faces_across(const std::unordered_set<std::uint64_t> &open_keys,
                                  std::vector<OpenHalfEdge> &asked)
     {
       const HalfEdgeGraph &graph = *net.graph;
-      std::unordered_set<std::uint64_t> added;
-      for (int f = 0; f < net.faces.num_faces(); ++f) {
-        const bool split = f < static_cast<int>(demoted.size()) && demoted[f];
-        if (!split && !closed_domain(f)) continue;
-        if (!split && !g.seed[graph.origin(net.faces.cycle(f)[closed_face(f).key.start])])
-          continue; // not anchored here
-        for (int k = 0; k < net.faces.size(f); ++k) {
-          const int h = net.faces.cycle(f)[k], tw = HalfEdgeGraph::twin(h);
-          const int t = graph.origin(tw), u = graph.target(tw);
-          if ((split && !g.seed[u]) || g.seed[t]) continue; // not a side here; or sent already
+      for (int t = 0; t < g.num_vertices(); ++t) {
+        if (g.seed[t]) continue;
+        const int *out = graph.outgoing(t);
+        for (int q = 0; q < graph.degree(t); ++q) {
+          const int tw = out[q], u = graph.target(tw);
+          const int f = net.faces.face_of[HalfEdgeGraph::twin(tw)]; // the side u -> t's face
+          if (f < 0) continue;
+          const bool split = f < static_cast<int>(demoted.size()) && demoted[f];
+          if (split ? !g.seed[u] : !side_of_anchored_domain(f)) continue;
           const std::uint64_t key = pair_key(g.tag[t], g.tag[u]);
-          if (open_keys.count(key) || added.count(key)) continue;
+          if (open_keys.count(key)) continue;
           int across = net.faces.face_of[tw];
           if (across < 0) across = trace_face_from(net.faces, graph, g.complete, tw);
           if (closed_domain(across)) continue;
           const int w = graph.target(graph.next(tw));
-          added.insert(key);
           asked.push_back(
               {g.tag[t], g.tag[u], g.tag[w], g.x[t], g.y[t], g.x[u] - g.x[t], g.y[u] - g.y[t]});
         }
       }
+    }
+
+    // a domain closed here and anchored at a seed (owned here)
+    bool side_of_anchored_domain(int f)
+    {
+      return closed_domain(f) &&
+             g.seed[net.graph->origin(net.faces.cycle(f)[closed_face(f).key.start])];
     }
 
     // each half-edge once (several ranks may send it), the same on every rank
