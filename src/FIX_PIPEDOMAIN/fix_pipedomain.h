@@ -325,7 +325,7 @@ class FixPipedomain : public Fix {
   void split_explicit_update(double dt, std::vector<double> &sums);
   void split_corner_forces();
   int split_anchoring(); // the split rows this rank learned are anchored
-  double split_diagonals(double dt_eff);
+  void split_diagonals(double dt_eff);
   const double *assemble_with_split_rows(pipedomain::PressureSystemInput &in);
   // rank 0's system input with the split rows appended, whole (their sides from every rank);
   // the per-row arrays of all rows (row, storage, source, old and steady) are the fix's own

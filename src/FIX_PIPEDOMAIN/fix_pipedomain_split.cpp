@@ -150,7 +150,7 @@ int FixPipedomain::split_anchoring()
 }
 
 // The split rows' diagonals (system_diagonal's, from every rank's sides), on every rank
-double FixPipedomain::split_diagonals(double dt_eff)
+void FixPipedomain::split_diagonals(double dt_eff)
 {
   const int nd = net->num_domains(), ns = net->num_splits();
   diag.resize(nd + ns);
@@ -158,14 +158,11 @@ double FixPipedomain::split_diagonals(double dt_eff)
   for (int s = 0; s < ns; ++s)
     for (int k = row_first[nd + s]; k < row_first[nd + s + 1]; ++k) split_part[s] += cond[k];
   sum_over_ranks(split_part);
-  double largest = 0.0;
   for (int s = 0; s < ns; ++s) {
     const int d = nd + s;
     diag[d] = fixed[d] ? 0.0
                        : (steady_row[d] ? 0.0 : area_of(d) * storage[d] / dt_eff) + split_part[s];
-    largest = std::max(largest, diag[d]);
   }
-  return largest;
 }
 
 // Rank 0 assembles the split rows whole: every rank's sides of them (conductance, row and
