@@ -5,8 +5,9 @@
 # picture times, per seed and rank count. Not a test; ~16 minutes on 2 cores for 3 seeds,
 # ~25 minutes for the 10 of doc/tunnel.md (./run_ranks.sh 1 2 3 4 5 6 7 8 9 10).
 #   ./run_ranks.sh [seeds...]      (default 1 2 3; writes ranks/ and prints ranks/ranks.txt)
-# A 2-rank run that stops because a domain merged by cracks outgrew the ghost shell is run
-# again with the cutoff doubled (3 m), and its log says so (seed 10 needs it).
+# A 2-rank run that stops with an error naming the ghost shell is run again with the cutoff
+# doubled (3 m), and its log says so. Earlier code needed it for seed 10, whose merged
+# domains outgrew the shell; such domains are now split over the ranks.
 set -euo pipefail
 cd "$(dirname "$0")"
 LMP=../../../build/lmp_pipedomain
