@@ -254,24 +254,27 @@ std::string packing_with_hole()
   return path;
 }
 
-void expect_split_flow_like_one_rank(const std::string &solver_one, const std::string &solver_all,
-                                     double tol)
+bool one_rank()
 {
   int np = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &np);
+  return np == 1;
+}
+
+void expect_split_flow_like_one_rank(const std::string &solver_one, const std::string &solver_all,
+                                     double tol)
+{
   double psplit = 0.0, balance = 0.0, stored = 0.0;
   const Agreement a = agreement_with_one_rank(
       packing_with_hole(), solver_one, solver_all, " void/vertices 1000", [&](LammpsSession &all) {
-        EXPECT_EQ(network(all)->num_splits(), np > 1 ? 1 : 0);
-        if (np > 1) psplit = flow_fix(all)->domain_pressures()[network(all)->num_domains()];
+        ASSERT_EQ(network(all)->num_splits(), 1);
+        psplit = flow_fix(all)->domain_pressures()[network(all)->num_domains()];
         balance = all.eval("f_flow[4]");
         stored = all.eval("f_flow[1]");
       });
   EXPECT_GT(a.moved, 1e-12); // the fluid pushed the particles
   EXPECT_GT(a.pmax, 1e5);
-  if (np > 1) {
-    EXPECT_GT(psplit, 1e3); // the fluid reached the split domain
-  }
+  EXPECT_GT(psplit, 1e3); // the fluid reached the split domain
   EXPECT_LT(a.dp, tol * a.pmax);
   EXPECT_LT(a.dx, tol * a.moved);
   EXPECT_NEAR(balance, 0.0, 1e-10 * stored);
@@ -281,11 +284,13 @@ void expect_split_flow_like_one_rank(const std::string &solver_one, const std::s
 
 TEST(MpiFlow, SplitDomainExplicitGivesTheOneRankRun)
 {
+  if (one_rank()) GTEST_SKIP() << "one rank holds every domain: nothing is split";
   expect_split_flow_like_one_rank("", "", 1e-12);
 }
 
 TEST(MpiFlow, SplitDomainImplicitGivesTheOneRankRunToTheTolerance)
 {
+  if (one_rank()) GTEST_SKIP() << "one rank holds every domain: nothing is split";
   expect_split_flow_like_one_rank("solver implicit linear eigen", "solver implicit tolerance 1e-13",
                                   1e-10);
 }
@@ -294,6 +299,7 @@ TEST(MpiFlow, SplitDomainImplicitGivesTheOneRankRunToTheTolerance)
 // domain's pressure and BDF2 history come back by id from its vertices' tables
 TEST(MpiFlow, SplitDomainRestartContinuesTheRun)
 {
+  if (one_rank()) GTEST_SKIP() << "one rank holds every domain: nothing is split";
   const double d =
       restart_difference(packing_with_hole(), "split.restart", "", " void/vertices 1000");
   EXPECT_LT(d, 1e-12);

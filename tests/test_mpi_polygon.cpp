@@ -165,6 +165,9 @@ TEST(MpiPolygon, BondsStoredTwiceOnManyRanksGiveTheSameNetwork)
 // atoms without a rebuild.
 TEST(MpiPolygon, DomainLargerThanTheShellIsSplitOverRanks)
 {
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (ranks == 1) GTEST_SKIP() << "one rank holds every domain: nothing is split";
   const std::string data = shared_packing("hole.data", 0.5, 0.4, 5);
   auto scene = [&](LammpsSession &s) {
     s.cmds(data_scene(data, "s s p", 0.15)); // shrink-wrapped: the drift stays in the box
@@ -197,10 +200,8 @@ TEST(MpiPolygon, DomainLargerThanTheShellIsSplitOverRanks)
 
   LammpsSession all;
   scene(all);
-  int np = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
-  EXPECT_EQ(network(all)->num_splits(), np > 1 ? 1 : 0);
-  EXPECT_EQ(all.eval("c_net[13]"), np > 1 ? 1.0 : 0.0); // output 13: the split domains
+  EXPECT_EQ(network(all)->num_splits(), 1);
+  EXPECT_EQ(all.eval("c_net[13]"), 1.0); // output 13: the split domains
   expect_same(all_domains(network(all), MPI_COMM_WORLD), ref0);
   for (int c = 0; c < 4; ++c)
     EXPECT_EQ(all.eval("c_net[" + std::to_string(c + 1) + "]"), counts[c])

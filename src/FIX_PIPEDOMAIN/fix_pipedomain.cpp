@@ -465,8 +465,7 @@ void FixPipedomain::init()
 void FixPipedomain::apply_conditions()
 {
   for (auto &c : conditions) c.current = value_of(c);
-  const int nr = std::min(num_rows(), static_cast<int>(fixed.size()));
-  for (int d = 0; d < nr; ++d)
+  for (std::size_t d = 0; d < fixed.size(); ++d)
     if (fixed[d]) pressure[d] = conditions[fixed_by[d]].current;
 }
 
@@ -568,7 +567,7 @@ void FixPipedomain::fluid_update()
       std::isfinite(bound) ? std::max(1, static_cast<int>(std::ceil(dtf / (safety * bound)))) : 1;
   used = choose_solver(nexp);
   substeps = used == EXPLICIT ? nexp : 1;
-  const int nd = net->num_domains(), nr = num_rows();
+  const int nr = num_rows();
   // the classic law's dV per sub-step: the change of the area since the last update
   if (law == UpdateLaw::CLASSIC)
     for (int d = 0; d < nr; ++d) {
@@ -590,9 +589,8 @@ void FixPipedomain::fluid_update()
     implicit_update(dtf, used == STEADY);
   }
   // one global sum per update
-  for (int d = 0; d < nr; ++d)
-    if ((d < nd || comm->me == 0) && (!std::isfinite(pressure[d]) || !std::isfinite(area_of(d))))
-      update_sums[nb + 3] += 1.0;
+  for (int d = 0; d < counted_rows(); ++d)
+    if (!std::isfinite(pressure[d]) || !std::isfinite(area_of(d))) update_sums[nb + 3] += 1.0;
   update_sums[nb + 4] = capped_here;
   std::vector<double> all(nb + 5);
   MPI_Allreduce(update_sums.data(), all.data(), nb + 5, MPI_DOUBLE, MPI_SUM, world);
@@ -779,19 +777,16 @@ void FixPipedomain::classify_sides()
   }
   if (nr > nd) split_storage();
   for (int d = 0; d < nr; ++d) {
-    const bool split = d >= nd;
-    const double cx = split ? net->split_cx[d - nd] : net->dom_cx[d];
-    const double cy = split ? net->split_cy[d - nd] : net->dom_cy[d];
     for (std::size_t b = 0; b < conditions.size(); ++b) {
       const auto &c = conditions[b];
       Region *r = compat::find_region(domain, c.region);
-      if (c.kind == BC_VOID || !r->match(cx, cy, 0.0)) continue;
+      if (c.kind == BC_VOID || !r->match(cx_of(d), cy_of(d), 0.0)) continue;
       if (c.kind == BC_DOMAIN && !fixed[d]) {
         fixed[d] = 1;
         fixed_by[d] = static_cast<int>(b);
       } else if (c.kind == BC_INJECT && inject_by[d] < 0) {
         inject_by[d] = static_cast<int>(b);
-        if (!split || comm->me == 0) region_area[b] += area_of(d);
+        if (d < counted_rows()) region_area[b] += area_of(d);
       }
     }
   }
@@ -829,11 +824,11 @@ void FixPipedomain::classify_sides()
 // one holds nothing: a region that catches 2 of 257 boundary domains is then seen at once.
 void FixPipedomain::report_conditions()
 {
-  const int nd = net->num_domains(), nr = num_rows(), nb = static_cast<int>(conditions.size());
+  const int nr = num_rows(), nb = static_cast<int>(conditions.size());
   // per condition its domains or void sides; then all void sides and the impermeable ones
   std::vector<double> hits(nb + 2, 0.0), all_hits(nb + 2, 0.0);
   for (int d = 0; d < nr; ++d) {
-    const bool counted = d < nd || comm->me == 0;
+    const bool counted = d < counted_rows();
     if (fixed_by[d] >= 0 && counted) hits[fixed_by[d]] += 1.0;
     if (inject_by[d] >= 0 && counted) hits[inject_by[d]] += 1.0;
     for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
@@ -1139,7 +1134,7 @@ void FixPipedomain::restore_history()
       found_split[d - nd] = p_history[d];
   }
   if (nr > nd) {
-    MPI_Allreduce(MPI_IN_PLACE, found_split.data(), nr - nd, MPI_DOUBLE, MPI_MAX, world);
+    max_over_ranks(found_split);
     for (int s = 0; s < nr - nd; ++s) {
       p_history[nd + s] = found_split[s];
       missing += comm->me == 0 && !std::isfinite(found_split[s]);
@@ -1212,7 +1207,7 @@ double FixPipedomain::measure_flows(std::vector<double> &sums, bool bound)
   for (int d = nd; d < nr; ++d) sides(d, split_part[2 * (d - nd)], split_part[2 * (d - nd) + 1]);
   sum_over_ranks(split_part);
   for (int d = nd; d < nr; ++d)
-    finish(d, split_part[2 * (d - nd)], split_part[2 * (d - nd) + 1], comm->me == 0);
+    finish(d, split_part[2 * (d - nd)], split_part[2 * (d - nd) + 1], d < counted_rows());
   return dt_here;
 }
 
@@ -1316,8 +1311,7 @@ void FixPipedomain::pre_reverse_forces()
 void FixPipedomain::fill_local()
 {
   // rows: every owned domain, and the split ones on rank 0; or every side here
-  const int nd = net->num_domains(), nr = num_rows();
-  const int nout = comm->me == 0 ? nr : nd;
+  const int nr = num_rows(), nout = counted_rows();
   const int n = local_pipes ? net->num_sides() : nout;
   if (n > nrows) {
     nrows = n;
@@ -1328,13 +1322,12 @@ void FixPipedomain::fill_local()
   for (int d = 0; d < nr; ++d) {
     if (!local_pipes) {
       if (d >= nout) break;
-      const bool split = d >= nd;
       double *r = rows[d];
       r[0] = static_cast<double>(id_of_row(d));
       r[1] = pressure[d];
       r[2] = area_of(d);
-      r[3] = split ? net->split_cx[d - nd] : net->dom_cx[d];
-      r[4] = split ? net->split_cy[d - nd] : net->dom_cy[d];
+      r[3] = cx_of(d);
+      r[4] = cy_of(d);
       r[5] = inflow[d];
       continue;
     }
@@ -1357,8 +1350,7 @@ double FixPipedomain::compute_vector(int n)
   // output between a rebuild (post_neighbor) and this step's pre_reverse: follow it first
   if (built_for.state != net->topology_version()) sync_state();
   const int nd = net->num_domains();
-  // split rows are counted on rank 0
-  const int nr = comm->me == 0 ? num_rows() : nd;
+  const int nr = counted_rows();
   if (n == STORED || n == PMIN || n == PMAX || n == PMEAN || n == NDOMAINS || n == BALANCE_ERROR) {
     double s[3] = {0.0, 0.0, 0.0}, mm[2] = {-INFINITY, -INFINITY};
     for (int d = 0; d < nr; ++d) {
@@ -1426,25 +1418,27 @@ double FixPipedomain::compute_vector(int n)
   double **x = atom->x;
   double best = -INFINITY;
   for (int d = 0; d < nd; ++d) {
-    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
-    bool inside = false;
-    for (int k = k0; k < k1; ++k) {
-      const double *a = x[net->side_atom[k]], *c = x[net->side_atom[k + 1 < k1 ? k + 1 : k0]];
-      if ((a[1] > m.y) != (c[1] > m.y) && m.x < a[0] + (m.y - a[1]) * (c[0] - a[0]) / (c[1] - a[1]))
-        inside = !inside;
-    }
-    if (inside) best = std::max(best, pressure[d]);
+    const int *vat = net->side_atom.data() + net->dom_first[d];
+    auto vx = [&](int k) {
+      return x[vat[k]][0];
+    };
+    auto vy = [&](int k) {
+      return x[vat[k]][1];
+    };
+    if (contains_point(net->dom_first[d + 1] - net->dom_first[d], vx, vy, m.x, m.y))
+      best = std::max(best, pressure[d]);
   }
   // split domains: their cycle at the last rebuild
   for (int sp = 0; sp < net->num_splits(); ++sp) {
     const auto &v = net->splits[sp];
-    const int n = static_cast<int>(v.x.size());
-    bool inside = false;
-    for (int k = 0, j = n - 1; k < n; j = k++)
-      if ((v.y[k] > m.y) != (v.y[j] > m.y) &&
-          m.x < v.x[k] + (m.y - v.y[k]) * (v.x[j] - v.x[k]) / (v.y[j] - v.y[k]))
-        inside = !inside;
-    if (inside) best = std::max(best, pressure[nd + sp]);
+    auto vx = [&](int k) {
+      return v.x[k];
+    };
+    auto vy = [&](int k) {
+      return v.y[k];
+    };
+    if (contains_point(static_cast<int>(v.x.size()), vx, vy, m.x, m.y))
+      best = std::max(best, pressure[nd + sp]);
   }
   double all;
   MPI_Allreduce(&best, &all, 1, MPI_DOUBLE, MPI_MAX, world);

@@ -27,6 +27,8 @@ FixStyle(pipedomain,FixPipedomain);
 #include "fix.h"
 #include "fix_pipedomain_network.h"
 
+#include "comm.h"
+
 #include "domain_halo.h"
 #include "linear_solver.h"
 #include "pressure_update.h"
@@ -313,12 +315,17 @@ class FixPipedomain : public Fix {
   std::vector<int> row_first; // CSR over all rows: the domains', then the split ones' sides
   int num_rows() const;
   double area_of(int row) const;
+  double cx_of(int row) const;
+  double cy_of(int row) const;
   std::int64_t id_of_row(int row) const;
+  // the rows this rank adds to totals: its domains, and on rank 0 the split ones too
+  int counted_rows() const;
   int end_of_side(int row, int k) const; // the atom at the pipe's other end
   // the storage coefficient of side k's material (a domain's is the mean over its sides)
   double side_storage(int k) const;
   std::vector<double> split_part; // scratch of the sums over the ranks
   void sum_over_ranks(std::vector<double> &v);
+  void max_over_ranks(std::vector<double> &v);
   void split_pressures_from_tables();
   void split_storage();
   double split_setup_bound();
@@ -346,6 +353,23 @@ inline double FixPipedomain::area_of(int row) const
 {
   const int nd = net->num_domains();
   return row < nd ? net->dom_area[row] : net->split_area[row - nd];
+}
+
+inline double FixPipedomain::cx_of(int row) const
+{
+  const int nd = net->num_domains();
+  return row < nd ? net->dom_cx[row] : net->split_cx[row - nd];
+}
+
+inline double FixPipedomain::cy_of(int row) const
+{
+  const int nd = net->num_domains();
+  return row < nd ? net->dom_cy[row] : net->split_cy[row - nd];
+}
+
+inline int FixPipedomain::counted_rows() const
+{
+  return comm->me == 0 ? num_rows() : net->num_domains();
 }
 
 inline std::int64_t FixPipedomain::id_of_row(int row) const

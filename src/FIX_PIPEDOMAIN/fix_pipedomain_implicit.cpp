@@ -300,8 +300,7 @@ bool FixPipedomain::implicit_solve(double dt, double dtf, bool steady)
   // V S (a P^(n+1) - b P^n + c P^(n-1)), which telescopes to the stored volume plus half the
   // last change; doc/solvers.md), and for a steady row the jump to its steady state; split
   // rows on rank 0
-  const int counted = comm->me == 0 ? nr : nd;
-  for (int d = 0; d < counted; ++d) {
+  for (int d = 0; d < counted_rows(); ++d) {
     if (fixed[d]) continue;
     const double vs = area_of(d) * storage[d];
     if (steady_row[d]) {

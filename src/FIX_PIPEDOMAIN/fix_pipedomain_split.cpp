@@ -28,6 +28,12 @@ void FixPipedomain::sum_over_ranks(std::vector<double> &v)
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, world);
 }
 
+// a split row's value where some rank found it (the others hold -inf): the same everywhere
+void FixPipedomain::max_over_ranks(std::vector<double> &v)
+{
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, world);
+}
+
 // After a rebuild: a split domain's pressure by id from the tables of its vertices here, the
 // same on every rank that finds it; a new one starts at the mean of what all its vertices
 // knew, as a new domain does.
@@ -48,7 +54,7 @@ void FixPipedomain::split_pressures_from_tables()
       }
     }
   }
-  MPI_Allreduce(MPI_IN_PLACE, found.data(), ns, MPI_DOUBLE, MPI_MAX, world);
+  max_over_ranks(found);
   sum_over_ranks(split_part);
   for (int s = 0; s < ns; ++s) {
     if (std::isfinite(found[s]))

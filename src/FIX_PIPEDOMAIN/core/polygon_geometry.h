@@ -32,6 +32,19 @@ struct PolygonArea {
 };
 PolygonArea polygon_area(std::size_t n, const double *x, const double *y);
 
+// Whether (px, py) lies inside a polygon of n vertices, by the even-odd rule; vx(k), vy(k)
+// give vertex k. Each side k -> k + 1 is tested from vertex k.
+template <class X, class Y> bool contains_point(int n, X vx, Y vy, double px, double py)
+{
+  bool inside = false;
+  for (int k = 0; k < n; ++k) {
+    const int j = k + 1 < n ? k + 1 : 0;
+    const double ax = vx(k), ay = vy(k), cx = vx(j), cy = vy(j);
+    if ((ay > py) != (cy > py) && px < ax + (py - ay) * (cx - ax) / (cy - ay)) inside = !inside;
+  }
+  return inside;
+}
+
 } // namespace pipedomain
 
 #endif
