@@ -2,6 +2,7 @@
 // elastic constants of the bonded hexagonal lattice.
 #include "lammps_session.h"
 #include "pipedomain_flow_scenes.h" // tmp()
+#include "thrown_disk_scene.h"
 
 #include "atom.h"
 #include "bond.h"
@@ -397,4 +398,42 @@ TEST(BondParallel, RestartWrittenBetweenNeighbourBuildsContinuesTheRun)
   }
   EXPECT_GT(moved, 0.0);
   EXPECT_EQ(worst, 0.0) << "moved " << moved;
+}
+
+// A broken bond whose disks drift apart farther than the ghost cutoff leaves LAMMPS's bond
+// list (else LAMMPS stops at "Bond atoms missing" on several ranks), and its break is still
+// counted and listed, after a restart too; a new bond between the same disks starts intact
+// while the old break stays on record.
+TEST(BondParallel, BrokenBondBeyondTheCutoffLeavesTheListAndKeepsItsRecord)
+{
+  const std::string file = flow_scene::tmp("thrown.restart");
+  LammpsSession s;
+  thrown_disk::build(s);
+  s.cmd("run 10");
+  const thrown_disk::BrokenCounts before = thrown_disk::broken_counts(s);
+  EXPECT_EQ(before.bonds, 2.0); // broken, still listed: the disks are 2 mm apart
+  EXPECT_EQ(before.tensile, 1.0);
+  EXPECT_EQ(before.detached, 0.0);
+  s.cmd("run 5000"); // 1 m from disk 2
+  const double gap = s.eval("x[3]-x[2]");
+  EXPECT_GT(gap, 0.9);
+  EXPECT_GT(before.step, 0.0);
+  thrown_disk::expect_detached_break(thrown_disk::broken_counts(s), before.step);
+  s.cmd("write_restart " + file);
+
+  LammpsSession r;
+  r.cmds({"comm_modify vel yes", "read_restart " + file, "pair_style zero 0.1", "pair_coeff * *"});
+  r.cmds(thrown_disk::counting_computes());
+  r.cmd("run 0");
+  thrown_disk::expect_detached_break(thrown_disk::broken_counts(r), before.step);
+
+  // disk 3 back in contact with disk 2 and bonded anew
+  r.cmds({"set atom 3 x -0.25 y 0", "create_bonds/contact all btype 1 tol 1e-6", "run 0"});
+  const thrown_disk::BrokenCounts rebonded = thrown_disk::broken_counts(r);
+  EXPECT_EQ(rebonded.bonds, 2.0);
+  EXPECT_EQ(rebonded.intact, 2.0);
+  EXPECT_EQ(rebonded.tensile, 1.0);
+  EXPECT_EQ(rebonded.detached, 1.0);
+  EXPECT_EQ(rebonded.listed, 1.0);
+  EXPECT_EQ(rebonded.step, before.step);
 }

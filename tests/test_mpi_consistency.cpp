@@ -3,6 +3,7 @@
 #include "disk_packing.h"
 #include "lammps_session.h"
 #include "mpi_workdir.h"
+#include "thrown_disk_scene.h"
 
 #include "library.h"
 
@@ -192,3 +193,18 @@ TEST_P(MpiConsistency, RestartContinuesTheUninterruptedRun)
 }
 
 INSTANTIATE_TEST_SUITE_P(BondsOnlyAndWithContacts, MpiConsistency, ::testing::Values(false, true));
+
+// The thrown disk of the serial test crosses from rank 0 into rank 1 (and on 4 ranks the
+// ranks above them) while its broken bond's partner stays behind: beyond the ghost cutoff
+// LAMMPS would stop with "Bond atoms missing" unless the broken bond has left the bond list.
+// The run goes on, and the counts are those of one rank: one bond intact, one broken in
+// tension, listed once with its partner and the step it broke.
+TEST(MpiBrokenBonds, BrokenBondBeyondTheGhostCutoffEndsNoRun)
+{
+  LammpsSession s;
+  thrown_disk::build(s);
+  s.cmd("run 5010"); // one run: LAMMPS 2021 re-checks for broken bonds only when a run starts
+  EXPECT_GT(s.eval("x[3]"), 0.5); // on another rank than its partner, 1 m away
+  // broken in the first step: 0.2 mm against 2.5 um to break
+  thrown_disk::expect_detached_break(thrown_disk::broken_counts(s), 1.0);
+}

@@ -50,7 +50,7 @@ ComputeBondParallel::ComputeBondParallel(LAMMPS *lmp, int narg, char **arg) :
   }
 
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 6;
   extvector = 1;
   vector = counts;
   if (!values.empty()) {
@@ -71,37 +71,47 @@ void ComputeBondParallel::init()
   if (!bond) error->all(FLERR, "Compute bond/parallel requires bond_style parallel");
 }
 
+// Every bond of owned atom i: the slots of its bond list, then the break records detached
+// from it (broken bonds whose atoms drifted apart, doc/compute_bond_parallel.rst). rec is the
+// slot's own record, or null where it has none.
+template <typename Visit> void ComputeBondParallel::each_bond(int i, Visit &&visit)
+{
+  FixBondParallelState *st = bond->state_fix(); // exists once a run initialised the style
+  for (int m = 0; m < atom->num_bond[i]; m++) {
+    const double *rec = st ? st->raw(i, m) : nullptr;
+    const tagint partner = atom->bond_atom[i][m];
+    if (rec && rec[Rec::PARTNER] != static_cast<double>(partner)) rec = nullptr;
+    visit(BondView{m, partner, atom->bond_type[i][m], rec});
+  }
+  if (!st) return;
+  for (int k = atom->num_bond[i]; k < st->slots(); k++)
+    if (st->detached(i, k)) {
+      const double *rec = st->raw(i, k);
+      visit(BondView{-1, static_cast<tagint>(-rec[Rec::PARTNER]), 0, rec});
+    }
+}
+
 void ComputeBondParallel::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  double local[5] = {0, 0, 0, 0, 0}; // intact, tensile, shear, broken otherwise, total
-  // the state fix exists once the first run has initialised the bond style
-  FixBondParallelState *st = bond->state_fix();
+  // intact, tensile, shear, broken otherwise, total, of them detached from the bond list
+  double local[6] = {0, 0, 0, 0, 0, 0};
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    for (int m = 0; m < atom->num_bond[i]; m++) {
+    each_bond(i, [&](const BondView &b) {
       local[4] += 1;
-      if (atom->bond_type[i][m] > 0) {
-        local[0] += 1;
-        continue;
-      }
-      const int status = st ? static_cast<int>(st->raw(i, m)[Rec::STATUS]) : 0;
-      if (status == 1)
-        local[1] += 1;
-      else if (status == 2)
-        local[2] += 1;
-      else
-        local[3] += 1;
-    }
+      const int status = b.rec ? static_cast<int>(b.rec[Rec::STATUS]) : 0;
+      local[b.type > 0 ? 0 : status == 1 || status == 2 ? status : 3] += 1;
+      if (b.slot < 0) local[5] += 1;
+    });
   }
-  MPI_Allreduce(local, counts, 5, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local, counts, 6, MPI_DOUBLE, MPI_SUM, world);
 }
 
 void ComputeBondParallel::compute_local()
 {
   invoked_local = update->ntimestep;
-  FixBondParallelState *st = bond->state_fix();
   const int *mask = atom->mask;
   const int ncol = static_cast<int>(values.size());
 
@@ -110,75 +120,12 @@ void ComputeBondParallel::compute_local()
     count = 0;
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
-      for (int m = 0; m < atom->num_bond[i]; m++) {
-        const bool intact = atom->bond_type[i][m] > 0;
-        if ((which == INTACT && !intact) || (which == BROKEN && intact)) continue;
-        if (pass == 0) {
-          count++;
-          continue;
-        }
-        pipedomain::ParallelBondResult r;
-        const bool have = intact && bond->evaluate_slot(i, m, r);
-        const double *rec = st ? st->raw(i, m) : nullptr;
-        const bool recorded =
-            rec && rec[Rec::PARTNER] == static_cast<double>(atom->bond_atom[i][m]);
-        double length = 0.0;
-        const int j = atom->map(atom->bond_atom[i][m]);
-        if (j >= 0) {
-          const int jj = domain->closest_image(i, j);
-          length = std::hypot(atom->x[jj][0] - atom->x[i][0], atom->x[jj][1] - atom->x[i][1]);
-        }
-        double *row = ncol > 1 ? alocal[count] : &vlocal[count];
-        for (int c = 0; c < ncol; c++) {
-          double v = 0.0;
-          switch (values[c]) {
-            case ATOM1:
-              v = atom->tag[i];
-              break;
-            case ATOM2:
-              v = atom->bond_atom[i][m];
-              break;
-            case TYPE:
-              v = intact ? atom->bond_type[i][m] : (recorded ? rec[Rec::BOND_TYPE] : 0);
-              break;
-            case STATUS:
-              v = intact ? 0 : (recorded ? rec[Rec::STATUS] : -1);
-              break;
-            case FN:
-              v = have ? r.fn : 0;
-              break;
-            case FS:
-              v = have ? r.fs : 0;
-              break;
-            case MOMENT:
-              v = have ? r.moment : 0;
-              break;
-            case SIGMA:
-              v = have ? r.sigma : 0;
-              break;
-            case TAU:
-              v = have ? r.tau : 0;
-              break;
-            case RATIO:
-              v = have ? r.strength_ratio : 0;
-              break;
-            case LENGTH:
-              v = length;
-              break;
-            case BREAK_STEP:
-              v = (!intact && recorded) ? rec[Rec::BREAK_STEP] : -1;
-              break;
-            case BREAK_X:
-              v = (!intact && recorded) ? rec[Rec::BREAK_X] : 0;
-              break;
-            case BREAK_Y:
-              v = (!intact && recorded) ? rec[Rec::BREAK_Y] : 0;
-              break;
-          }
-          row[c] = v;
-        }
+      each_bond(i, [&](const BondView &b) {
+        const bool intact = b.type > 0;
+        if ((which == INTACT && !intact) || (which == BROKEN && intact)) return;
+        if (pass == 1) fill_row(i, b, ncol > 1 ? alocal[count] : &vlocal[count]);
         count++;
-      }
+      });
     }
     if (pass == 0 && count > nmax) {
       nmax = count;
@@ -194,6 +141,55 @@ void ComputeBondParallel::compute_local()
     }
   }
   size_local_rows = count;
+}
+
+// The values of one bond of owned atom i. A bond's length needs its partner here (0 if not).
+void ComputeBondParallel::fill_row(int i, const BondView &b, double *row)
+{
+  const bool intact = b.type > 0;
+  pipedomain::ParallelBondResult r;
+  const bool have = intact && bond->evaluate_slot(i, b.slot, r);
+  const double *rec = b.rec;
+  double length = 0.0;
+  const int j = atom->map(b.partner);
+  if (j >= 0) {
+    const int jj = domain->closest_image(i, j);
+    length = std::hypot(atom->x[jj][0] - atom->x[i][0], atom->x[jj][1] - atom->x[i][1]);
+  }
+  // the loads and stresses of the last evaluation, in the order FN .. RATIO of the values
+  const double loads[] = {r.fn, r.fs, r.moment, r.sigma, r.tau, r.strength_ratio};
+  for (std::size_t c = 0; c < values.size(); c++) {
+    double v = 0.0;
+    switch (values[c]) {
+      case ATOM1:
+        v = atom->tag[i];
+        break;
+      case ATOM2:
+        v = b.partner;
+        break;
+      case TYPE:
+        v = intact ? b.type : (rec ? rec[Rec::BOND_TYPE] : 0);
+        break;
+      case STATUS:
+        v = intact ? 0 : (rec ? rec[Rec::STATUS] : -1);
+        break;
+      case LENGTH:
+        v = length;
+        break;
+      case BREAK_STEP:
+        v = (!intact && rec) ? rec[Rec::BREAK_STEP] : -1;
+        break;
+      case BREAK_X:
+        v = (!intact && rec) ? rec[Rec::BREAK_X] : 0;
+        break;
+      case BREAK_Y:
+        v = (!intact && rec) ? rec[Rec::BREAK_Y] : 0;
+        break;
+      default: // FN .. RATIO
+        v = have ? loads[values[c] - FN] : 0;
+    }
+    row[c] = v;
+  }
 }
 
 double ComputeBondParallel::memory_usage()

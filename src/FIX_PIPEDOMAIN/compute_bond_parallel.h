@@ -45,13 +45,24 @@ class ComputeBondParallel : public Compute {
     BREAK_X,
     BREAK_Y
   };
+  // one bond of an atom: its slot in the bond list (-1 for a detached break record), partner,
+  // current type (0 once broken) and state record (null where the slot has none of its own)
+  struct BondView {
+    int slot;
+    tagint partner;
+    int type;
+    const double *rec;
+  };
+  template <typename Visit> void each_bond(int i, Visit &&visit);
+  void fill_row(int i, const BondView &b, double *row);
+
   std::vector<int> values;
   int which; // ALL, INTACT or BROKEN bonds in the local array
   class BondParallel *bond;
   double **alocal;
   double *vlocal;
   int nmax;
-  double counts[5];
+  double counts[6];
 };
 
 } // namespace LAMMPS_NS

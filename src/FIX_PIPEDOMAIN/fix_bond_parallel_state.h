@@ -9,6 +9,10 @@
    Between neighbour-list builds the bond style keeps the evolving state of the bonds in its
    list in bond-list order (a Cache) and writes it back before the records are read, move
    with their atoms, are written to a restart file, or the run ends.
+   A broken bond whose atoms have drifted farther apart than the ghost cutoff leaves the
+   atom's bond list before each neighbour-list build (LAMMPS would not find the partner:
+   "Bond atoms missing"); its record stays, detached, in a slot past the atom's bonds, so the
+   break is still counted and output. Detached records name their partner negated.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -58,6 +62,9 @@ class FixBondParallelState : public PerAtomRecordFix {
 
   FixBondParallelState(class LAMMPS *, int, char **);
   int setmask() override;
+  void setup_pre_neighbor() override { detach_far_broken(); }
+  void pre_neighbor() override { detach_far_broken(); }
+  void min_pre_neighbor() override { detach_far_broken(); }
   void post_run() override { sync_records(); }
   void set_cache(Cache *c) { cache = c; }
 
@@ -74,6 +81,12 @@ class FixBondParallelState : public PerAtomRecordFix {
   // breakage write (PARTNER, STATUS, BREAK_*, BOND_TYPE), and for slots that are not in the
   // bond list (never cached).
   const double *peek(int i, int m) const { return data[i] + m * NFIELD; }
+  // Slot k of owned atom i holds a detached break record (k at or past its bonds).
+  bool detached(int i, int k) const
+  {
+    return k >= atom_bonds(i) && data[i][k * NFIELD + PARTNER] < 0.0;
+  }
+  int slots() const { return nslot; }
 
  protected:
   void sync_records() override
@@ -84,6 +97,11 @@ class FixBondParallelState : public PerAtomRecordFix {
  private:
   int nslot; // bond slots per atom (atom->bond_per_atom)
   Cache *cache = nullptr;
+
+  int atom_bonds(int i) const;
+  void detach_far_broken();
+  bool detach_if_far(int i, int m, double reach);
+  void keep_detached(int i, int m);
 };
 
 } // namespace LAMMPS_NS
