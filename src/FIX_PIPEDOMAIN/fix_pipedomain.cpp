@@ -1258,7 +1258,8 @@ void FixPipedomain::pre_reverse_forces()
   double *radius = atom->radius;
   const int nd = net->num_domains();
   const int *vat = net->side_atom.data();
-  const double *xy = net->side_xy.data(); // this step's positions (geometry() came first)
+  const double *xy = net->side_xy.data();   // this step's positions (geometry() came first)
+  double *ob = nall > 0 ? out[0] : nullptr; // one block of NOUT per atom: no row pointer per side
   for (int d = 0; d < nd; ++d) {
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
     const double p = pressure[d];
@@ -1269,7 +1270,7 @@ void FixPipedomain::pre_reverse_forces()
       const double *xv = xy + 2 * (k + 1 == k1 ? k0 : k + 1);
       double fu[2] = {0.0, 0.0};
       corner_force_at(p, xw, xu, xv, frac_prev[k], frac_next[k], fu);
-      double *o = out[u];
+      double *o = ob + static_cast<std::size_t>(NOUT) * u;
       o[0] += p;
       o[1] += 1.0;
       o[2] += fu[0];

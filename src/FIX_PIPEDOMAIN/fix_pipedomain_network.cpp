@@ -370,19 +370,21 @@ void FixPipedomainNetwork::split_geometry(bool full)
 // is the area's alone
 template <bool FULL> void FixPipedomainNetwork::shoelace()
 {
-  double **x = atom->x;
+  // atom->x is one block of 3 doubles per atom (memory->create): indexing the block saves the
+  // load of a row pointer per side, at random
+  const double *xb = atom->nmax > 0 ? atom->x[0] : nullptr;
   const int nd = num_domains();
   const int *vat = side_atom.data();
   side_xy.resize(2 * side_atom.size());
   double *xy = side_xy.data();
   for (int d = 0; d < nd; ++d) {
     const int k0 = dom_first[d], k1 = dom_first[d + 1];
-    const double x0 = x[vat[k0]][0], y0 = x[vat[k0]][1];
+    const double x0 = xb[3 * vat[k0]], y0 = xb[3 * vat[k0] + 1];
     xy[2 * k0] = x0;
     xy[2 * k0 + 1] = y0;
     double a2 = 0.0, sx = 0.0, sy = 0.0, per = 0.0, px = 0.0, py = 0.0;
     for (int k = k0 + 1; k <= k1; ++k) {
-      const double *q = x[vat[k < k1 ? k : k0]];
+      const double *q = xb + 3 * vat[k < k1 ? k : k0];
       if (k < k1) {
         xy[2 * k] = q[0];
         xy[2 * k + 1] = q[1];
