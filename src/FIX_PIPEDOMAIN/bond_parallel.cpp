@@ -304,7 +304,6 @@ void BondParallel::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  double **x = atom->x, **f = atom->f, **torque = atom->torque, **omega = atom->omega;
   tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist, nlocal = atom->nlocal;
@@ -323,20 +322,28 @@ void BondParallel::compute(int eflag, int vflag)
     refresh_entries(nbondlist);
   }
 
+  // LAMMPS's per-atom arrays are blocks of 3 doubles per atom (memory->create): indexed as
+  // blocks, a partner's values cost no load of a row pointer, at random, per array
+  auto block = [&](double **a) {
+    return nbondlist > 0 ? a[0] : nullptr;
+  };
+  const double *x = block(atom->x), *omega = block(atom->omega);
+  double *f = block(atom->f), *torque = block(atom->torque);
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     const int i = bondlist[n][0], j = bondlist[n][1];
+    const std::size_t i3 = 3 * static_cast<std::size_t>(i), j3 = 3 * static_cast<std::size_t>(j);
 
-    const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
+    const double dx = x[j3] - x[i3], dy = x[j3 + 1] - x[i3 + 1];
     if (dx == 0.0 && dy == 0.0)
       error->one(FLERR,
                  "Bond style parallel: bond {}-{} has zero length (the two atoms coincide: "
                  "duplicate atoms in the data file?)",
                  tag[i], tag[j]);
     ParallelBondState &s = entry_state[n];
-    const double dtheta_i = moving ? omega[i][2] * dt : 0.0;
-    const double dtheta_j = moving ? omega[j][2] * dt : 0.0;
+    const double dtheta_i = moving ? omega[i3 + 2] * dt : 0.0;
+    const double dtheta_j = moving ? omega[j3 + 2] * dt : 0.0;
     const double d = first ? start_entry(n, i, j, type, dx, dy, dtheta_i, dtheta_j)
                            : pipedomain::advance_state(s, dx, dy, dtheta_i, dtheta_j);
 
@@ -349,12 +356,12 @@ void BondParallel::compute(int eflag, int vflag)
     }
 
     entry_fn[n] = r.fn;
-    f[i][0] -= r.fx;
-    f[i][1] -= r.fy;
-    f[j][0] += r.fx;
-    f[j][1] += r.fy;
-    torque[i][2] += r.torque_i;
-    torque[j][2] += r.torque_j;
+    f[i3] -= r.fx;
+    f[i3 + 1] -= r.fy;
+    f[j3] += r.fx;
+    f[j3 + 1] += r.fy;
+    torque[i3 + 2] += r.torque_i;
+    torque[j3 + 2] += r.torque_j;
     if (evflag) tally(i, j, nlocal, r.energy, dx, dy, r.fx, r.fy);
   }
   states_ahead = true;
