@@ -414,10 +414,9 @@ TEST(BondParallel, BrokenBondBeyondTheCutoffLeavesTheListAndKeepsItsRecord)
   EXPECT_EQ(before.bonds, 2.0); // broken, still listed: the disks are 2 mm apart
   EXPECT_EQ(before.tensile, 1.0);
   EXPECT_EQ(before.detached, 0.0);
-  s.cmd("run 5000"); // 1 m from disk 2
-  const double gap = s.eval("x[3]-x[2]");
-  EXPECT_GT(gap, 0.9);
   EXPECT_GT(before.step, 0.0);
+  s.cmd("run 5000"); // 1 m from disk 2
+  EXPECT_GT(s.eval("x[3]-x[2]"), 0.9);
   thrown_disk::expect_detached_break(thrown_disk::broken_counts(s), before.step);
   s.cmd("write_restart " + file);
 

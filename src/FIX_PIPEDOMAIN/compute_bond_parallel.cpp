@@ -102,7 +102,12 @@ void ComputeBondParallel::compute_vector()
     each_bond(i, [&](const BondView &b) {
       local[4] += 1;
       const int status = b.rec ? static_cast<int>(b.rec[Rec::STATUS]) : 0;
-      local[b.type > 0 ? 0 : status == 1 || status == 2 ? status : 3] += 1;
+      if (b.type > 0)
+        local[0] += 1;
+      else if (status == 1 || status == 2) // the mode of the break
+        local[status] += 1;
+      else
+        local[3] += 1;
       if (b.slot < 0) local[5] += 1;
     });
   }

@@ -34,9 +34,9 @@ int FixBondParallelState::setmask()
   return PRE_NEIGHBOR | MIN_PRE_NEIGHBOR | POST_RUN;
 }
 
-int FixBondParallelState::atom_bonds(int i) const
+bool FixBondParallelState::detached(int i, int k) const
 {
-  return atom->num_bond[i];
+  return k >= atom->num_bond[i] && data[i][k * NFIELD + PARTNER] < 0.0;
 }
 
 // Before every neighbour-list build (ghosts in place): a broken bond whose atoms are farther

@@ -82,10 +82,7 @@ class FixBondParallelState : public PerAtomRecordFix {
   // bond list (never cached).
   const double *peek(int i, int m) const { return data[i] + m * NFIELD; }
   // Slot k of owned atom i holds a detached break record (k at or past its bonds).
-  bool detached(int i, int k) const
-  {
-    return k >= atom_bonds(i) && data[i][k * NFIELD + PARTNER] < 0.0;
-  }
+  bool detached(int i, int k) const;
   int slots() const { return nslot; }
 
  protected:
@@ -98,7 +95,6 @@ class FixBondParallelState : public PerAtomRecordFix {
   int nslot; // bond slots per atom (atom->bond_per_atom)
   Cache *cache = nullptr;
 
-  int atom_bonds(int i) const;
   void detach_far_broken();
   bool detach_if_far(int i, int m, double reach);
   void keep_detached(int i, int m);

@@ -326,6 +326,8 @@ class FixPipedomain : public Fix {
   std::vector<double> split_part; // scratch of the sums over the ranks
   void sum_over_ranks(std::vector<double> &v);
   void max_over_ranks(std::vector<double> &v);
+  // per split domain, the sum of value(k) over its sides on every rank (into split_part)
+  template <class Value> void sum_over_split_sides(Value value);
   void split_pressures_from_tables();
   void split_storage();
   double split_setup_bound();

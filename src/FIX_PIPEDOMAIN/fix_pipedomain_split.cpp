@@ -34,6 +34,15 @@ void FixPipedomain::max_over_ranks(std::vector<double> &v)
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, world);
 }
 
+template <class Value> void FixPipedomain::sum_over_split_sides(Value value)
+{
+  const int nd = net->num_domains(), ns = net->num_splits();
+  split_part.assign(ns, 0.0);
+  for (int s = 0; s < ns; ++s)
+    for (int k = row_first[nd + s]; k < row_first[nd + s + 1]; ++k) split_part[s] += value(k);
+  sum_over_ranks(split_part);
+}
+
 // After a rebuild: a split domain's pressure by id from the tables of its vertices here, the
 // same on every rank that finds it; a new one starts at the mean of what all its vertices
 // knew, as a new domain does.
@@ -68,15 +77,14 @@ void FixPipedomain::split_pressures_from_tables()
 void FixPipedomain::split_storage()
 {
   const int nd = net->num_domains(), ns = net->num_splits();
-  split_part.assign(2 * ns, 0.0);
-  for (int s = 0; s < ns; ++s)
-    for (int k = row_first[nd + s]; k < row_first[nd + s + 1]; ++k) {
-      split_part[2 * s] += side_storage(k);
-      split_part[2 * s + 1] += 1.0;
-    }
-  sum_over_ranks(split_part);
-  for (int s = 0; s < ns; ++s)
-    storage[nd + s] = split_part[2 * s] / std::max(split_part[2 * s + 1], 1.0);
+  sum_over_split_sides([](int) {
+    return 1.0;
+  });
+  const std::vector<double> sides = split_part;
+  sum_over_split_sides([&](int k) {
+    return side_storage(k);
+  });
+  for (int s = 0; s < ns; ++s) storage[nd + s] = split_part[s] / std::max(sides[s], 1.0);
 }
 
 // the split domains' stable explicit step before the first update (infinite without them)
@@ -85,10 +93,9 @@ double FixPipedomain::split_setup_bound()
   const int nd = net->num_domains(), ns = net->num_splits();
   double dt = INFINITY;
   if (ns == 0) return dt;
-  split_part.assign(ns, 0.0);
-  for (int s = 0; s < ns; ++s)
-    for (int k = row_first[nd + s]; k < row_first[nd + s + 1]; ++k) split_part[s] += cond[k];
-  sum_over_ranks(split_part);
+  sum_over_split_sides([&](int k) {
+    return cond[k];
+  });
   for (int s = 0; s < ns; ++s)
     if (!fixed[nd + s])
       dt = std::min(dt, pipedomain::stable_dt(area_of(nd + s), storage[nd + s], split_part[s]));
@@ -160,10 +167,9 @@ void FixPipedomain::split_diagonals(double dt_eff)
 {
   const int nd = net->num_domains(), ns = net->num_splits();
   diag.resize(nd + ns);
-  split_part.assign(ns, 0.0);
-  for (int s = 0; s < ns; ++s)
-    for (int k = row_first[nd + s]; k < row_first[nd + s + 1]; ++k) split_part[s] += cond[k];
-  sum_over_ranks(split_part);
+  sum_over_split_sides([&](int k) {
+    return cond[k];
+  });
   for (int s = 0; s < ns; ++s) {
     const int d = nd + s;
     diag[d] = fixed[d] ? 0.0
@@ -191,9 +197,11 @@ const double *FixPipedomain::assemble_with_split_rows(PressureSystemInput &in)
   c.side_row.assign(side_row.begin(), side_row.begin() + nside);
   c.side_known.assign(side_known.begin(), side_known.begin() + nside);
   c.side_diag.assign(side_diag.begin(), side_diag.begin() + nside);
-  for (int s = 0; s < ns; ++s) { // in rank order, each rank's sides in its order
-    for (std::size_t m = 0; m < all.size(); m += 5) {
-      if (static_cast<int>(all[m]) != s) continue;
+  // each split's sides in rank order, each rank's in its order: the records grouped by split
+  std::vector<std::vector<std::size_t>> of_split(ns);
+  for (std::size_t m = 0; m < all.size(); m += 5) of_split[static_cast<int>(all[m])].push_back(m);
+  for (int s = 0; s < ns; ++s) {
+    for (const std::size_t m : of_split[s]) {
       c.cond.push_back(all[m + 1]);
       c.side_row.push_back(static_cast<std::int64_t>(all[m + 2]));
       c.side_known.push_back(all[m + 3]);
