@@ -624,10 +624,18 @@ void FixPipedomain::not_finite(double count, double dtf)
       static_cast<bigint>(count), update->ntimestep, dtf, pmax);
 }
 
+// the forces of the last update again, on every step between updates: one pass over two
+// blocks (LAMMPS's per-atom arrays are one block each), no row pointer loaded per atom
 void FixPipedomain::add_fluid_forces()
 {
-  double **f = atom->f;
-  for (int i = 0; i < atom->nlocal; ++i) add_fluid_force(f, i);
+  const int nlocal = atom->nlocal;
+  if (nlocal == 0) return;
+  double *f = atom->f[0];
+  const double *o = out_atom[0];
+  for (int i = 0; i < nlocal; ++i) {
+    f[3 * i] += o[3 * i + 1];
+    f[3 * i + 1] += o[3 * i + 2];
+  }
 }
 
 // the stable explicit step over all ranks (doc/theory.md section 2), from each rank's
