@@ -980,7 +980,9 @@ void FixPipedomain::find_pipe_loads()
 void FixPipedomain::update_conductances()
 {
   if (built_for.loads != net->mapping_version()) find_pipe_loads();
-  const double *xy = net->side_xy.data(); // this step's positions (geometry() came first)
+  // the positions from atom->x, one block of 3 doubles per atom (no row pointer per pipe)
+  const double *xb = atom->nmax > 0 ? atom->x[0] : nullptr;
+  const int *vat = net->side_atom.data();
   const int np = static_cast<int>(pipes.side.size());
   const bool keep_apertures = keeps_pipe_rows(); // 8 bytes per side written, else not
   capped_here = 0.0;
@@ -991,7 +993,7 @@ void FixPipedomain::update_conductances()
     const ApertureLaw &law_k = pipes.law[p] > 0 ? law_type[pipes.law[p]] : aperture_law;
     // every pipe's length, compressed or not: the laws are picked without a branch on the
     // data (ApertureLaw::aperture); a compressed bond's gap is not used (Eq. 3)
-    const double *xu = xy + 2 * k, *xv = xy + 2 * pipes.next[p];
+    const double *xu = xb + 3 * vat[k], *xv = xb + 3 * vat[pipes.next[p]];
     const double dx = xv[0] - xu[0], dy = xv[1] - xu[1];
     const double dist = std::sqrt(dx * dx + dy * dy), L = side_length[k];
     const double force = contact_kn == 0.0 ? fb : fb + contact_kn * std::max(0.0, L - dist);
@@ -1266,16 +1268,18 @@ void FixPipedomain::pre_reverse_forces()
   double *radius = atom->radius;
   const int nd = net->num_domains();
   const int *vat = net->side_atom.data();
-  const double *xy = net->side_xy.data();   // this step's positions (geometry() came first)
-  double *ob = nall > 0 ? out[0] : nullptr; // one block of NOUT per atom: no row pointer per side
+  // positions and the per-vertex rows from their blocks (3 and NOUT doubles per atom): no row
+  // pointer loaded per side
+  const double *xb = nall > 0 ? x[0] : nullptr;
+  double *ob = nall > 0 ? out[0] : nullptr;
   for (int d = 0; d < nd; ++d) {
     const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
     const double p = pressure[d];
     // walk the cycle with its previous, current and next vertex
-    const double *xw = xy + 2 * (k1 - 1), *xu = xy + 2 * k0;
+    const double *xw = xb + 3 * vat[k1 - 1], *xu = xb + 3 * vat[k0];
     for (int k = k0; k < k1; ++k) {
       const int u = vat[k];
-      const double *xv = xy + 2 * (k + 1 == k1 ? k0 : k + 1);
+      const double *xv = xb + 3 * vat[k + 1 == k1 ? k0 : k + 1];
       double fu[2] = {0.0, 0.0};
       corner_force_at(p, xw, xu, xv, frac_prev[k], frac_next[k], fu);
       double *o = ob + static_cast<std::size_t>(NOUT) * u;

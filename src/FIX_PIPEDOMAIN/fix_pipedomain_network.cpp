@@ -324,25 +324,18 @@ void FixPipedomainNetwork::geometry(bool full)
 }
 
 // The split domains' shoelace sums: each rank's sides' terms about the cycle's first vertex
-// at the rebuild (a point every rank knows), summed over the ranks. Collective. The positions
-// of the split sides' atoms and ends go to side_xy, as the domains' do.
+// at the rebuild (a point every rank knows), summed over the ranks. Collective.
 void FixPipedomainNetwork::split_geometry(bool full)
 {
   double **x = atom->x;
   const int ns = num_splits(), nfield = full ? 4 : 1;
   std::vector<double> sums(static_cast<std::size_t>(nfield) * ns, 0.0), all(sums.size());
-  side_xy.resize(2 * side_atom.size());
-  double *xy = side_xy.data();
   for (int s = 0; s < ns; ++s) {
     const double x0 = splits[s].x.front(), y0 = splits[s].y.front();
     double *sum = sums.data() + nfield * s;
     for (int k = split_first[s]; k < split_first[s + 1]; ++k) {
       const int e = split_end(k);
       const double *p = x[side_atom[k]], *q = x[side_atom[e]];
-      xy[2 * k] = p[0];
-      xy[2 * k + 1] = p[1];
-      xy[2 * e] = q[0];
-      xy[2 * e + 1] = q[1];
       const double px = p[0] - x0, py = p[1] - y0, qx = q[0] - x0, qy = q[1] - y0;
       const double cr = px * qy - qx * py;
       sum[0] += cr;
@@ -375,20 +368,12 @@ template <bool FULL> void FixPipedomainNetwork::shoelace()
   const double *xb = atom->nmax > 0 ? atom->x[0] : nullptr;
   const int nd = num_domains();
   const int *vat = side_atom.data();
-  side_xy.resize(2 * side_atom.size());
-  double *xy = side_xy.data();
   for (int d = 0; d < nd; ++d) {
     const int k0 = dom_first[d], k1 = dom_first[d + 1];
     const double x0 = xb[3 * vat[k0]], y0 = xb[3 * vat[k0] + 1];
-    xy[2 * k0] = x0;
-    xy[2 * k0 + 1] = y0;
     double a2 = 0.0, sx = 0.0, sy = 0.0, per = 0.0, px = 0.0, py = 0.0;
     for (int k = k0 + 1; k <= k1; ++k) {
       const double *q = xb + 3 * vat[k < k1 ? k : k0];
-      if (k < k1) {
-        xy[2 * k] = q[0];
-        xy[2 * k + 1] = q[1];
-      }
       const double qx = q[0] - x0, qy = q[1] - y0;
       const double cr = px * qy - qx * py;
       a2 += cr;
@@ -470,8 +455,7 @@ double FixPipedomainNetwork::memory_usage()
             record_copy_first.capacity()) *
                sizeof(int) +
            record_copy.capacity() * sizeof(pipedomain::FaceRecord);
-  bytes += side_tag.size() * (2 * sizeof(std::int64_t) + sizeof(int) * 2 + 1) +
-           side_xy.capacity() * sizeof(double);
+  bytes += side_tag.size() * (2 * sizeof(std::int64_t) + sizeof(int) * 2 + 1);
   bytes += dom_id.size() * (sizeof(std::int64_t) + 4 * sizeof(double) + sizeof(int));
   bytes += build_buffers.bytes(); // the rebuild's working arrays, kept between rebuilds
   return bytes;

@@ -80,7 +80,7 @@ class FixPipedomainNetwork : public Fix {
   bigint mapping_version() const { return mapping; }
   bool built() const { return topology > 0; }
   // areas of the owned domains from the current positions; with full also their centroids
-  // and perimeters. Either way side_xy gets the positions of the sides' vertices.
+  // and perimeters
   void geometry(bool full);
   // for benchmarks: a full rebuild now, of an unchanged pipe set (collective); what a rebuild
   // adds to the re-neighbouring step, which computes the pipe signature either way
@@ -97,9 +97,6 @@ class FixPipedomainNetwork : public Fix {
   // its local index (the image closest along the cycle); after the last side (split sides
   // included), the other end of each split side's pipe (split_end)
   std::vector<int> side_atom;
-  // its position (x, y) at the last geometry(): the per-update passes over the sides read
-  // positions in side order from here, one stream instead of a gather from the atom arrays
-  std::vector<double> side_xy;
   std::vector<std::int64_t> side_other; // id of the face across the pipe
   std::vector<char> side_void;          // 1 if that face is a void
   std::vector<int> side_type;           // pipe material: bond type (original type of a broken
