@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <random>
 
 using namespace pipedomain;
@@ -136,6 +138,32 @@ TEST(FluidForce, UniformPressureGivesNoNetForceOnEnclosedParticles)
       EXPECT_NEAR(fy[i], 0.0, 1e-12 * P * R);
     }
   EXPECT_GT(interior, 50);
+}
+
+// The corner force computed on (x, y) pairs gives the doubles of the scalar formula
+// (c_w = x_u + t_w (x_w - x_u), likewise c_v; F = p (dy, -dx) of c_v - c_w), random corners.
+TEST(FluidForce, PairedComponentsGiveTheScalarFormulasDoubles)
+{
+  auto bits = [](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> pos(-10.0, 10.0), frac(0.3, 0.7), pres(-1e7, 1e7);
+  for (int n = 0; n < 100000; ++n) {
+    const double xw[2] = {pos(rng), pos(rng)}, xu[2] = {pos(rng), pos(rng)},
+                 xv[2] = {pos(rng), pos(rng)};
+    const double tw = frac(rng), tv = frac(rng), p = pres(rng);
+    const double cwx = xu[0] + tw * (xw[0] - xu[0]), cwy = xu[1] + tw * (xw[1] - xu[1]);
+    const double cvx = xu[0] + tv * (xv[0] - xu[0]), cvy = xu[1] + tv * (xv[1] - xu[1]);
+    const double fx = 0.0 + p * (cvy - cwy), fy = 0.0 - p * (cvx - cwx);
+    const Vec2 f = corner_force_xy(p, load_xy(xw), load_xy(xu), load_xy(xv), tw, tv);
+    double sum[2] = {0.0, 0.0};
+    add_xy(sum, f);
+    ASSERT_EQ(bits(sum[0]), bits(fx)) << n;
+    ASSERT_EQ(bits(sum[1]), bits(fy)) << n;
+  }
 }
 
 TEST(PressureUpdate, HexLatticeSteadyFluxIsExact)

@@ -1272,21 +1272,21 @@ void FixPipedomain::pre_reverse_forces()
   // pointer loaded per side
   const double *xb = nall > 0 ? x[0] : nullptr;
   double *ob = nall > 0 ? out[0] : nullptr;
+  // in locals: the stores through ob could alias the vectors' own pointers, which the loop
+  // would then load again for every side
+  const double *tw = frac_prev.data(), *tv = frac_next.data();
+  const int *first = net->dom_first.data();
   for (int d = 0; d < nd; ++d) {
-    const int k0 = net->dom_first[d], k1 = net->dom_first[d + 1];
+    const int k0 = first[d], k1 = first[d + 1];
     const double p = pressure[d];
     // walk the cycle with its previous, current and next vertex
-    const double *xw = xb + 3 * vat[k1 - 1], *xu = xb + 3 * vat[k0];
+    Vec2 xw = load_xy(xb + 3 * vat[k1 - 1]), xu = load_xy(xb + 3 * vat[k0]);
+    const Vec2 pressure_and_count = {p, 1.0};
     for (int k = k0; k < k1; ++k) {
-      const int u = vat[k];
-      const double *xv = xb + 3 * vat[k + 1 == k1 ? k0 : k + 1];
-      double fu[2] = {0.0, 0.0};
-      corner_force_at(p, xw, xu, xv, frac_prev[k], frac_next[k], fu);
-      double *o = ob + static_cast<std::size_t>(NOUT) * u;
-      o[0] += p;
-      o[1] += 1.0;
-      o[2] += fu[0];
-      o[3] += fu[1];
+      const Vec2 xv = load_xy(xb + 3 * vat[k + 1 == k1 ? k0 : k + 1]);
+      double *o = ob + static_cast<std::size_t>(NOUT) * vat[k];
+      add_xy(o, pressure_and_count);
+      add_xy(o + 2, corner_force_xy(p, xw, xu, xv, tw[k], tv[k]));
       xw = xu;
       xu = xv;
     }

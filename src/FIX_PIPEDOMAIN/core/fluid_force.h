@@ -9,27 +9,46 @@
 #ifndef PIPEDOMAIN_FLUID_FORCE_H
 #define PIPEDOMAIN_FLUID_FORCE_H
 
+#include <cstring>
+
 namespace pipedomain {
 
-// Particle u (position xu, radius ru) between w (previous vertex of the counter-clockwise
-// domain cycle) and v (next vertex). Adds the force of pressure p to f[0], f[1].
-// The same with the contact-point fractions tw = ru/(ru + rw), tv = ru/(ru + rv) given
-// (they depend on the radii only, so a caller can keep them).
-inline void corner_force_at(double p, const double *xw, const double *xu, const double *xv,
-                            double tw, double tv, double *f)
+// A position or force (x, y) in one register (the vector extension of GCC and Clang). Each
+// operation acts on both components as the scalar one does, so the results are the same
+// doubles in half the instructions (the force pass runs this once per domain corner).
+typedef double Vec2 __attribute__((vector_size(2 * sizeof(double))));
+
+inline Vec2 load_xy(const double *p)
 {
-  const double cwx = xu[0] + tw * (xw[0] - xu[0]), cwy = xu[1] + tw * (xw[1] - xu[1]);
-  const double cvx = xu[0] + tv * (xv[0] - xu[0]), cvy = xu[1] + tv * (xv[1] - xu[1]);
-  // the domain lies to the left of the segment c_w -> c_v, the particle to its right
-  const double dx = cvx - cwx, dy = cvy - cwy;
-  f[0] += p * dy;
-  f[1] -= p * dx;
+  Vec2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
 
+inline void add_xy(double *p, Vec2 v)
+{
+  const Vec2 sum = load_xy(p) + v;
+  std::memcpy(p, &sum, sizeof sum);
+}
+
+// Particle u (position xu) between w (previous vertex of the counter-clockwise domain cycle)
+// and v (next vertex), with the contact-point fractions tw = ru/(ru + rw), tv = ru/(ru + rv)
+// (they depend on the radii only, so a caller can keep them): the force of pressure p.
+inline Vec2 corner_force_xy(double p, Vec2 xw, Vec2 xu, Vec2 xv, double tw, double tv)
+{
+  const Vec2 cw = xu + tw * (xw - xu), cv = xu + tv * (xv - xu);
+  // the domain lies to the left of the segment c_w -> c_v, the particle to its right
+  const Vec2 d = cv - cw;
+  const Vec2 normal = {d[1], -d[0]};
+  return p * normal;
+}
+
+// The same added to f[0], f[1], from the positions and radii of the three particles.
 inline void corner_force(double p, const double *xw, double rw, const double *xu, double ru,
                          const double *xv, double rv, double *f)
 {
-  corner_force_at(p, xw, xu, xv, ru / (ru + rw), ru / (ru + rv), f);
+  add_xy(f,
+         corner_force_xy(p, load_xy(xw), load_xy(xu), load_xy(xv), ru / (ru + rw), ru / (ru + rv)));
 }
 
 } // namespace pipedomain
