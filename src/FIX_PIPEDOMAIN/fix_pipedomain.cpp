@@ -985,23 +985,33 @@ void FixPipedomain::update_conductances()
   const int *vat = net->side_atom.data();
   const int np = static_cast<int>(pipes.side.size());
   const bool keep_apertures = keeps_pipe_rows(); // 8 bytes per side written, else not
-  capped_here = 0.0;
+  // the arrays and constants in locals: the loop's stores of doubles could otherwise alias
+  // the fix's own doubles (the contact stiffness, the count), which it would load again
+  const int *side = pipes.side.data(), *next = pipes.next.data(), *law = pipes.law.data();
+  const char *counted = pipes.counted.data();
+  const double *const *loads = pipes.load.data();
+  const double *length = side_length.data(), *factor = cond_factor.data();
+  double *c_side = cond.data(), *a_side = aperture.data();
+  const ApertureLaw *laws = law_type.data(), &default_law = aperture_law;
+  const double kn = contact_kn;
+  double capped = 0.0;
   for (int p = 0; p < np; ++p) {
-    const int k = pipes.side[p];
-    const double *load = pipes.load[p];
+    const int k = side[p];
+    const double *load = loads[p];
     const double fb = load ? std::max(0.0, -*load) : 0.0; // compression
-    const ApertureLaw &law_k = pipes.law[p] > 0 ? law_type[pipes.law[p]] : aperture_law;
+    const ApertureLaw &law_k = law[p] > 0 ? laws[law[p]] : default_law;
     // every pipe's length, compressed or not: the laws are picked without a branch on the
     // data (ApertureLaw::aperture); a compressed bond's gap is not used (Eq. 3)
-    const double *xu = xb + 3 * vat[k], *xv = xb + 3 * vat[pipes.next[p]];
+    const double *xu = xb + 3 * vat[k], *xv = xb + 3 * vat[next[p]];
     const double dx = xv[0] - xu[0], dy = xv[1] - xu[1];
-    const double dist = std::sqrt(dx * dx + dy * dy), L = side_length[k];
-    const double force = contact_kn == 0.0 ? fb : fb + contact_kn * std::max(0.0, L - dist);
+    const double dist = std::sqrt(dx * dx + dy * dy), L = length[k];
+    const double force = kn == 0.0 ? fb : fb + kn * std::max(0.0, L - dist);
     const double a = law_k.aperture(force, dist - L);
-    if (keep_apertures) aperture[k] = a;
-    cond[k] = a * a * a * cond_factor[k]; // Eq. 2 with L = R1 + R2
-    if (a >= law_k.amax && pipes.counted[p]) capped_here += 1.0;
+    if (keep_apertures) a_side[k] = a;
+    c_side[k] = a * a * a * factor[k]; // Eq. 2 with L = R1 + R2
+    if (a >= law_k.amax && counted[p]) capped += 1.0;
   }
+  capped_here = capped;
   for (std::size_t c = 0; c < pipes.copy_side.size(); ++c)
     cond[pipes.copy_side[c]] = cond[pipes.copy_from[c]];
   if (keep_apertures)
