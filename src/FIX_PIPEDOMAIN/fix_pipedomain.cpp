@@ -1318,13 +1318,20 @@ void FixPipedomain::pre_reverse_forces()
   }
   comm_mode = COMM_OUTPUT;
   compat::reverse_comm(comm, this);
-  // the per-atom output, and the force added while the atom's row is at hand (one pass)
-  double **f = atom->f;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    out_atom[i][0] = out[i][1] > 0.0 ? out[i][0] / out[i][1] : 0.0;
-    out_atom[i][1] = out[i][2];
-    out_atom[i][2] = out[i][3];
-    if (forces_on) add_fluid_force(f, i);
+  // the per-atom output, and the force added while the atom's row is at hand (one pass, over
+  // the blocks of the three arrays)
+  const int nlocal = atom->nlocal;
+  const bool add = forces_on;
+  double *oa = nlocal > 0 ? out_atom[0] : nullptr, *fb = nlocal > 0 ? atom->f[0] : nullptr;
+  for (int i = 0; i < nlocal; ++i) {
+    const double *o = ob + static_cast<std::size_t>(NOUT) * i;
+    oa[3 * i] = o[1] > 0.0 ? o[0] / o[1] : 0.0;
+    oa[3 * i + 1] = o[2];
+    oa[3 * i + 2] = o[3];
+    if (add) {
+      fb[3 * i] += o[2];
+      fb[3 * i + 1] += o[3];
+    }
   }
   if (local_flag && update->ntimestep % local_freq == 0) fill_local();
 }

@@ -293,12 +293,6 @@ class FixPipedomain : public Fix {
   void prepare_update();
   void pre_reverse_forces();
   void add_fluid_forces();
-  // atom i's fluid force (kept in the per-atom output) onto its force
-  void add_fluid_force(double **f, int i) const
-  {
-    f[i][0] += out_atom[i][1];
-    f[i][1] += out_atom[i][2];
-  }
   pipedomain::DomainSet domain_set() const;
   double value_of(const Condition &c);
   void apply_conditions();
