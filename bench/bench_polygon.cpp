@@ -1,8 +1,11 @@
 // Cost of the pipe-domain network against the mechanical step on one large bonded packing:
-//   bench_polygon [width height] (m; default 8 x 8: ~104,000 disks of radius 0.01-0.015 m)
+//   bench_polygon [width height] [--rebuilds N] (m; default 8 x 8: ~104,000 disks of radius
+//   0.01-0.015 m)
 // Prints the time of one mechanical step (bonds, contacts, integration, damping), of a
 // network rebuild, of the per-step geometry update, and of a run that updates the network
-// every step, each as a ratio to the mechanical step. tools/bench-polygon.sh runs it.
+// every step, each as a ratio to the mechanical step. tools/bench-polygon.sh runs it. With
+// --rebuilds N only the mean of N rebuilds in a row, after one timed mechanical run: the
+// rebuild's own cost, to compare two builds of it.
 #include "compute_pipedomain_polygon.h"
 #include "disk_packing.h"
 #include "pipedomain_register.h"
@@ -38,7 +41,16 @@ int main(int argc, char **argv)
   MPI_Init(&argc, &argv);
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  const double w = argc > 2 ? std::atof(argv[1]) : 8.0, h = argc > 2 ? std::atof(argv[2]) : 8.0;
+  int rebuilds_only = 0;
+  std::vector<std::string> size;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--rebuilds" && i + 1 < argc)
+      rebuilds_only = std::atoi(argv[++i]);
+    else
+      size.emplace_back(argv[i]);
+  }
+  const double w = size.size() >= 2 ? std::atof(size[0].c_str()) : 8.0,
+               h = size.size() >= 2 ? std::atof(size[1].c_str()) : 8.0;
   const std::string data = "/tmp/bench_polygon.data";
   if (me == 0) {
     pipedomain::PackingSpec s;
@@ -83,6 +95,20 @@ int main(int argc, char **argv)
                   ->network();
   // rounds of (mechanical steps, rebuild, geometry updates): the machine's speed drifts, so
   // each ratio is taken within a round and the median over rounds is reported
+  if (rebuilds_only > 0) {
+    const double step = timed_run("");
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double t0 = MPI_Wtime();
+    for (int r = 0; r < rebuilds_only; ++r) net->rebuild_now();
+    const double each = (MPI_Wtime() - t0) / rebuilds_only;
+    if (me == 0)
+      std::printf(
+          "network rebuild, mean of %d in a row: %.4e s = %.3f mechanical steps of %.4e s\n",
+          rebuilds_only, each, each / step, step);
+    delete lmp;
+    MPI_Finalize();
+    return 0;
+  }
   std::vector<double> steps, rebuild, geometry;
   for (int round = 0; round < 5; ++round) {
     steps.push_back(timed_run(""));
