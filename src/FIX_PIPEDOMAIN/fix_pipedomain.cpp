@@ -992,7 +992,8 @@ void FixPipedomain::update_conductances()
   const double *const *loads = pipes.load.data();
   const double *length = side_length.data(), *factor = cond_factor.data();
   double *c_side = cond.data(), *a_side = aperture.data();
-  const ApertureLaw *laws = law_type.data(), &default_law = aperture_law;
+  const ApertureLaw *laws = law_type.data();
+  const ApertureLaw &default_law = aperture_law;
   const double kn = contact_kn;
   double capped = 0.0;
   for (int p = 0; p < np; ++p) {

@@ -320,8 +320,9 @@ class FixPipedomain : public Fix {
   std::vector<double> split_part; // scratch of the sums over the ranks
   void sum_over_ranks(std::vector<double> &v);
   void max_over_ranks(std::vector<double> &v);
-  // per split domain, the sum of value(k) over its sides on every rank (into split_part)
-  template <class Value> void sum_over_split_sides(Value value);
+  // per split domain s, sums over its sides on every rank, width of them (into split_part, at
+  // width * s): add(k, part) adds side k's terms to part[0 .. width - 1]. One collective.
+  template <class Add> void sum_over_split_sides(int width, Add add);
   void split_pressures_from_tables();
   void split_storage();
   double split_setup_bound();

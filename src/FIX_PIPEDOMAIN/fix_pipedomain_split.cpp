@@ -34,12 +34,13 @@ void FixPipedomain::max_over_ranks(std::vector<double> &v)
   MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, world);
 }
 
-template <class Value> void FixPipedomain::sum_over_split_sides(Value value)
+template <class Add> void FixPipedomain::sum_over_split_sides(int width, Add add)
 {
   const int nd = net->num_domains(), ns = net->num_splits();
-  split_part.assign(ns, 0.0);
+  split_part.assign(static_cast<std::size_t>(width) * ns, 0.0);
   for (int s = 0; s < ns; ++s)
-    for (int k = row_first[nd + s]; k < row_first[nd + s + 1]; ++k) split_part[s] += value(k);
+    for (int k = row_first[nd + s]; k < row_first[nd + s + 1]; ++k)
+      add(k, split_part.data() + static_cast<std::size_t>(width) * s);
   sum_over_ranks(split_part);
 }
 
@@ -77,14 +78,12 @@ void FixPipedomain::split_pressures_from_tables()
 void FixPipedomain::split_storage()
 {
   const int nd = net->num_domains(), ns = net->num_splits();
-  sum_over_split_sides([](int) {
-    return 1.0;
+  sum_over_split_sides(2, [&](int k, double *part) { // the storage summed, and the sides
+    part[0] += side_storage(k);
+    part[1] += 1.0;
   });
-  const std::vector<double> sides = split_part;
-  sum_over_split_sides([&](int k) {
-    return side_storage(k);
-  });
-  for (int s = 0; s < ns; ++s) storage[nd + s] = split_part[s] / std::max(sides[s], 1.0);
+  for (int s = 0; s < ns; ++s)
+    storage[nd + s] = split_part[2 * s] / std::max(split_part[2 * s + 1], 1.0);
 }
 
 // the split domains' stable explicit step before the first update (infinite without them)
@@ -93,8 +92,8 @@ double FixPipedomain::split_setup_bound()
   const int nd = net->num_domains(), ns = net->num_splits();
   double dt = INFINITY;
   if (ns == 0) return dt;
-  sum_over_split_sides([&](int k) {
-    return cond[k];
+  sum_over_split_sides(1, [&](int k, double *part) {
+    part[0] += cond[k];
   });
   for (int s = 0; s < ns; ++s)
     if (!fixed[nd + s])
@@ -167,8 +166,8 @@ void FixPipedomain::split_diagonals(double dt_eff)
 {
   const int nd = net->num_domains(), ns = net->num_splits();
   diag.resize(nd + ns);
-  sum_over_split_sides([&](int k) {
-    return cond[k];
+  sum_over_split_sides(1, [&](int k, double *part) {
+    part[0] += cond[k];
   });
   for (int s = 0; s < ns; ++s) {
     const int d = nd + s;
