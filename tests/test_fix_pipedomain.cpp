@@ -3,6 +3,7 @@
 // balance, and a restart that continues the uninterrupted run.
 #include "pipedomain_flow_scenes.h"
 
+#include "library.h"
 #include "update.h"
 
 #include <gtest/gtest.h>
@@ -314,6 +315,48 @@ TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
   }
   EXPECT_GT(kept, static_cast<int>(after.size()) * 9 / 10);
   EXPECT_LT(after.size(), before.size());
+}
+
+// LAMMPS sorting the atoms moves the domains' vertices to new local indices: the fluid forces
+// (summed per atom over its corners) must follow them. The same run in three parts, the atoms
+// sorted into other bins before each, and without sorting: the same trajectories to round-off
+// (the bond forces may be summed in another order; measured: 0), and the sorted run did see
+// its vertices move.
+TEST(FixPipedomain, FluidForcesFollowTheAtomsThatLammpsSorts)
+{
+  using LAMMPS_NS::bigint;
+  auto run = [](const std::vector<std::string> &bins, bigint &moves) {
+    LammpsSession s;
+    s.cmds(flow_model(random_column(), "pressure top 1e6 pressure bot 0", column_regions()));
+    s.cmds({"neigh_modify every 1 delay 0 check no", "fix nve all nve/sphere disc",
+            "fix plane all enforce2d", "timestep 1e-7"});
+    for (const std::string &bin : bins)
+      s.cmds({bin.empty() ? "atom_modify sort 0 0.0" : "atom_modify sort 1 " + bin, "run 20"});
+    moves = network(s)->vertex_version() - network(s)->topology_version();
+    std::vector<double> x(3 * s.lmp->atom->natoms);
+    lammps_gather_atoms(s.lmp, (char *)"x", 1, 3, x.data());
+    return x;
+  };
+  bigint moves_unsorted = 0, moves_sorted = 0;
+  const std::vector<double> ref = run({"", "", ""}, moves_unsorted);
+  const std::vector<double> x = run({"0.05", "0.031", "0.07"}, moves_sorted);
+  EXPECT_EQ(moves_unsorted, 0);
+  EXPECT_GE(moves_sorted, 2);
+  std::vector<double> x0;
+  {
+    LammpsSession start;
+    start.cmds(data_scene(random_column(), "f f p", 0.15));
+    x0.resize(3 * start.lmp->atom->natoms);
+    lammps_gather_atoms(start.lmp, (char *)"x", 1, 3, x0.data());
+  }
+  double moved = 0.0, dx = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    moved = std::max(moved, std::fabs(ref[k] - x0[k]));
+    dx = std::max(dx, std::fabs(x[k] - ref[k]));
+  }
+  EXPECT_GT(moved, 1e-9); // the fluid pushed the particles
+  EXPECT_LT(dx, 1e-9 * moved);
+  RecordProperty("rel_diff_positions", sci(dx / moved));
 }
 
 TEST(FixPipedomain, ClassicLawBuildsUndrainedPressureEqEightDoesNot)

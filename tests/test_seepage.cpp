@@ -2,6 +2,7 @@
 // stability bound, the fluid force of a uniform pressure, the exact steady flux through a
 // hexagonal lattice, and conservation of fluid volume.
 #include "contact_search.h"
+#include "corners_by_atom.h"
 #include "domain_network.h"
 #include "face_identity.h"
 #include "fluid_force.h"
@@ -164,6 +165,68 @@ TEST(FluidForce, PairedComponentsGiveTheScalarFormulasDoubles)
     ASSERT_EQ(bits(sum[0]), bits(fx)) << n;
     ASSERT_EQ(bits(sum[1]), bits(fy)) << n;
   }
+}
+
+// The per-particle sums over the corners grouped by particle (the force pass of fix
+// pipedomain) give the doubles that adding the corners into the particles' rows in domain
+// order gives: a hex lattice with its positions jittered, random radii and pressures, one
+// domain that visits a particle twice (a dangling vertex), and particles without corners.
+TEST(FluidForce, CornerSumsPerParticleGiveTheDomainOrderSumsDoubles)
+{
+  const double R = 0.0125;
+  const Lattice l = hex_columns(10, 10, R);
+  const HalfEdgeGraph g(l.x, l.y, l.net.edges);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.1 * R, 0.1 * R), rad(0.8 * R, 1.2 * R),
+      pres(-1e6, 1e7);
+  const int na = static_cast<int>(l.x.size()) + 3; // the last three have no corners
+  std::vector<double> x(3 * na, 0.0), radius(na, R);
+  for (int i = 0; i < na; ++i) {
+    x[3 * i] = (i < na - 3 ? l.x[i] : 0.0) + jitter(rng);
+    x[3 * i + 1] = (i < na - 3 ? l.y[i] : 0.0) + jitter(rng);
+    radius[i] = rad(rng);
+  }
+  std::vector<int> first{0}, vertex;
+  for (int f = 0; f < l.net.faces.num_faces(); ++f) {
+    if (l.net.face_class[f] != DOMAIN) continue;
+    for (int k = 0; k < l.net.faces.size(f); ++k)
+      vertex.push_back(g.origin(l.net.faces.cycle(f)[k]));
+    first.push_back(static_cast<int>(vertex.size()));
+  }
+  // a domain u, a, u, b: u is visited twice
+  const int u = vertex[0], a = vertex[1], b = vertex[2];
+  for (int v : {u, a, u, b}) vertex.push_back(v);
+  first.push_back(static_cast<int>(vertex.size()));
+  const int nd = static_cast<int>(first.size()) - 1;
+  std::vector<double> p(nd), tw(vertex.size()), tv(vertex.size());
+  for (double &v : p) v = pres(rng);
+  for (int d = 0; d < nd; ++d)
+    for (int k = first[d]; k < first[d + 1]; ++k) {
+      const int w = vertex[k == first[d] ? first[d + 1] - 1 : k - 1];
+      const int v = vertex[k + 1 == first[d + 1] ? first[d] : k + 1];
+      tw[k] = radius[vertex[k]] / (radius[vertex[k]] + radius[w]);
+      tv[k] = radius[vertex[k]] / (radius[vertex[k]] + radius[v]);
+    }
+  // the reference: every corner added into its particle's row, domain by domain
+  std::vector<double> want(4 * na, 0.0);
+  for (int d = 0; d < nd; ++d)
+    for (int k = first[d]; k < first[d + 1]; ++k) {
+      const int w = vertex[k == first[d] ? first[d + 1] - 1 : k - 1], c = vertex[k];
+      const int v = vertex[k + 1 == first[d + 1] ? first[d] : k + 1];
+      want[4 * c] += p[d];
+      want[4 * c + 1] += 1.0;
+      add_xy(want.data() + 4 * c + 2, corner_force_xy(p[d], load_xy(&x[3 * w]), load_xy(&x[3 * c]),
+                                                      load_xy(&x[3 * v]), tw[k], tv[k]));
+    }
+  CornersByAtom corners;
+  corners.build(na, nd, first.data(), vertex.data(), tw.data(), tv.data());
+  ASSERT_TRUE(corners.built_for(na));
+  for (int i = 0; i < na; ++i) EXPECT_EQ(corners.first[i + 1] - corners.first[i], want[4 * i + 1]);
+  EXPECT_GE(want[4 * u + 1], 3.0);       // its lattice corners and the two of the last domain
+  std::vector<double> got(4 * na, -1.0); // every row must be written
+  corner_sums(corners, na, x.data(), p.data(), got.data());
+  EXPECT_EQ(0, std::memcmp(got.data(), want.data(), sizeof(double) * got.size()));
+  for (int i = na - 3; i < na; ++i) EXPECT_EQ(got[4 * i + 1], 0.0);
 }
 
 TEST(PressureUpdate, HexLatticeSteadyFluxIsExact)

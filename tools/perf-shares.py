@@ -16,7 +16,8 @@ GROUPS = [  # first match wins
                "FixBondParallelState")),
     ("integration", ("FixNVESphere", "FixDampingLocal", "FixEnforce2D")),
     ("fluid", ("FixPipedomain::", "FixPipedomainNetwork::shoelace", "FixPipedomainNetwork::geometry",
-               "FixPipedomainPressure", "pipedomain::explicit_update")),
+               "FixPipedomainPressure", "pipedomain::explicit_update",
+               "pipedomain::corner_sums")),
     ("network", ("FixPipedomainNetwork", "pipedomain::", "Special::", "NPair", "NBin", "Neighbor",
                  "NTopo")),
 ]

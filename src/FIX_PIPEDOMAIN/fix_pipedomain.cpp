@@ -1273,35 +1273,17 @@ void FixPipedomain::pre_reverse_forces()
     memory->create(out_atom, nmax_out, 3, "pipedomain:out_atom");
     array_atom = out_atom;
   }
+  // Eq. 1 summed per vertex over its corners (every row written), then the split domains'
+  // and the voids' corners added
   const int nall = atom->nlocal + atom->nghost;
-  if (nall > 0) std::fill(out[0], out[0] + static_cast<std::size_t>(nall) * NOUT, 0.0); // one block
   double **x = atom->x;
   double *radius = atom->radius;
-  const int nd = net->num_domains();
-  const int *vat = net->side_atom.data();
-  // positions and the per-vertex rows from their blocks (3 and NOUT doubles per atom): no row
-  // pointer loaded per side
-  const double *xb = nall > 0 ? x[0] : nullptr;
-  double *ob = nall > 0 ? out[0] : nullptr;
-  // in locals: the stores through ob could alias the vectors' own pointers, which the loop
-  // would then load again for every side
-  const double *tw = frac_prev.data(), *tv = frac_next.data();
-  const int *first = net->dom_first.data();
-  for (int d = 0; d < nd; ++d) {
-    const int k0 = first[d], k1 = first[d + 1];
-    const double p = pressure[d];
-    // walk the cycle with its previous, current and next vertex
-    Vec2 xw = load_xy(xb + 3 * vat[k1 - 1]), xu = load_xy(xb + 3 * vat[k0]);
-    const Vec2 pressure_and_count = {p, 1.0};
-    for (int k = k0; k < k1; ++k) {
-      const Vec2 xv = load_xy(xb + 3 * vat[k + 1 == k1 ? k0 : k + 1]);
-      double *o = ob + static_cast<std::size_t>(NOUT) * vat[k];
-      add_xy(o, pressure_and_count);
-      add_xy(o + 2, corner_force_xy(p, xw, xu, xv, tw[k], tv[k]));
-      xw = xu;
-      xu = xv;
-    }
+  if (built_for.corners != net->vertex_version() || !corners.built_for(nall)) {
+    corners.build(nall, net->num_domains(), net->dom_first.data(), net->side_atom.data(),
+                  frac_prev.data(), frac_next.data());
+    built_for.corners = net->vertex_version();
   }
+  if (nall > 0) corner_sums(corners, nall, x[0], pressure.data(), out[0]);
   split_corner_forces();
   // a void at a boundary pressure pushes the particles on its rim (the mean of its two pipes)
   const int nc = net->num_corners();
@@ -1323,6 +1305,7 @@ void FixPipedomain::pre_reverse_forces()
   // the blocks of the three arrays)
   const int nlocal = atom->nlocal;
   const bool add = forces_on;
+  const double *ob = nlocal > 0 ? out[0] : nullptr;
   double *oa = nlocal > 0 ? out_atom[0] : nullptr, *fb = nlocal > 0 ? atom->f[0] : nullptr;
   for (int i = 0; i < nlocal; ++i) {
     const double *o = ob + static_cast<std::size_t>(NOUT) * i;
@@ -1629,5 +1612,7 @@ double FixPipedomain::memory_usage()
   bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
   bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load,
                         pipes.copy_side, pipes.copy_from);
+  bytes += vector_bytes(corners.first, corners.prev_atom, corners.next_atom, corners.domain,
+                        corners.frac_prev, corners.frac_next, corners.fill);
   return bytes;
 }

@@ -28,6 +28,7 @@ FixStyle(pipedomain,FixPipedomain);
 #include "fix_pipedomain_network.h"
 
 #include "comm.h"
+#include "corners_by_atom.h"
 
 #include "domain_halo.h"
 #include "linear_solver.h"
@@ -178,16 +179,18 @@ class FixPipedomain : public Fix {
   std::vector<double> substep_lengths; // the implicit solves of one update
   double steady_jumps = 0.0;           // stored volume set by steady solves, not by flow
 
-  // The network versions (topology: rebuilds; mapping: local atom indices) that each piece
-  // of derived data was made for: a piece is stale when the network's version differs. This
-  // is the whole of the fix's knowledge of what changed.
+  // The network versions (topology: rebuilds; mapping: local atom indices; vertices: the
+  // domains' vertex indices) that each piece of derived data was made for: a piece is stale
+  // when the network's version differs. This is the whole of the fix's knowledge of what
+  // changed.
   struct BuiltFor {
-    bigint state = -1;  // topology: per-domain state and per-side tables (sync_state)
-    bigint halo = -1;   // topology: the domain halo
-    bigint rows = -1;   // topology: solver rows and anchoring
-    bigint loads = -1;  // mapping: bond-load pointers and the loads width (bonds change
-                        // only where LAMMPS re-neighbours)
-    bigint forces = -1; // mapping: the fluid forces per local atom
+    bigint state = -1;   // topology: per-domain state and per-side tables (sync_state)
+    bigint halo = -1;    // topology: the domain halo
+    bigint rows = -1;    // topology: solver rows and anchoring
+    bigint loads = -1;   // mapping: bond-load pointers and the loads width (bonds change
+                         // only where LAMMPS re-neighbours)
+    bigint forces = -1;  // mapping: the fluid forces per local atom
+    bigint corners = -1; // vertices: the domains' corners grouped by local atom
   } built_for;
   const FixPipedomainNetwork *built_for_net = nullptr; // the network those versions count
 
@@ -208,9 +211,10 @@ class FixPipedomain : public Fix {
   // where the vertex's contact points sit on its two pipes (R_u/(R_u + R_prev), R_u/(R_u +
   // R_next))
   std::vector<double> side_length, cond_factor, frac_prev, frac_next;
-  std::vector<int> own_slot;    // table slot last used per side (a hint)
-  std::vector<int> other_local; // per side: the other domain if it is ours, else -1
-  std::vector<int> twin_side;   // per side: the same pipe in that domain, else -1
+  pipedomain::CornersByAtom corners; // the domains' corners by local atom, for Eq. 1
+  std::vector<int> own_slot;         // table slot last used per side (a hint)
+  std::vector<int> other_local;      // per side: the other domain if it is ours, else -1
+  std::vector<int> twin_side;        // per side: the same pipe in that domain, else -1
   // the pipes this rank evaluates (list_pipes): their side, the next side of the same domain
   // (the pipe's other end), aperture law (0: the default, else the bond type), whether a
   // capped aperture is counted here, where the bond's normal force is read (find_pipe_loads,

@@ -33,8 +33,8 @@ using State = FixPipedomainPolygonState;
 
 FixPipedomainNetwork::FixPipedomainNetwork(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), maxslot(12), maxlength(2.0), contacts(0), contact_tol(1e-3),
-    state(nullptr), topology(0), mapping(0), signature(0), edge_max(0.0), cutmin_all(INFINITY),
-    comm_mode(COMM_STORED), nmax_lists(0), stored(nullptr)
+    state(nullptr), topology(0), mapping(0), vertices(0), signature(0), edge_max(0.0),
+    cutmin_all(INFINITY), comm_mode(COMM_STORED), nmax_lists(0), stored(nullptr)
 {
   if (narg < 4)
     error->all(
@@ -242,7 +242,7 @@ std::uint64_t FixPipedomainNetwork::pipe_signature()
 void FixPipedomainNetwork::remap()
 {
   ++mapping;
-  int missing = 0;
+  int missing = 0, moved = 0;
   const int nd = num_domains();
   for (int d = 0; d < nd && !missing; ++d) {
     // the first vertex: the image nearest to where it was at the last re-map
@@ -257,6 +257,7 @@ void FixPipedomainNetwork::remap()
         missing = 1;
         break;
       }
+      moved |= side_atom[k] != img;
       side_atom[k] = prev = img;
     }
     if (!missing) {
@@ -269,7 +270,10 @@ void FixPipedomainNetwork::remap()
               !remap_corners(split_corner_tag, split_corner_atom) || !remap_split_sides();
   int any = 0;
   MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any) rebuild();
+  if (any)
+    rebuild();
+  else if (moved)
+    ++vertices;
 }
 
 // Corners (void or split): the corner by tag next to the prev atom, which is owned here at

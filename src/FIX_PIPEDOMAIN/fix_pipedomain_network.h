@@ -13,8 +13,9 @@
 
    The network changes only where LAMMPS re-neighbours: at setup_post_neighbor and
    post_neighbor it is rebuilt if the set of pipes changed (one global sum) and otherwise
-   re-mapped (vertices found again by tag). Two version numbers tell consumers what changed:
-   topology (a rebuild: new domain arrays) and mapping (new local atom indices). Geometry
+   re-mapped (vertices found again by tag). Version numbers tell consumers what changed:
+   topology (a rebuild: new domain arrays), mapping (a re-map: local atom indices may have
+   changed) and vertices (the owned domains' vertex indices did change). Geometry
    (areas, centroids) follows the particles and is recomputed on request.
    See doc/compute_pipedomain_polygon.rst and doc/pipedomain_network.md.
 ------------------------------------------------------------------------- */
@@ -78,6 +79,10 @@ class FixPipedomainNetwork : public Fix {
   // both numbers, a re-map (same domains, new local atom indices) only the mapping
   bigint topology_version() const { return topology; }
   bigint mapping_version() const { return mapping; }
+  // bumped where a rebuild or re-map changed any local index in side_atom of the owned
+  // domains (most re-maps of one rank find every vertex where it was: LAMMPS moves atoms to
+  // new indices when it sorts them and when they cross to another rank)
+  bigint vertex_version() const { return vertices; }
   bool built() const { return topology > 0; }
   // areas of the owned domains from the current positions; with full also their centroids
   // and perimeters
@@ -151,11 +156,11 @@ class FixPipedomainNetwork : public Fix {
   class FixPipedomainPolygonState *state;
   std::string state_id;
 
-  bigint topology, mapping;    // versions: rebuilds and re-maps so far
-  std::vector<double> dom_ref; // first vertex of each domain at the last re-map (x, y)
-  std::uint64_t signature;     // of the pipe set at the last rebuild (setup_post_neighbor)
-  double edge_max;             // longest pipe at the last rebuild
-  double cutmin_all;           // smallest ghost cutoff over the ranks at the last rebuild
+  bigint topology, mapping, vertices; // versions (see topology_version() and the others)
+  std::vector<double> dom_ref;        // first vertex of each domain at the last re-map (x, y)
+  std::uint64_t signature;            // of the pipe set at the last rebuild (setup_post_neighbor)
+  double edge_max;                    // longest pipe at the last rebuild
+  double cutmin_all;                  // smallest ghost cutoff over the ranks at the last rebuild
 
   pipedomain::NetworkBuildBuffers build_buffers; // kept from one rebuild to the next
 

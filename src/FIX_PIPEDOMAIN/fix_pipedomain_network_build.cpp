@@ -159,6 +159,7 @@ void FixPipedomainNetwork::rebuild()
 
   ++topology;
   ++mapping;
+  ++vertices;
   if (comm->me == 0 && topology == 1)
     utils::logmesg(lmp,
                    "Pipe-domain network of compute {}: {} domains (largest {} vertices), {} voids "

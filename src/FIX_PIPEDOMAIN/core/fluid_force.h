@@ -25,10 +25,14 @@ inline Vec2 load_xy(const double *p)
   return v;
 }
 
+inline void store_xy(double *p, Vec2 v)
+{
+  std::memcpy(p, &v, sizeof v);
+}
+
 inline void add_xy(double *p, Vec2 v)
 {
-  const Vec2 sum = load_xy(p) + v;
-  std::memcpy(p, &sum, sizeof sum);
+  store_xy(p, load_xy(p) + v);
 }
 
 // Particle u (position xu) between w (previous vertex of the counter-clockwise domain cycle)
