@@ -1612,7 +1612,7 @@ double FixPipedomain::memory_usage()
   bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
   bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load,
                         pipes.copy_side, pipes.copy_from);
-  bytes += vector_bytes(corners.first, corners.prev_atom, corners.next_atom, corners.domain,
+  bytes += vector_bytes(corners.first, corners.prev_x, corners.next_x, corners.domain,
                         corners.frac_prev, corners.frac_next, corners.fill);
   return bytes;
 }

@@ -15,12 +15,14 @@
 
 namespace pipedomain {
 
-// Particle i's corners are c = first[i] .. first[i + 1] - 1; corner c: the particles before
-// and after i on the cycle of domain[c], and where i's contact points sit on the segments to
-// them (R_i / (R_i + R_prev), R_i / (R_i + R_next): corner_force_xy's fractions).
+// Particle i's corners are c = first[i] .. first[i + 1] - 1; corner c: where the particles
+// before and after i on the cycle of domain[c] are in the positions' array (3 doubles per
+// particle: the index times 3, which saves the sum an address computation per load), and where
+// i's contact points sit on the segments to them (R_i / (R_i + R_prev), R_i / (R_i + R_next):
+// corner_segment_xy's fractions).
 struct CornersByAtom {
   std::vector<int> first;
-  std::vector<int> prev_atom, next_atom, domain;
+  std::vector<int> prev_x, next_x, domain; // prev_x = 3 * the particle's index
   std::vector<double> frac_prev, frac_next;
   std::vector<int> fill; // scratch of the grouping
 

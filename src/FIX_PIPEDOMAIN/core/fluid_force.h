@@ -37,14 +37,29 @@ inline void add_xy(double *p, Vec2 v)
 
 // Particle u (position xu) between w (previous vertex of the counter-clockwise domain cycle)
 // and v (next vertex), with the contact-point fractions tw = ru/(ru + rw), tv = ru/(ru + rv)
-// (they depend on the radii only, so a caller can keep them): the force of pressure p.
-inline Vec2 corner_force_xy(double p, Vec2 xw, Vec2 xu, Vec2 xv, double tw, double tv)
+// (they depend on the radii only, so a caller can keep them): the segment c_w -> c_v between
+// u's two contact points on the domain. The domain lies to its left, the particle to its right.
+inline Vec2 corner_segment_xy(Vec2 xw, Vec2 xu, Vec2 xv, double tw, double tv)
 {
   const Vec2 cw = xu + tw * (xw - xu), cv = xu + tv * (xv - xu);
-  // the domain lies to the left of the segment c_w -> c_v, the particle to its right
-  const Vec2 d = cv - cw;
+  return cv - cw;
+}
+
+// The force of pressure p on u: p times the segment's normal into the particle
+inline Vec2 corner_force_xy(double p, Vec2 xw, Vec2 xu, Vec2 xv, double tw, double tv)
+{
+  const Vec2 d = corner_segment_xy(xw, xu, xv, tw, tv);
   const Vec2 normal = {d[1], -d[0]};
   return p * normal;
+}
+
+// The sum of several corners' forces from the sum s of their p * segment (each started from
+// 0.0, in the same order): the normal is taken once. The same doubles as summing the forces:
+// p (-d) is -(p d), a sum of negated terms is the negated sum (rounding to nearest is
+// symmetric), and 0.0 - s gives +0.0 where s is +0.0, as the forces' sum from 0.0 does.
+inline Vec2 force_of_segment_sum(Vec2 s)
+{
+  return Vec2{s[1], 0.0 - s[0]};
 }
 
 // The same added to f[0], f[1], from the positions and radii of the three particles.
