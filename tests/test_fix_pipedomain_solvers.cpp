@@ -484,10 +484,10 @@ TEST(FixPipedomainSolvers, RunawaySubstepsWarnOnceOrEndTheRun)
 
 namespace {
 // a boundary pressure no bond can hold, with the fluid forces on: the particles fly apart
-void run_with_a_pressure_no_rock_holds()
+void run_with_a_pressure_no_rock_holds(const std::string &solver)
 {
   LammpsSession s(MPI_COMM_WORLD, "/dev/stderr");
-  s.cmds(flow_model(random_column(), "pressure top 1e30 pressure bot 0 forces yes solver implicit",
+  s.cmds(flow_model(random_column(), "pressure top 1e30 pressure bot 0 forces yes solver " + solver,
                     column_regions()));
   s.cmds(
       {"fix integrate all nve/sphere disc", "fix plane all enforce2d", "timestep 1e-5", "run 200"});
@@ -499,8 +499,10 @@ TEST(FixPipedomainSolvers, PressuresOrAreasThatAreNotFiniteEndTheRunWithTheCause
 #ifdef PIPEDOMAIN_LAMMPS_2025
   GTEST_SKIP() << "LAMMPS 2025 stops this run itself when the flying atoms leave the box";
 #endif
-  EXPECT_DEATH(
-      run_with_a_pressure_no_rock_holds(),
-      "domain pressures or areas are not finite after the fluid update of step .* boundary "
-      "values up to 1e\\+30 Pa");
+  // the implicit update counts them in a pass of its own, the explicit one as it goes
+  for (const std::string solver : {"implicit", "explicit"})
+    EXPECT_DEATH(run_with_a_pressure_no_rock_holds(solver),
+                 "domain pressures or areas are not finite after the fluid update of step .* "
+                 "boundary values up to 1e\\+30 Pa")
+        << solver;
 }

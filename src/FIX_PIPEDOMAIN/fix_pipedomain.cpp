@@ -451,7 +451,8 @@ void FixPipedomain::init()
           comm->nprocs);
     linear = e->create(world, solve_settings);
   }
-  law_type.assign(a0_type.size(), aperture_law);
+  // per bond type, the default law where none is given and at 0 (a pipe without a bond type)
+  law_type.assign(std::max<std::size_t>(1, a0_type.size()), aperture_law);
   for (std::size_t t = 0; t < a0_type.size(); ++t)
     if (a0_type[t] > 0.0) law_type[t].a0 = a0_type[t];
   load_source = dynamic_cast<const BondLoadSource *>(force->bond);
@@ -588,9 +589,8 @@ void FixPipedomain::fluid_update()
   } else {
     implicit_update(dtf, used == STEADY);
   }
-  // one global sum per update
-  for (int d = 0; d < counted_rows(); ++d)
-    if (!std::isfinite(pressure[d]) || !std::isfinite(area_of(d))) update_sums[nb + 3] += 1.0;
+  // one global sum per update; the explicit update counted what is not finite as it went
+  update_sums[nb + 3] = used == EXPLICIT ? substep_not_finite : count_not_finite();
   update_sums[nb + 4] = capped_here;
   std::vector<double> all(nb + 5);
   MPI_Allreduce(update_sums.data(), all.data(), nb + 5, MPI_DOUBLE, MPI_SUM, world);
@@ -606,6 +606,15 @@ void FixPipedomain::fluid_update()
   fluid_time += dtf;
   stage_steps = static_cast<double>(update->ntimestep - last_fluid_step);
   last_fluid_step = update->ntimestep;
+}
+
+// the rows counted here whose pressure or area is not finite
+int FixPipedomain::count_not_finite() const
+{
+  int n = 0;
+  for (int d = 0; d < counted_rows(); ++d)
+    n += !std::isfinite(pressure[d]) || !std::isfinite(area_of(d));
+  return n;
 }
 
 // A pressure or an area that is not finite ends the run with what can cause it, instead of
@@ -966,11 +975,16 @@ void FixPipedomain::find_pipe_loads()
     return nullptr;
   };
   const int *vat = net->side_atom.data();
-  pipes.load.resize(pipes.side.size());
-  for (std::size_t p = 0; p < pipes.side.size(); ++p) {
+  const std::size_t np = pipes.side.size();
+  pipes.load.resize(np);
+  pipes.x_u.resize(np);
+  pipes.x_v.resize(np);
+  for (std::size_t p = 0; p < np; ++p) {
     const int u = vat[pipes.side[p]], v = vat[pipes.next[p]];
     const double *f = find_bond(u, tag[v]);
     pipes.load[p] = f ? f : find_bond(v, tag[u]);
+    pipes.x_u[p] = 3 * u;
+    pipes.x_v[p] = 3 * v;
   }
   built_for.loads = net->mapping_version();
 }
@@ -982,28 +996,27 @@ void FixPipedomain::update_conductances()
   if (built_for.loads != net->mapping_version()) find_pipe_loads();
   // the positions from atom->x, one block of 3 doubles per atom (no row pointer per pipe)
   const double *xb = atom->nmax > 0 ? atom->x[0] : nullptr;
-  const int *vat = net->side_atom.data();
   const int np = static_cast<int>(pipes.side.size());
   const bool keep_apertures = keeps_pipe_rows(); // 8 bytes per side written, else not
   // the arrays and constants in locals: the loop's stores of doubles could otherwise alias
   // the fix's own doubles (the contact stiffness, the count), which it would load again
-  const int *side = pipes.side.data(), *next = pipes.next.data(), *law = pipes.law.data();
+  const int *side = pipes.side.data(), *x_u = pipes.x_u.data(), *x_v = pipes.x_v.data();
+  const int *law = pipes.law.data();
   const char *counted = pipes.counted.data();
   const double *const *loads = pipes.load.data();
   const double *length = side_length.data(), *factor = cond_factor.data();
   double *c_side = cond.data(), *a_side = aperture.data();
-  const ApertureLaw *laws = law_type.data();
-  const ApertureLaw &default_law = aperture_law;
+  const ApertureLaw *laws = law_type.data(); // the default law at 0
   const double kn = contact_kn;
   double capped = 0.0;
   for (int p = 0; p < np; ++p) {
     const int k = side[p];
     const double *load = loads[p];
     const double fb = load ? std::max(0.0, -*load) : 0.0; // compression
-    const ApertureLaw &law_k = law[p] > 0 ? laws[law[p]] : default_law;
+    const ApertureLaw &law_k = laws[law[p]];
     // every pipe's length, compressed or not: the laws are picked without a branch on the
     // data (ApertureLaw::aperture); a compressed bond's gap is not used (Eq. 3)
-    const double *xu = xb + 3 * vat[k], *xv = xb + 3 * vat[next[p]];
+    const double *xu = xb + x_u[p], *xv = xb + x_v[p];
     const double dx = xv[0] - xu[0], dy = xv[1] - xu[1];
     const double dist = std::sqrt(dx * dx + dy * dy), L = length[k];
     const double force = kn == 0.0 ? fb : fb + kn * std::max(0.0, L - dist);
@@ -1251,8 +1264,9 @@ void FixPipedomain::advance_substep(double dt)
   if (law == UpdateLaw::CLASSIC)
     for (int d = 0; d < nd; ++d)
       if (!fixed[d]) sums[nb + 1] += dvolume[d];
-  sums[nb] = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data());
-  if (net->num_splits() > 0) split_explicit_update(dt, sums);
+  sums[nb] = explicit_update(s, law, dt, inflow.data(), dvolume.data(), pressure.data(),
+                             &substep_not_finite);
+  if (net->num_splits() > 0) substep_not_finite += split_explicit_update(dt, sums);
   // this rank's share of the update's volumes; summed over ranks once per update
   for (int b = 0; b < nb; ++b) update_sums[b] += sums[b] * dt;
   update_sums[nb] += sums[nb];
@@ -1610,8 +1624,8 @@ double FixPipedomain::memory_usage()
                         frac_next, own_slot, other_local, twin_side, side_halo, side_row,
                         side_value, side_known, side_diag);
   bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
-  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load,
-                        pipes.copy_side, pipes.copy_from);
+  bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load, pipes.x_u,
+                        pipes.x_v, pipes.copy_side, pipes.copy_from);
   bytes += vector_bytes(corners.first, corners.prev_x, corners.next_x, corners.domain,
                         corners.frac_prev, corners.frac_next, corners.fill);
   return bytes;

@@ -223,6 +223,7 @@ class FixPipedomain : public Fix {
     std::vector<int> side, next, law;
     std::vector<char> counted;
     std::vector<const double *> load;
+    std::vector<int> x_u, x_v; // per re-mapping: the two ends' offsets into atom->x (3 per atom)
     std::vector<int> copy_side, copy_from;
   } pipes;
   bool tables_complete; // every domain's pressure is in the tables
@@ -242,6 +243,7 @@ class FixPipedomain : public Fix {
   double fluid_time, inflow_total, stored_added, dvolume_total;
   double dt_bound;
   int substeps;
+  int substep_not_finite = 0;      // rows here not finite after the last explicit sub-step
   std::vector<double> update_sums; // this rank's volumes over the sub-steps of an update
   std::vector<double> step_sums;   // the same for one sub-step (kept: no allocation per sub-step)
   double capped_here = 0.0;        // pipes of this rank at amax, at the last conductances
@@ -260,6 +262,7 @@ class FixPipedomain : public Fix {
   void parse_keywords(int narg, char **arg, int &local_every);
   void fluid_update();
   void not_finite(double count, double dtf);
+  int count_not_finite() const;
   void attach();
   bool fluid_update_due();
   void check_substeps(int n, double dtf, double bound);
@@ -330,7 +333,7 @@ class FixPipedomain : public Fix {
   void split_pressures_from_tables();
   void split_storage();
   double split_setup_bound();
-  void split_explicit_update(double dt, std::vector<double> &sums);
+  int split_explicit_update(double dt, std::vector<double> &sums);
   void split_corner_forces();
   int split_anchoring(); // the split rows this rank learned are anchored
   void split_diagonals(double dt_eff);

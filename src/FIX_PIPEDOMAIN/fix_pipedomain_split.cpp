@@ -102,8 +102,8 @@ double FixPipedomain::split_setup_bound()
 }
 
 // the explicit step of the split rows (their inflow is whole: measure_flows); every rank
-// advances them alike, rank 0 counts their stored volume
-void FixPipedomain::split_explicit_update(double dt, std::vector<double> &sums)
+// advances them alike, rank 0 counts their stored volume and returns how many are not finite
+int FixPipedomain::split_explicit_update(double dt, std::vector<double> &sums)
 {
   const int nd = net->num_domains(), nb = static_cast<int>(conditions.size());
   DomainSet s;
@@ -113,13 +113,15 @@ void FixPipedomain::split_explicit_update(double dt, std::vector<double> &sums)
   s.volume = net->split_area.data();
   s.storage = storage.data() + nd;
   s.fixed = fixed.data() + nd;
-  const double stored =
-      explicit_update(s, law, dt, inflow.data() + nd, dvolume.data() + nd, pressure.data() + nd);
-  if (comm->me != 0) return;
+  int not_finite = 0;
+  const double stored = explicit_update(s, law, dt, inflow.data() + nd, dvolume.data() + nd,
+                                        pressure.data() + nd, &not_finite);
+  if (comm->me != 0) return 0;
   sums[nb] += stored;
   if (law == UpdateLaw::CLASSIC)
     for (int d = nd; d < num_rows(); ++d)
       if (!fixed[d]) sums[nb + 1] += dvolume[d];
+  return not_finite;
 }
 
 // Eq. 1 at the corners of the split domains this rank holds, as pre_reverse_forces does for

@@ -1,6 +1,7 @@
 #include "pressure_update.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace pipedomain {
@@ -15,16 +16,20 @@ void net_inflow(const DomainSet &s, const double *p_other, const double *p, doub
 }
 
 double explicit_update(const DomainSet &s, UpdateLaw law, double dt, const double *inflow,
-                       const double *dvolume, double *p)
+                       const double *dvolume, double *p, int *not_finite)
 {
   double stored = 0.0;
+  int bad = 0;
   for (int d = 0; d < s.n; ++d) {
-    if (s.fixed && s.fixed[d]) continue;
-    const double dp = pressure_increment(law, s.storage[d], s.volume[d], inflow[d], dt,
-                                         dvolume ? dvolume[d] : 0.0);
-    p[d] += dp;
-    stored += s.volume[d] * s.storage[d] * dp;
+    if (!s.fixed || !s.fixed[d]) {
+      const double dp = pressure_increment(law, s.storage[d], s.volume[d], inflow[d], dt,
+                                           dvolume ? dvolume[d] : 0.0);
+      p[d] += dp;
+      stored += s.volume[d] * s.storage[d] * dp;
+    }
+    bad += !std::isfinite(p[d]) || !std::isfinite(s.volume[d]);
   }
+  if (not_finite) *not_finite = bad;
   return stored;
 }
 

@@ -31,9 +31,11 @@ void net_inflow(const DomainSet &s, const double *p_other, const double *p, doub
 
 // p += increment for every domain that is not fixed; dvolume per domain (classic law only,
 // may be null otherwise). Returns the fluid volume added to the domains' storage,
-// sum V S dP, for the mass balance.
+// sum V S dP, for the mass balance. With not_finite: sets it to the count of domains, fixed
+// ones too, whose pressure afterwards or volume is not finite (a check the caller would
+// otherwise make in a pass of its own).
 double explicit_update(const DomainSet &s, UpdateLaw law, double dt, const double *inflow,
-                       const double *dvolume, double *p);
+                       const double *dvolume, double *p, int *not_finite = nullptr);
 
 // min over free domains of V S / sum cond (doc/theory.md section 2)
 double stable_dt(const DomainSet &s);
