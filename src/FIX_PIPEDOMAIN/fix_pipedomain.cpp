@@ -1011,6 +1011,8 @@ void FixPipedomain::update_conductances()
   double capped = 0.0;
   for (int p = 0; p < np; ++p) {
     const int k = side[p];
+    // the bond's record is far from the pipe's neighbours in memory: ask for it early
+    if (p + 32 < np) __builtin_prefetch(loads[p + 32]); // null (no bond) does not fault
     const double *load = loads[p];
     const double fb = load ? std::max(0.0, -*load) : 0.0; // compression
     const ApertureLaw &law_k = laws[law[p]];
