@@ -28,8 +28,8 @@ struct CornersByAtom {
 
   // From the domain cycles (domain d's sides dom_first[d] .. dom_first[d + 1] - 1, side k at
   // particle side_atom[k] < natoms) and each side's fractions at its particle; a particle
-  // without corners gets an empty group. Local indices change at every re-neighbouring, and
-  // with them the grouping: this is two passes over the sides, without arithmetic.
+  // without corners gets an empty group. The grouping follows the local indices: a caller
+  // redoes it where they moved (two passes over the sides, without arithmetic).
   void build(int natoms, int ndomains, const int *dom_first, const int *side_atom,
              const double *side_frac_prev, const double *side_frac_next);
   bool built_for(int natoms) const { return first.size() == static_cast<std::size_t>(natoms) + 1; }
