@@ -354,8 +354,8 @@ TEST(FixPipedomain, FluidForcesFollowTheAtomsThatLammpsSorts)
     moved = std::max(moved, std::fabs(ref[k] - x0[k]));
     dx = std::max(dx, std::fabs(x[k] - ref[k]));
   }
-  EXPECT_GT(moved, 1e-9); // the fluid pushed the particles
-  EXPECT_LT(dx, 1e-9 * moved);
+  EXPECT_GT(moved, 1e-9);       // the fluid pushed the particles
+  EXPECT_LT(dx, 1e-12 * moved); // only the order of sums may differ (as between rank counts)
   RecordProperty("rel_diff_positions", sci(dx / moved));
 }
 

@@ -169,8 +169,9 @@ TEST(FluidForce, PairedComponentsGiveTheScalarFormulasDoubles)
 
 // The per-particle sums over the corners grouped by particle (the force pass of fix
 // pipedomain) give the doubles that adding the corners into the particles' rows in domain
-// order gives: a hex lattice with its positions jittered, random radii and pressures, one
-// domain that visits a particle twice (a dangling vertex), and particles without corners.
+// order gives: a hex lattice with its positions jittered, random radii and pressures (some
+// domains dry), one domain that visits a particle twice (a dangling vertex), and particles
+// without corners.
 TEST(FluidForce, CornerSumsPerParticleGiveTheDomainOrderSumsDoubles)
 {
   const double R = 0.0125;
@@ -200,6 +201,12 @@ TEST(FluidForce, CornerSumsPerParticleGiveTheDomainOrderSumsDoubles)
   const int nd = static_cast<int>(first.size()) - 1;
   std::vector<double> p(nd), tw(vertex.size()), tv(vertex.size());
   for (double &v : p) v = pres(rng);
+  // dry domains: every third, and all around the first vertex (its force sums zeros, where
+  // the sign of a zero sum is what force_of_segment_sum must get right)
+  for (int d = 0; d < nd; d += 3) p[d] = 0.0;
+  for (int d = 0; d < nd; ++d)
+    for (int k = first[d]; k < first[d + 1]; ++k)
+      if (vertex[k] == vertex[0]) p[d] = 0.0;
   for (int d = 0; d < nd; ++d)
     for (int k = first[d]; k < first[d + 1]; ++k) {
       const int w = vertex[k == first[d] ? first[d + 1] - 1 : k - 1];

@@ -76,7 +76,8 @@ class FixPipedomainNetwork : public Fix {
   double memory_usage() override;
 
   // what changed since a consumer last looked: a rebuild (new domain arrays and ids) bumps
-  // both numbers, a re-map (same domains, new local atom indices) only the mapping
+  // all three numbers, a re-map (same domains, new local atom indices) the mapping, and the
+  // vertices where it moved one
   bigint topology_version() const { return topology; }
   bigint mapping_version() const { return mapping; }
   // bumped where a rebuild or re-map changed any local index in side_atom of the owned
