@@ -6,6 +6,7 @@
 #include "domain_network.h"
 #include "face_identity.h"
 #include "fluid_force.h"
+#include "pipe_aperture.h"
 #include "pressure_update.h"
 #include "seepage_lattice.h"
 
@@ -35,6 +36,67 @@ TEST(ApertureLaw, BranchesMeetAtTouchAndHalveAtF0)
   EXPECT_NEAR(conductance(1e-5, 1.0 / 1.2, 0.025), 1e-15 / (12 / 1.2 * 0.025), 1e-30);
   Storage s;
   EXPECT_NEAR(s.coefficient(UpdateLaw::FLOW), 2.5667e-10, 1e-14); // doc/theory.md: 2.567e-10
+}
+
+// Two pipes' apertures at once give the doubles of one at a time, and those the doubles of
+// the formula written out (Eqs. 3, 4 with the contact term): random pipes, open and
+// compressed, with and without the contact term, capped ones, apertures clamped at 0, and the
+// values where the minima and maxima decide by their operands' order (NaN ends, -0.0).
+TEST(ApertureLaw, PipesInPairsGiveTheOnePipeDoubles)
+{
+  auto bits = [](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  auto written_out = [](const PipeLoad &p, double kn) {
+    const double dist = std::sqrt(p.dx * p.dx + p.dy * p.dy);
+    const double force = kn == 0.0 ? p.compression
+                                   : p.compression + kn * std::max(0.0, p.length - dist);
+    const double gap = dist - p.length;
+    const double a = force > 0.0 ? p.law->a0 * p.law->f0 / (force + p.law->f0)
+                                 : p.law->a0 + p.law->lambda * gap;
+    return std::min(std::max(a, 0.0), p.law->amax);
+  };
+  ApertureLaw laws[3];
+  laws[1].f0 = 3e5;
+  laws[1].lambda = 2.0;  // a large negative gap clamps at 0
+  laws[2].amax = 1.2e-5; // capped
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> end(-0.03, 0.03), len(0.02, 0.03), force(0.0, 2e6);
+  std::uniform_int_distribution<int> pick(0, 9);
+  const double nan = std::nan(""), special[] = {nan, -0.0, 0.0, INFINITY, -INFINITY};
+  auto random_pipe = [&]() {
+    PipeLoad p{end(rng), end(rng), len(rng), pick(rng) < 4 ? 0.0 : force(rng),
+               &laws[pick(rng) % 3]};
+    const int s = pick(rng);
+    if (s == 0) p.dx = special[pick(rng) % 5];
+    if (s == 1) p.compression = -0.0;
+    if (s == 2) p.dx = p.dy = 0.0; // both ends at one point
+    return p;
+  };
+  int compared = 0, clamped = 0, capped = 0, not_a_number = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const PipeLoad p0 = random_pipe(), p1 = random_pipe();
+    const double kn = n % 2 ? 0.0 : 4e9;
+    double pair[2];
+    pipe_aperture_pair(p0, p1, kn, pair);
+    const PipeLoad *p[2] = {&p0, &p1};
+    for (int i = 0; i < 2; ++i) {
+      const double one = pipe_aperture(*p[i], kn);
+      ASSERT_EQ(bits(pair[i]), bits(one)) << n << " lane " << i;
+      ASSERT_EQ(bits(one), bits(written_out(*p[i], kn))) << n << " lane " << i;
+      ++compared;
+      clamped += one == 0.0;
+      capped += one == p[i]->law->amax;
+      not_a_number += std::isnan(one);
+    }
+  }
+  // the cases the order of the operands decides were met
+  EXPECT_GT(clamped, 1000);
+  EXPECT_GT(capped, 1000);
+  EXPECT_GT(not_a_number, 1000);
+  EXPECT_EQ(compared, 400000);
 }
 
 TEST(PressureUpdate, SingleDomainAgainstReservoirIsExact)

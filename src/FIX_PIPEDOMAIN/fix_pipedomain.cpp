@@ -9,6 +9,7 @@
 #include "input_reader.h"
 
 #include "fluid_force.h"
+#include "pipe_aperture.h"
 #include "pressure_update.h"
 
 #include "atom.h"
@@ -1008,25 +1009,35 @@ void FixPipedomain::update_conductances()
   double *c_side = cond.data(), *a_side = aperture.data();
   const ApertureLaw *laws = law_type.data(); // the default law at 0
   const double kn = contact_kn;
-  double capped = 0.0;
-  for (int p = 0; p < np; ++p) {
-    const int k = side[p];
-    // the bond's record is far from the pipe's neighbours in memory: ask for it early
-    if (p + 32 < np) __builtin_prefetch(loads[p + 32]); // null (no bond) does not fault
+  // each pipe's ends, length, bond compression and law; a pipe without a bond (null) is not
+  // compressed by one; a compressed bond's gap is not used (Eq. 3)
+  auto load_of = [&](int p) -> PipeLoad {
     const double *load = loads[p];
-    const double fb = load ? std::max(0.0, -*load) : 0.0; // compression
-    const ApertureLaw &law_k = laws[law[p]];
-    // every pipe's length, compressed or not: the laws are picked without a branch on the
-    // data (ApertureLaw::aperture); a compressed bond's gap is not used (Eq. 3)
     const double *xu = xb + x_u[p], *xv = xb + x_v[p];
-    const double dx = xv[0] - xu[0], dy = xv[1] - xu[1];
-    const double dist = std::sqrt(dx * dx + dy * dy), L = length[k];
-    const double force = kn == 0.0 ? fb : fb + kn * std::max(0.0, L - dist);
-    const double a = law_k.aperture(force, dist - L);
+    return {xv[0] - xu[0], xv[1] - xu[1], length[side[p]], load ? std::max(0.0, -*load) : 0.0,
+            laws + law[p]};
+  };
+  double capped = 0.0;
+  auto store = [&](int p, double a) {
+    const int k = side[p];
     if (keep_apertures) a_side[k] = a;
     c_side[k] = a * a * a * factor[k]; // Eq. 2 with L = R1 + R2
-    if (a >= law_k.amax && counted[p]) capped += 1.0;
+    if (a >= laws[law[p]].amax && counted[p]) capped += 1.0;
+  };
+  // two pipes at a time (pipe_aperture.h): their chains of dependent operations overlap
+  int p = 0;
+  for (; p + 1 < np; p += 2) {
+    // the bonds' records are far from the pipes' neighbours in memory: ask for them early
+    if (p + 33 < np) {
+      __builtin_prefetch(loads[p + 32]); // null (no bond) does not fault
+      __builtin_prefetch(loads[p + 33]);
+    }
+    double a[2];
+    pipe_aperture_pair(load_of(p), load_of(p + 1), kn, a);
+    store(p, a[0]);
+    store(p + 1, a[1]);
   }
+  if (p < np) store(p, pipe_aperture(load_of(p), kn));
   capped_here = capped;
   for (std::size_t c = 0; c < pipes.copy_side.size(); ++c)
     cond[pipes.copy_side[c]] = cond[pipes.copy_from[c]];
