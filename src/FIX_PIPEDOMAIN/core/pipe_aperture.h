@@ -5,7 +5,7 @@
 // lanes of one SSE2 register two chains advance per instruction. Both give the same doubles:
 // every operation is the same IEEE operation in the same order, and the minima and maxima
 // are picked with the same operands first, so NaN and -0.0 come out as in std::min and
-// std::max (tested bit for bit in tests/core).
+// std::max (tested bit for bit: tests/test_seepage.cpp).
 #ifndef PIPEDOMAIN_PIPE_APERTURE_H
 #define PIPEDOMAIN_PIPE_APERTURE_H
 
