@@ -296,11 +296,14 @@ TEST(FixPipedomain, BoundaryPipesCarryTheReservoirPressure)
   EXPECT_NEAR(s.eval("f_flow[4]"), 0.0, 1e-12 * s.eval("f_flow[3]"));
 }
 
-TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
+// A rebuild reads the pressures back by domain id from the per-atom tables: those of every
+// domain it keeps come back to the bit. neigh: commands before the run (re-neighbouring in it).
+static void expect_pressures_survive_a_rebuild(const std::vector<std::string> &neigh)
 {
   LammpsSession s;
   s.cmds(
       flow_model(random_column(), "pressure top 1e6 pressure bot 0 forces no", column_regions()));
+  s.cmds(neigh);
   s.cmds({"timestep 50", "run 300"});
   const auto before = all_pressures(s, MPI_COMM_WORLD);
   s.cmds(cut_bonds(0.08, 0.12, 0.28, 0.32)); // the faces there merge: a rebuild
@@ -315,6 +318,20 @@ TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
   }
   EXPECT_GT(kept, static_cast<int>(after.size()) * 9 / 10);
   EXPECT_LT(after.size(), before.size());
+}
+
+TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
+{
+  expect_pressures_survive_a_rebuild({});
+}
+
+// The same with re-neighbouring every 7 steps of the run (each a re-map: the tables are
+// written by tag there) and fluid updates after the last one: the tables must hold the
+// pressures of the last update, not of the last re-neighbouring (they did, before the fix,
+// and a rebuild then set the domains back by up to 7 updates).
+TEST(FixPipedomain, PressuresSurviveARebuildAfterReNeighbouring)
+{
+  expect_pressures_survive_a_rebuild({"neigh_modify every 7 delay 0 check no"});
 }
 
 // LAMMPS sorting the atoms moves the domains' vertices to new local indices: the fluid forces

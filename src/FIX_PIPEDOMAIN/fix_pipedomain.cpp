@@ -607,6 +607,7 @@ void FixPipedomain::fluid_update()
   fluid_time += dtf;
   stage_steps = static_cast<double>(update->ntimestep - last_fluid_step);
   last_fluid_step = update->ntimestep;
+  tables_complete = false; // the tables hold the pressures before this update
 }
 
 // the rows counted here whose pressure or area is not finite
