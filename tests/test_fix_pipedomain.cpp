@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <tuple>
 #include <unistd.h>
 
 using namespace flow_scene;
@@ -187,19 +188,25 @@ TEST(FixPipedomain, UpdateBoundIsTheSetupBoundToTheBit)
   EXPECT_EQ(s.eval("f_flow[8]"), setup);
 }
 
-class FixPipedomainRestart : public ::testing::TestWithParam<int> {};
+class FixPipedomainRestart : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
-// every 1, and every 3 with runs that end between two fluid updates (step 100 and 200)
+// every 1, and every 3 with runs that end between two fluid updates (step 100 and 200); with
+// and without re-neighbouring every 7 steps (the tables written by tag there must not be what
+// the restart file keeps: it needs the pressures of the last update)
 TEST_P(FixPipedomainRestart, ContinuesTheRun)
 {
+  const int every = std::get<0>(GetParam());
+  const std::vector<std::string> neigh = {
+      std::get<1>(GetParam()) ? "neigh_modify every 7 delay 0 check no" : "neigh_modify every 1"};
   const std::string data = random_column(), restart = tmp("flow.restart");
   const std::vector<std::string> regions = column_regions();
-  const std::string args = "pressure top 1e6 pressure bot 0 every " + std::to_string(GetParam());
+  const std::string args = "pressure top 1e6 pressure bot 0 every " + std::to_string(every);
   std::vector<DomainPressure> cont;
   double balance = 0.0;
   {
     LammpsSession s;
     s.cmds(flow_model(data, args, regions));
+    s.cmds(neigh);
     s.cmds({"timestep 20", "run 200"});
     cont = all_pressures(s, MPI_COMM_WORLD);
     balance = s.eval("f_flow[3]");
@@ -207,12 +214,14 @@ TEST_P(FixPipedomainRestart, ContinuesTheRun)
   {
     LammpsSession s;
     s.cmds(flow_model(data, args, regions));
+    s.cmds(neigh);
     s.cmds({"timestep 20", "run 100", "write_restart " + restart});
   }
   LammpsSession s;
   s.cmds({"comm_modify vel yes cutoff 0.15", "read_restart " + restart, "pair_style zero 0.03",
           "pair_coeff * *"});
   s.cmds(regions);
+  s.cmds(neigh);
   s.cmds({"compute net all pipedomain/polygon",
           "fix flow all pipedomain net mu " + std::to_string(MU) + " aperture 1e-5 1e6 0 " + args,
           "thermo_style custom step f_flow[*]", "run 100"});
@@ -227,7 +236,8 @@ TEST_P(FixPipedomainRestart, ContinuesTheRun)
   EXPECT_NEAR(s.eval("f_flow[3]"), balance, 1e-12 * balance);
 }
 
-INSTANTIATE_TEST_SUITE_P(FluidEvery, FixPipedomainRestart, ::testing::Values(1, 3));
+INSTANTIATE_TEST_SUITE_P(FluidEvery, FixPipedomainRestart,
+                         ::testing::Combine(::testing::Values(1, 3), ::testing::Bool()));
 
 namespace {
 void restart_with_maxpipes(const std::string &restart, int maxpipes)
