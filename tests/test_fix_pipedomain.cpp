@@ -4,6 +4,7 @@
 #include "pipedomain_flow_scenes.h"
 
 #include "library.h"
+#include "modify.h"
 #include "update.h"
 
 #include <gtest/gtest.h>
@@ -342,6 +343,73 @@ TEST(FixPipedomain, PressuresSurviveARebuildByDomainId)
 TEST(FixPipedomain, PressuresSurviveARebuildAfterReNeighbouring)
 {
   expect_pressures_survive_a_rebuild({"neigh_modify every 7 delay 0 check no"});
+}
+
+// Test helper: at the end of every step of a run, the network's rebuild count and every
+// domain's pressure by id (what the fix holds between its steps).
+class FixRecordPressures : public LAMMPS_NS::Fix {
+ public:
+  struct Step {
+    LAMMPS_NS::bigint step;
+    double rebuilds;
+    std::vector<DomainPressure> p;
+  };
+  static LammpsSession *session;
+  static std::vector<Step> steps;
+  FixRecordPressures(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {}
+  int setmask() override { return LAMMPS_NS::FixConst::END_OF_STEP; }
+  void end_of_step() override
+  {
+    steps.push_back({update->ntimestep,
+                     network(*session)->global[LAMMPS_NS::FixPipedomainNetwork::REBUILDS],
+                     all_pressures(*session, world)});
+  }
+};
+LammpsSession *FixRecordPressures::session = nullptr;
+std::vector<FixRecordPressures::Step> FixRecordPressures::steps;
+
+// Bonds that break during a run rebuild the network at the next re-neighbouring, between two
+// fluid updates (every 3 steps): every domain the rebuild keeps has, at the end of that step,
+// the pressure it had at the end of the step before, to the bit. The tables that carry them
+// are filled only where the network is rebuilt (it tells the fix), not at every
+// re-neighbouring; before the pressure-table fix, the tables of an earlier re-neighbouring
+// were read here.
+TEST(FixPipedomain, PressuresSurviveRebuildsDuringARun)
+{
+  LammpsSession s;
+  (*s.lmp->modify->fix_map)["test/record"] = [](LAMMPS_NS::LAMMPS *lmp, int narg,
+                                                char **arg) -> LAMMPS_NS::Fix * {
+    return new FixRecordPressures(lmp, narg, arg);
+  };
+  FixRecordPressures::session = &s;
+  FixRecordPressures::steps.clear();
+  // weak bonds, and pipes that end where a broken bond's disks part by 0.1 % of R1 + R2
+  auto scene =
+      flow_model(random_column(), "pressure top 1e6 pressure bot 0 every 3", column_regions());
+  for (auto &c : scene)
+    if (c.rfind("compute net ", 0) == 0) c += " maxlength 1.001";
+  s.cmds(scene);
+  s.cmds({"bond_coeff 1 20e9 2.5 1 1 1e7 5e6 80", "neigh_modify every 1 delay 0 check no",
+          "fix nve all nve/sphere disc", "fix plane all enforce2d", "timestep 1e-6",
+          "fix record all test/record", "run 300"});
+  const auto &steps = FixRecordPressures::steps;
+  int checked = 0, kept = 0;
+  for (std::size_t n = 1; n < steps.size(); ++n) {
+    // a rebuild at this step, and no fluid update (every 3 steps)
+    if (steps[n].rebuilds == steps[n - 1].rebuilds || steps[n].step % 3 == 0) continue;
+    ++checked;
+    const auto &before = steps[n - 1].p;
+    for (const auto &a : steps[n].p) {
+      auto it = std::lower_bound(before.begin(), before.end(), a);
+      if (it == before.end() || it->id != a.id) continue;
+      ++kept;
+      EXPECT_EQ(a.p, it->p) << "domain " << a.id << " at step " << steps[n].step;
+    }
+  }
+  EXPECT_GE(checked, 2); // bonds broke during the run: rebuilds between updates
+  EXPECT_GT(kept, 0);
+  RecordProperty("rebuilds_between_updates", checked);
+  FixRecordPressures::session = nullptr;
 }
 
 // LAMMPS sorting the atoms moves the domains' vertices to new local indices: the fluid forces

@@ -382,6 +382,7 @@ void FixPipedomain::attach()
   if (!view)
     error->all(FLERR, "Fix pipedomain: compute {} is not a pipedomain/polygon compute", compute_id);
   net = view->network();
+  net->watch_rebuilds(id);
   // a compute defined anew has a network of its own, whose versions count from the start
   if (net != built_for_net) built_for = BuiltFor();
   built_for_net = net;
@@ -479,34 +480,38 @@ double FixPipedomain::value_of(const Condition &c)
 
 /* ---------------------------------------------------------------------- */
 
-// Atoms were exchanged and ghosts rebuilt; the network re-maps or rebuilds next (its
-// post_neighbor), and a rebuild reads every pressure back by domain id from the tables: they
-// get every pressure now, while the old network still says where its domains' vertices are.
-void FixPipedomain::pre_neighbor()
+// The network is about to be rebuilt (at a re-neighbouring, after atoms were exchanged and
+// ghosts made anew) and will read every pressure back by domain id from the tables: they get
+// every pressure now, while the old network still says where its domains' vertices are. A
+// re-map keeps the domains and their pressures, and needs no tables: most re-neighbourings
+// pass without this (each costs one pass over the sides, an atom lookup per side, and two
+// communications of the tables).
+void FixPipedomain::before_rebuild()
 {
-  if (tables_complete) {
+  if (built_for.state < 0) return; // the first network: setup_pre_neighbor sent the tables
+  // owners' tables are current, ghosts' are not; or our rows are not this network's (it was
+  // rebuilt where the fix does not run, in a minimization), and the tables keep what they hold
+  if (tables_complete || built_for.state != net->topology_version()) {
     comm_mode = COMM_TABLE;
-    compat::forward_comm(comm, this); // owners' tables are current, ghosts' are not
+    compat::forward_comm(comm, this);
   } else {
     publish_by_tag();
   }
 }
 
-// Before a run. The first: the tables hold what a restart file gave (or nothing), owners'
-// rows only. Later runs: the network is the one our state was made for (it changes only at
-// post_neighbor, and every step after one syncs the state), so this is pre_neighbor's case.
+// Before a run, after the ghosts are made. The first (for this network): the tables hold what
+// a restart file gave (or nothing), owners' rows only, and the ghosts get theirs. Later runs:
+// the tables are filled where the network is rebuilt (before_rebuild); PRE_NEIGHBOR is set
+// for this call alone (the per-step pre_neighbor is Fix's, which does nothing).
 void FixPipedomain::setup_pre_neighbor()
 {
-  if (built_for.state < 0) {
-    comm_mode = COMM_TABLE;
+  if (built_for.state >= 0) return;
+  comm_mode = COMM_TABLE;
+  compat::forward_comm(comm, this);
+  if (history_from_restart && history_table) {
+    comm_mode = COMM_HISTORY;
     compat::forward_comm(comm, this);
-    if (history_from_restart && history_table) {
-      comm_mode = COMM_HISTORY;
-      compat::forward_comm(comm, this);
-    }
-    return;
   }
-  pre_neighbor();
 }
 
 void FixPipedomain::setup_pre_reverse(int eflag, int vflag)
@@ -910,23 +915,20 @@ void FixPipedomain::fill_loads()
     memory->destroy(loads);
     memory->create(loads, nmax_loads, load_width, "pipedomain:loads");
   }
+  const int slots = (width - 1) / 2;
+  slot_force.assign(static_cast<std::size_t>(nlocal) * slots, nullptr);
   for (int i = 0; i < nlocal; ++i) {
     double *row = loads[i];
+    const double **force = slot_force.data() + static_cast<std::size_t>(i) * slots;
     row[0] = atom->num_bond[i];
     for (int m = 0; m < atom->num_bond[i]; ++m) {
+      force[m] = load_source ? load_source->normal_force(i, m) : nullptr;
       row[1 + 2 * m] = ubuf(atom->bond_atom[i][m]).d;
-      row[2 + 2 * m] = bond_force(i, m);
+      row[2 + 2 * m] = force[m] ? *force[m] : 0.0;
     }
   }
   comm_mode = COMM_LOADS;
   compat::forward_comm(comm, this);
-}
-
-// the normal force of bond slot m of owned atom i (0 without a bond style that gives it)
-double FixPipedomain::bond_force(int i, int m) const
-{
-  const double *f = load_source ? load_source->normal_force(i, m) : nullptr;
-  return f ? *f : 0.0;
 }
 
 // The pipes this rank evaluates, once per network: every side but the impermeable ones and
@@ -966,14 +968,13 @@ void FixPipedomain::find_pipe_loads()
 {
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
+  const std::size_t slots = (load_width - 1) / 2; // slot_force is fill_loads' of this mapping
   auto find_bond = [&](int i, tagint partner) -> const double * {
     const double *row = loads[i];
     const int n = static_cast<int>(row[0]);
     for (int q = 0; q < n; ++q)
-      if (static_cast<tagint>(ubuf(row[1 + 2 * q]).i) == partner) {
-        if (i >= nlocal) return row + 2 + 2 * q;
-        return load_source ? load_source->normal_force(i, q) : nullptr;
-      }
+      if (static_cast<tagint>(ubuf(row[1 + 2 * q]).i) == partner)
+        return i < nlocal ? slot_force[i * slots + q] : row + 2 + 2 * q;
     return nullptr;
   };
   const int *vat = net->side_atom.data();
@@ -1501,11 +1502,18 @@ int FixPipedomain::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fl
     return m;
   }
   if (comm_mode == COMM_LOAD_FORCES) {
-    // an owned atom's forces from the bond style; a ghost's (sent on) from its row
+    // an owned atom's forces from where the bond style keeps them; a ghost's (sent on) from
+    // its row
+    const int nlocal = atom->nlocal;
+    const std::size_t slots = (load_width - 1) / 2;
     for (int k = 0; k < n; ++k) {
       const int i = list[k], nb = static_cast<int>(loads[i][0]);
-      for (int q = 0; q < nb; ++q)
-        buf[m++] = i < atom->nlocal ? bond_force(i, q) : loads[i][2 + 2 * q];
+      if (i < nlocal) {
+        const double *const *force = slot_force.data() + i * slots;
+        for (int q = 0; q < nb; ++q) buf[m++] = force[q] ? *force[q] : 0.0;
+      } else {
+        for (int q = 0; q < nb; ++q) buf[m++] = loads[i][2 + 2 * q];
+      }
     }
     return m;
   }
@@ -1637,7 +1645,7 @@ double FixPipedomain::memory_usage()
   bytes += vector_bytes(cond, aperture, side_flow, void_bc, side_length, cond_factor, frac_prev,
                         frac_next, own_slot, other_local, twin_side, side_halo, side_row,
                         side_value, side_known, side_diag);
-  bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen);
+  bytes += vector_bytes(halo_pressure, halo_value, corner_bc, side_source, p_seen, slot_force);
   bytes += vector_bytes(pipes.side, pipes.next, pipes.law, pipes.counted, pipes.load, pipes.x_u,
                         pipes.x_v, pipes.copy_side, pipes.copy_from);
   bytes += vector_bytes(corners.first, corners.prev_x, corners.next_x, corners.domain,

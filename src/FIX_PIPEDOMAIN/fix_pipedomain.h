@@ -11,8 +11,8 @@
      per particle: fluid force of every domain around it (Eq. 1)
    The solvers read the pressures of other ranks' domains across their pipes through the
    domain halo (core/domain_halo.h), point to point. Per-atom tables (domain id, pressure) on
-   the domains' vertex atoms carry the pressures across network rebuilds (filled at
-   pre_neighbor, read back by id) and go to restart files; they migrate with the atoms.
+   the domains' vertex atoms carry the pressures across network rebuilds (filled just before
+   a rebuild, read back by id) and go to restart files; they migrate with the atoms.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -42,7 +42,7 @@ FixStyle(pipedomain,FixPipedomain);
 
 namespace LAMMPS_NS {
 
-class FixPipedomain : public Fix {
+class FixPipedomain : public Fix, public RebuildWatcher {
  public:
   enum Output {
     STORED,
@@ -75,7 +75,7 @@ class FixPipedomain : public Fix {
   void post_constructor() override;
   void init() override;
   void setup_pre_neighbor() override;
-  void pre_neighbor() override;
+  void before_rebuild() override;
   void setup_pre_reverse(int, int) override;
   void pre_reverse(int, int) override;
   void end_of_step() override;
@@ -253,6 +253,9 @@ class FixPipedomain : public Fix {
   int nslot;
   int nmax_loads;
   double **loads; // [nmax][load_width]: n, then (partner tag, compressive bond force)
+  // per owned atom, (load_width - 1) / 2 slots: where the bond style keeps each bond's force
+  // (null: none), found once per mapping; what the ghosts' loads are sent from at each update
+  std::vector<const double *> slot_force;
   int nmax_out;
   double **out;      // [nmax][4]: pressure sum, domain count, fx, fy (per-atom output)
   double **out_atom; // [nmax][3]: pore pressure, fx, fy
@@ -278,7 +281,6 @@ class FixPipedomain : public Fix {
   void publish();
   void publish_by_tag();
   void publish_history();
-  double bond_force(int i, int m) const;
   void restore_history();
   double measure_substep(bool bound);
   void advance_substep(double dt);

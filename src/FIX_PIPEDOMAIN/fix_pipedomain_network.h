@@ -41,6 +41,16 @@ FixStyle(PIPEDOMAIN/NETWORK,FixPipedomainNetwork);
 
 namespace LAMMPS_NS {
 
+// A consumer whose per-domain state a rebuild carries over by domain id (fix pipedomain's
+// pressure tables), told just before each rebuild: then the old network still names its
+// domains' vertices, and the atoms are where the new network will find them. A re-map
+// (most re-neighbourings) keeps the domains and tells nobody.
+class RebuildWatcher {
+ public:
+  virtual ~RebuildWatcher() = default;
+  virtual void before_rebuild() = 0;
+};
+
 class FixPipedomainNetwork : public Fix {
  public:
   static constexpr int CONTACT_PIPE = pipedomain::CONTACT_PIPE; // side_type of a contact pipe
@@ -91,6 +101,9 @@ class FixPipedomainNetwork : public Fix {
   // for benchmarks: a full rebuild now, of an unchanged pipe set (collective); what a rebuild
   // adds to the re-neighbouring step, which computes the pipe signature either way
   void rebuild_now() { rebuild(); }
+  // the fix with this ID (a RebuildWatcher) is told before every rebuild; kept by ID, so the
+  // fix and the network may be deleted in either order
+  void watch_rebuilds(const std::string &fix_id);
 
   // ---- the network on this rank ----
   using Void = pipedomain::VoidFace;
@@ -164,6 +177,8 @@ class FixPipedomainNetwork : public Fix {
   double cutmin_all;                  // smallest ghost cutoff over the ranks at the last rebuild
 
   pipedomain::NetworkBuildBuffers build_buffers; // kept from one rebuild to the next
+  std::vector<std::string> watchers;             // fix IDs told before a rebuild
+  void tell_watchers();
 
   int comm_mode;
   int nmax_lists;

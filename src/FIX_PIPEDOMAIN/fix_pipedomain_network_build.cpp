@@ -16,6 +16,7 @@
 #include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "utils.h"
 
@@ -134,8 +135,31 @@ class FixPipedomainNetwork::AtomFaceRecords : public FaceRecordStore {
   }
 };
 
+void FixPipedomainNetwork::watch_rebuilds(const std::string &fix_id)
+{
+  if (std::find(watchers.begin(), watchers.end(), fix_id) == watchers.end())
+    watchers.push_back(fix_id);
+}
+
+// every rank rebuilds at once, so a watcher may communicate; a watcher deleted since (or an
+// ID taken by another style) is forgotten
+void FixPipedomainNetwork::tell_watchers()
+{
+  for (std::size_t w = 0; w < watchers.size();) {
+    const int ifix = modify->find_fix(watchers[w].c_str());
+    auto *watcher = ifix < 0 ? nullptr : dynamic_cast<RebuildWatcher *>(modify->fix[ifix]);
+    if (!watcher) {
+      watchers.erase(watchers.begin() + static_cast<std::ptrdiff_t>(w));
+      continue;
+    }
+    watcher->before_rebuild();
+    ++w;
+  }
+}
+
 void FixPipedomainNetwork::rebuild()
 {
+  tell_watchers();
   grow_lists();
   const bool bonds_here = fill_stored_lists() > 0;
   LocalGraph g = collect_edges();
