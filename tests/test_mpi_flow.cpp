@@ -22,9 +22,10 @@ std::string packing()
 // A fast fluid (mu 1e-9 Pa s) so that pressures and their forces change within a short
 // mechanical run: ~30 fluid sub-steps per step of 2e-7 s.
 // compute_keywords: of compute pipedomain/polygon (the split-domain scene raises
-// void/vertices)
+// void/vertices); before_run: commands before the run (weaker bonds, re-neighbouring)
 void build(LammpsSession &s, const std::string &data, const std::string &solver = "",
-           const std::string &compute_keywords = "")
+           const std::string &compute_keywords = "",
+           const std::vector<std::string> &before_run = {})
 {
   s.cmds(data_scene(data, "f f p", 0.15));
   s.cmds({"region top block INF INF 0.37 INF INF INF units box",
@@ -35,7 +36,9 @@ void build(LammpsSession &s, const std::string &data, const std::string &solver 
           "0 boundary top 5e6 " +
               solver,
           "fix nve all nve/sphere disc", "fix plane all enforce2d", "timestep 2e-7",
-          "thermo_style custom step f_flow[*]", "thermo 50", "run 200"});
+          "thermo_style custom step f_flow[*]", "thermo 50"});
+  s.cmds(before_run);
+  s.cmd("run 200");
 }
 
 std::vector<double> positions(LammpsSession &s)
@@ -93,14 +96,15 @@ struct Agreement {
 };
 Agreement agreement_with_one_rank(const std::string &data, const std::string &solver_one,
                                   const std::string &solver_all, const std::string &keywords,
-                                  const std::function<void(LammpsSession &)> &on_all)
+                                  const std::function<void(LammpsSession &)> &on_all,
+                                  const std::vector<std::string> &before_run = {})
 {
   std::vector<DomainPressure> ref;
   std::vector<double> xref;
   int n = 0, nx = 0;
   if (world_rank() == 0) {
     LammpsSession one(MPI_COMM_SELF);
-    build(one, data, solver_one, keywords);
+    build(one, data, solver_one, keywords, before_run);
     ref = all_pressures(one, MPI_COMM_SELF);
     xref = positions(one);
     n = static_cast<int>(ref.size());
@@ -115,7 +119,7 @@ Agreement agreement_with_one_rank(const std::string &data, const std::string &so
 
   Agreement a;
   LammpsSession all;
-  build(all, data, solver_all, keywords);
+  build(all, data, solver_all, keywords, before_run);
   const auto par = all_pressures(all, MPI_COMM_WORLD);
   const auto x = positions(all);
   EXPECT_EQ(par.size(), ref.size());
@@ -149,6 +153,29 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
   EXPECT_LT(a.dx, 1e-12 * a.moved);
   RecordProperty("rel_diff_pressure", sci(a.dp / a.pmax));
   RecordProperty("rel_diff_positions", sci(a.moved > 0 ? a.dx / a.moved : 0.0));
+}
+
+// Weak bonds break under the flow during the run, the broken bonds' disks part and their
+// pipes end (maxlength 1.001): the network is rebuilt at re-neighbourings between fluid
+// updates (every 3 steps) and at them, and every rebuild carries the pressures over by
+// domain id through the tables on the vertices, wherever those are. All ranks against one:
+// the same pressures and trajectories to round-off, as without rebuilds.
+TEST(MpiFlow, RebuildsDuringTheRunGiveTheOneRankRun)
+{
+  double rebuilds = 0.0;
+  const Agreement a = agreement_with_one_rank(
+      packing(), "every 3", "every 3", " maxlength 1.001",
+      [&](LammpsSession &all) {
+        rebuilds = network(all)->global[LAMMPS_NS::FixPipedomainNetwork::REBUILDS];
+      },
+      {"bond_coeff 1 20e9 2.5 1 1 2e6 1e6 80", "neigh_modify every 1 delay 0 check no"});
+  EXPECT_GE(rebuilds, 5.0); // the first build, then rebuilds during the run
+  EXPECT_GT(a.moved, 1e-9);
+  EXPECT_LT(a.dp, 1e-12 * a.pmax);
+  EXPECT_LT(a.dx, 1e-12 * a.moved);
+  RecordProperty("rebuilds", sci(rebuilds));
+  RecordProperty("rel_diff_pressure", sci(a.dp / a.pmax));
+  RecordProperty("rel_diff_positions", sci(a.dx / a.moved));
 }
 
 TEST(MpiFlow, RestartOnManyRanksContinuesTheRun)
