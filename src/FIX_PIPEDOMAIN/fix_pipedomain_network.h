@@ -47,8 +47,12 @@ namespace LAMMPS_NS {
 // (most re-neighbourings) keeps the domains and tells nobody.
 class RebuildWatcher {
  public:
-  virtual ~RebuildWatcher() = default;
   virtual void before_rebuild() = 0;
+
+ protected:
+  // never deleted through this interface: watchers are LAMMPS fixes (whose destructors may
+  // throw in LAMMPS 2025, which a virtual one here would forbid)
+  ~RebuildWatcher() = default;
 };
 
 class FixPipedomainNetwork : public Fix {
