@@ -155,6 +155,13 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
   RecordProperty("rel_diff_positions", sci(a.moved > 0 ? a.dx / a.moved : 0.0));
 }
 
+bool one_rank()
+{
+  int np = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  return np == 1;
+}
+
 // Weak bonds break under the flow during the run, the broken bonds' disks part and their
 // pipes end (maxlength 1.001): the network is rebuilt at re-neighbourings between fluid
 // updates (every 3 steps) and at them, and every rebuild carries the pressures over by
@@ -162,6 +169,7 @@ TEST(MpiFlow, SamePressuresAndTrajectoriesOnOneAndManyRanks)
 // the same pressures and trajectories to round-off, as without rebuilds.
 TEST(MpiFlow, RebuildsDuringTheRunGiveTheOneRankRun)
 {
+  if (one_rank()) GTEST_SKIP() << "one rank against itself: nothing to compare";
   double rebuilds = 0.0;
   const Agreement a = agreement_with_one_rank(
       packing(), "every 3", "every 3", " maxlength 1.001",
@@ -279,13 +287,6 @@ std::string packing_with_hole()
   }
   MPI_Barrier(MPI_COMM_WORLD);
   return path;
-}
-
-bool one_rank()
-{
-  int np = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
-  return np == 1;
 }
 
 void expect_split_flow_like_one_rank(const std::string &solver_one, const std::string &solver_all,

@@ -915,7 +915,7 @@ void FixPipedomain::fill_loads()
     memory->destroy(loads);
     memory->create(loads, nmax_loads, load_width, "pipedomain:loads");
   }
-  const int slots = (width - 1) / 2;
+  const std::size_t slots = load_slots();
   slot_force.assign(static_cast<std::size_t>(nlocal) * slots, nullptr);
   for (int i = 0; i < nlocal; ++i) {
     double *row = loads[i];
@@ -968,7 +968,7 @@ void FixPipedomain::find_pipe_loads()
 {
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const std::size_t slots = (load_width - 1) / 2; // slot_force is fill_loads' of this mapping
+  const std::size_t slots = load_slots(); // slot_force is fill_loads' of this mapping
   auto find_bond = [&](int i, tagint partner) -> const double * {
     const double *row = loads[i];
     const int n = static_cast<int>(row[0]);
@@ -1505,7 +1505,7 @@ int FixPipedomain::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fl
     // an owned atom's forces from where the bond style keeps them; a ghost's (sent on) from
     // its row
     const int nlocal = atom->nlocal;
-    const std::size_t slots = (load_width - 1) / 2;
+    const std::size_t slots = load_slots();
     for (int k = 0; k < n; ++k) {
       const int i = list[k], nb = static_cast<int>(loads[i][0]);
       if (i < nlocal) {

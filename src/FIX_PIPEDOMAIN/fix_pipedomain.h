@@ -256,6 +256,8 @@ class FixPipedomain : public Fix, public RebuildWatcher {
   // per owned atom, (load_width - 1) / 2 slots: where the bond style keeps each bond's force
   // (null: none), found once per mapping; what the ghosts' loads are sent from at each update
   std::vector<const double *> slot_force;
+  // bond slots per atom in loads and slot_force (the most bonds stored on one atom)
+  std::size_t load_slots() const { return static_cast<std::size_t>(load_width - 1) / 2; }
   int nmax_out;
   double **out;      // [nmax][4]: pressure sum, domain count, fx, fy (per-atom output)
   double **out_atom; // [nmax][3]: pore pressure, fx, fy
