@@ -1070,10 +1070,7 @@ void FixPipedomain::publish_values(const std::vector<double> &value)
   for (int d = 0; d < nr; ++d)
     for (int k = row_first[d]; k < row_first[d + 1]; ++k)
       if (!table->put(net->side_atom[k], id_of_row(d), value[d], own_slot[k]))
-        error->one(FLERR,
-                   "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes "
-                   "of compute {}",
-                   atom->tag[net->side_atom[k]], table->slots(), compute_id);
+        table_full(atom->tag[net->side_atom[k]]);
   comm_mode = COMM_TABLE;
   compat::reverse_comm(comm, this);
   compat::forward_comm(comm, this);
@@ -1140,7 +1137,7 @@ void FixPipedomain::publish_by_tag()
   for (int d = 0; d < nr; ++d)
     for (int k = row_first[d]; k < row_first[d + 1]; ++k) {
       const int i = atom->map(static_cast<tagint>(net->side_tag[k]));
-      if (i >= 0) table->put(i, id_of_row(d), pressure[d]);
+      if (i >= 0 && !table->put(i, id_of_row(d), pressure[d])) table_full(atom->tag[i]);
     }
   comm_mode = COMM_TABLE;
   compat::reverse_comm(comm, this);
@@ -1192,6 +1189,15 @@ void FixPipedomain::restore_history()
   MPI_Allreduce(&missing, &missing_all, 1, MPI_INT, MPI_SUM, world);
   history_valid = missing_all == 0;
   if (history_valid) history_restored_for = net->topology_version();
+}
+
+// a put that found the atom's table full: more domains at one vertex than the tables hold
+void FixPipedomain::table_full(tagint tag) const
+{
+  error->one(FLERR,
+             "Fix pipedomain: atom {} is a vertex of more than {} domains; raise maxpipes of "
+             "compute {}",
+             tag, table->slots(), compute_id);
 }
 
 double FixPipedomain::table_lookup(int i, std::int64_t id, int &hint) const
@@ -1583,8 +1589,7 @@ void FixPipedomain::unpack_reverse_comm(int n, int *list, double *buf)
     const double *row = buf + m;
     for (int q = 0; q < t->slots() && row[2 * q] != 0.0; ++q)
       if (!t->put(list[k], static_cast<std::int64_t>(row[2 * q]) - 1, row[2 * q + 1]))
-        error->one(FLERR, "Fix pipedomain: atom {} is a vertex of more than {} domains",
-                   atom->tag[list[k]], t->slots());
+        table_full(atom->tag[list[k]]);
   }
 }
 

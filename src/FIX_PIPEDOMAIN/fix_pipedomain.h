@@ -309,6 +309,7 @@ class FixPipedomain : public Fix, public RebuildWatcher {
   void apply_conditions();
   double update_bound(double here);
   double table_lookup(int atom_index, std::int64_t id, int &hint) const;
+  void table_full(tagint tag) const; // ends the run: the tables hold too few domains
   void fill_local();
 
   // ---- split domains (fix_pipedomain_split.cpp): domains no rank holds whole. They are the
