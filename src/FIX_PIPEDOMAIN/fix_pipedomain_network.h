@@ -73,6 +73,7 @@ class FixPipedomainNetwork : public Fix {
     SMALLEST_VOID,
     INNER_EDGES,
     SPLIT_DOMAINS,
+    PLANARITY_TESTS,
     NOUTPUT
   };
 

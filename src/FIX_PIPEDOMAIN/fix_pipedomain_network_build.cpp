@@ -171,6 +171,12 @@ void FixPipedomainNetwork::rebuild()
   params.rule = rule;
   params.slots = maxslot;
   params.shell = {cutmin_all, neighbor->skin, edge_max};
+  // the planarity test's margin (planarity_cache.h): a 16th of the longest pipe, so that its
+  // answer is carried over while no particle has moved more than a 32nd of it (less where
+  // pipes are nearer each other). A wider margin carries it over more often (the 20 MPa
+  // tunnel: 190 of 415 rebuilds with a 16th, 147 with a 32nd) and makes each full test slower
+  // (+16 % and +10 % on the packing of tools/bench-polygon.sh; doc/speed.md, nineteenth change)
+  params.planarity_margin = edge_max / 16.0;
   MpiExchange exchange(world);
   AtomFaceRecords records(*this);
   try {
@@ -475,4 +481,5 @@ void FixPipedomainNetwork::take(RankNetwork &&rn, const LocalGraph &lg)
   global[OUTER_AREA] = c.outer_area;
   global[SMALLEST_VOID] = c.smallest_void;
   global[REBUILDS] += 1.0;
+  if (c.planarity_in_full) global[PLANARITY_TESTS] += 1.0;
 }

@@ -88,6 +88,7 @@ namespace {
     // counts of this rank, summed over the ranks at the end (one collective: each waits for
     // the slowest rank); the largest domain over all ranks
     double pipes_here = 0.0, boundary_here = 0.0, inner_here = 0.0, dropped_here = 0.0;
+    double planarity_in_full = 1.0; // 0 where the last full test was carried over
     int largest = 0;
 
     // The seeds with these tags (-1 where none), in one pass over the vertices: few tags are
@@ -111,7 +112,15 @@ namespace {
     // seeds. A dropped pipe is counted once: by the rank owning its smaller tag.
     void planar_faces()
     {
-      net.planarity = make_planar(g.x, g.y, g.edges, g.rank, buffers.planarity);
+      PlanarityCache &cache = buffers.planarity_cache;
+      if (params.planarity_margin > 0.0 && cache.holds_for(g.tag, g.x, g.y, g.edges)) {
+        net.planarity = all_edges_kept(g.edges.size());
+        planarity_in_full = 0.0;
+      } else {
+        net.planarity =
+            make_planar(g.x, g.y, g.edges, g.rank, buffers.planarity, params.planarity_margin);
+        cache.remember(g.tag, g.x, g.y, g.edges, net.planarity.clearance);
+      }
       for (std::size_t e = 0; e < g.edges.size(); ++e) {
         if (net.planarity.kept[e]) {
           net.kept_index.push_back(static_cast<int>(e));
@@ -671,15 +680,20 @@ namespace {
 
     void count_globals()
     {
-      double sums[5] = {static_cast<double>(net.num_domains()), pipes_here, boundary_here,
-                        inner_here, dropped_here};
-      ex.sum(sums, 5);
+      double sums[6] = {static_cast<double>(net.num_domains()),
+                        pipes_here,
+                        boundary_here,
+                        inner_here,
+                        dropped_here,
+                        planarity_in_full};
+      ex.sum(sums, 6);
       NetworkCounts &c = net.counts;
       c.domains = sums[0] + static_cast<double>(net.num_splits());
       c.pipes = sums[1];
       c.boundary_pipes = sums[2];
       c.inner_edges = sums[3];
       c.dropped = sums[4];
+      c.planarity_in_full = sums[5] > 0.0;
       c.largest_domain = largest;
       for (const auto &sp : net.splits)
         c.largest_domain = std::max(c.largest_domain, static_cast<int>(sp.x.size()));

@@ -26,6 +26,7 @@
 #include "face_stitching.h"
 #include "face_tracing.h"
 #include "planar_graph.h"
+#include "planarity_cache.h"
 #include "polygon_geometry.h"
 
 #include <cstdint>
@@ -136,6 +137,7 @@ struct NetworkCounts { // over all ranks; domains include the split ones
   double domains = 0, pipes = 0, boundary_pipes = 0, inner_edges = 0, dropped = 0;
   int largest_domain = 0, smallest_void = 0;
   double cavity_area = 0, outer_area = 0;
+  bool planarity_in_full = false; // some rank tested planarity in full (not carried over)
 };
 
 struct RankNetwork {
@@ -186,13 +188,18 @@ struct NetworkBuildParams {
   // keep every closed face's area, centroid and perimeter (the serial network shows them);
   // without, a face's class is found from its area and a bound on its perimeter
   bool face_geometry = false;
+  // how far the particles may move between builds before the planarity test is done again
+  // in full (planarity_cache.h): its clearance is measured up to 2 x this; 0: every build
+  // tests in full
+  double planarity_margin = 0.0;
 };
 
 // The working arrays of a build that a caller rebuilding during a run keeps from one build to
 // the next (see PlanarityBuffers: memory reused, not faulted in afresh).
 struct NetworkBuildBuffers {
   PlanarityBuffers planarity;
-  std::size_t bytes() const { return planarity.bytes(); }
+  PlanarityCache planarity_cache; // the last full test's graph and clearance
+  std::size_t bytes() const { return planarity.bytes() + planarity_cache.bytes(); }
 };
 
 RankNetwork build_rank_network(const RankGraph &g, const NetworkBuildParams &params,

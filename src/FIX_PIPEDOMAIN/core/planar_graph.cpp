@@ -28,6 +28,21 @@ namespace {
            cy <= std::max(ay, by);
   }
 
+  // Two edges from one vertex along (dxb, dyb) and (dxd, dyd), of lengths lb and ld: their
+  // clearance min(L1, L2) sin(angle / 2) bounded from below (by at least 0.7 of it), into
+  // clear where that is smaller: |cross| / (2 max(L1, L2)) for an acute angle (sin(a / 2) >=
+  // sin(a) / 2), min(L1, L2) / sqrt(2) otherwise. The division only where it lowers clear.
+  void lower_turn_clearance(double dxb, double dyb, double lb, double dxd, double dyd, double ld,
+                            double &clear)
+  {
+    if (dxb * dxd + dyb * dyd <= 0.0) {
+      clear = std::min(clear, std::min(lb, ld) * 0.7071067811865475);
+      return;
+    }
+    const double cross = std::fabs(dxb * dyd - dyb * dxd), twice = 2.0 * std::max(lb, ld);
+    if (cross < twice * clear) clear = cross / twice;
+  }
+
   // two edges from one vertex conflict where they overlap: the same direction, exactly
   bool overlap_from(double dxb, double dyb, double dxd, double dyd)
   {
@@ -49,6 +64,40 @@ namespace {
     if (o3 == 0 && on_segment(x[c], y[c], x[d], y[d], x[a], y[a])) return true;
     if (o4 == 0 && on_segment(x[c], y[c], x[d], y[d], x[b], y[b])) return true;
     return false;
+  }
+
+  // squared distance from p to the segment a-b (of nonzero length)
+  double point_segment2(double px, double py, double ax, double ay, double bx, double by)
+  {
+    const double ex = bx - ax, ey = by - ay;
+    const double t = std::clamp(((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    const double dx = px - ax - t * ex, dy = py - ay - t * ey;
+    return dx * dx + dy * dy;
+  }
+
+  // The squared distance between two segments that do not meet, where it is below below2;
+  // otherwise any value of at least below2. First the bound from their lines: where c and d
+  // lie on one side of the line through a and b, the segment c-d is at least the nearer one's
+  // distance from that line (and likewise the other way); one of the two holds for segments
+  // that do not meet. Only pairs nearer than that take the exact distance: the least of their
+  // ends' distances to the other segment.
+  double segment_distance2(const std::vector<double> &x, const std::vector<double> &y,
+                           const GraphEdge &e, double le, const GraphEdge &f, double lf,
+                           double below2)
+  {
+    const int a = e.u, b = e.v, c = f.u, d = f.v;
+    const double o1 = orient(x[a], y[a], x[b], y[b], x[c], y[c]);
+    const double o2 = orient(x[a], y[a], x[b], y[b], x[d], y[d]);
+    const double o3 = orient(x[c], y[c], x[d], y[d], x[a], y[a]);
+    const double o4 = orient(x[c], y[c], x[d], y[d], x[b], y[b]);
+    double bound = 0.0;
+    if (o1 * o2 > 0.0) bound = std::min(std::fabs(o1), std::fabs(o2)) / le;
+    if (o3 * o4 > 0.0) bound = std::max(bound, std::min(std::fabs(o3), std::fabs(o4)) / lf);
+    if (bound * bound >= below2) return bound * bound;
+    return std::min(std::min(point_segment2(x[a], y[a], x[c], y[c], x[d], y[d]),
+                             point_segment2(x[b], y[b], x[c], y[c], x[d], y[d])),
+                    std::min(point_segment2(x[c], y[c], x[a], y[a], x[b], y[b]),
+                             point_segment2(x[d], y[d], x[a], y[a], x[b], y[b])));
   }
 
   // Loops and zero-length edges; they take no part in the tests
@@ -78,17 +127,19 @@ namespace {
 
   // Per live edge its bounding box (x lo, x hi, y lo, y hi): two edges can meet only where
   // their boxes overlap.
+  // With a margin h the boxes grow by h on every side: pairs whose grown boxes do not meet are
+  // more than 2 h apart (the clearance needs the distance of every pair nearer than that).
   void bounding_boxes(const std::vector<double> &x, const std::vector<double> &y,
-                      const std::vector<GraphEdge> &edges, PlanarityBuffers &buf)
+                      const std::vector<GraphEdge> &edges, double h, PlanarityBuffers &buf)
   {
     buf.box.resize(4 * edges.size());
     for (int k : buf.live) {
       const auto &e = edges[k];
       double *b = &buf.box[4 * k];
-      b[0] = std::min(x[e.u], x[e.v]);
-      b[1] = std::max(x[e.u], x[e.v]);
-      b[2] = std::min(y[e.u], y[e.v]);
-      b[3] = std::max(y[e.u], y[e.v]);
+      b[0] = std::min(x[e.u], x[e.v]) - h;
+      b[1] = std::max(x[e.u], x[e.v]) + h;
+      b[2] = std::min(y[e.u], y[e.v]) - h;
+      b[3] = std::max(y[e.u], y[e.v]) + h;
     }
   }
 
@@ -195,9 +246,13 @@ namespace {
   // ranked stays (of equal rank the lower index), the other is marked in buf.duplicate and
   // dropped as such. A duplicate's conflicts decide nothing its better copy does not: it has
   // the same geometry and no better rank.
+  // With clear (not null): *clear lowered to a bound below min(L1, L2) sin(angle / 2) of every
+  // pair (an edge turns by at most asin(2 d / L) when its ends move by at most d, so two edges
+  // from a vertex cannot come to point the same way while 2 d is below that); buf.length holds
+  // the edges' lengths.
   void shared_vertex_tests(const std::vector<double> &x, const std::vector<double> &y,
                            const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank,
-                           PlanarityBuffers &buf)
+                           PlanarityBuffers &buf, double *clear)
   {
     const int nv = static_cast<int>(x.size());
     std::vector<int> &first = buf.first, &at = buf.order;
@@ -229,12 +284,14 @@ namespace {
         dx[i] = x[b] - x[a];
         dy[i] = y[b] - y[a];
       }
+      const double *len = buf.length.data(); // per edge, where a clearance is measured
       for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {
           if (other[i] == other[j]) {
             duplicate[worse(e[i], e[j])] = 1;
             continue;
           }
+          if (clear) lower_turn_clearance(dx[i], dy[i], len[e[i]], dx[j], dy[j], len[e[j]], *clear);
           if (!overlap_from(dx[i], dy[i], dx[j], dy[j])) continue;
           loses[rank[e[i]] < rank[e[j]] ? e[j] : e[i]] = 1;
         }
@@ -255,7 +312,7 @@ std::size_t PlanarityBuffers::bytes() const
          capacity_bytes(duplicate) + capacity_bytes(live) + capacity_bytes(box) +
          capacity_bytes(range) + capacity_bytes(at) + capacity_bytes(sorted) +
          capacity_bytes(cell_key) + capacity_bytes(cell_first) + capacity_bytes(entry) +
-         capacity_bytes(loses);
+         capacity_bytes(loses) + capacity_bytes(length);
 }
 
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
@@ -267,7 +324,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
 
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
                             const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank,
-                            PlanarityBuffers &buf)
+                            PlanarityBuffers &buf, double margin)
 {
   const int ne = static_cast<int>(edges.size());
   PlanarityReport rep;
@@ -277,7 +334,24 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   buf.live.clear();
   for (int k = 0; k < ne; ++k)
     if (rep.kept[k]) buf.live.push_back(k);
-  if (buf.live.size() < 2) return rep;
+  // the clearance (squared where pairs are measured): 2 h at most, and the least length
+  double clear = 2.0 * margin, clear2 = clear * clear;
+  if (margin > 0.0) {
+    buf.length.resize(ne);
+    for (int k : buf.live) {
+      const GraphEdge &e = edges[k];
+      const double dx = x[e.v] - x[e.u], dy = y[e.v] - y[e.u];
+      buf.length[k] = std::sqrt(dx * dx + dy * dy);
+      clear2 = std::min(clear2, dx * dx + dy * dy);
+    }
+  }
+  const bool measure = margin > 0.0 && rep.degenerate == 0;
+  auto finish = [&](PlanarityReport &r) {
+    const bool all_kept = r.degenerate == 0 && r.duplicates == 0 && r.conflicts == 0;
+    r.clearance = measure && all_kept ? std::min(clear, std::sqrt(clear2)) : 0.0;
+    return r;
+  };
+  if (buf.live.size() < 2) return finish(rep);
   // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
   // order of the tests. Pairs with a shared vertex are tested at that vertex (duplicates
   // found there leave the live list), the others once each whose boxes overlap, in the cell
@@ -285,7 +359,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   std::vector<char> &loses = buf.loses;
   loses.assign(ne, 0);
   buf.duplicate.assign(ne, 0);
-  shared_vertex_tests(x, y, edges, rank, buf);
+  shared_vertex_tests(x, y, edges, rank, buf, measure ? &clear : nullptr);
   for (int k : buf.live)
     if (buf.duplicate[k]) {
       rep.kept[k] = 0;
@@ -297,8 +371,8 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
                                   return buf.duplicate[k] != 0;
                                 }),
                  buf.live.end());
-  if (buf.live.size() < 2) return rep;
-  bounding_boxes(x, y, edges, buf);
+  if (buf.live.size() < 2) return finish(rep);
+  bounding_boxes(x, y, edges, measure ? margin : 0.0, buf);
   CellGrid grid;
   cell_lists(x, y, edges, grid, buf);
   for (std::size_t c = 0; c < buf.cell_key.size(); ++c) {
@@ -319,7 +393,12 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
         if (shared | !boxes_meet | !here) continue;
         const int e = p->edge, f = q->edge;
         if (loses[e] && loses[f]) continue;
-        if (!conflict(x, y, edges[e], edges[f])) continue;
+        if (!conflict(x, y, edges[e], edges[f])) {
+          if (measure)
+            clear2 = std::min(clear2, segment_distance2(x, y, edges[e], buf.length[e], edges[f],
+                                                        buf.length[f], clear2));
+          continue;
+        }
         loses[rank[e] < rank[f] ? f : e] = 1;
       }
   }
@@ -329,7 +408,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
       rep.reason[k] = PlanarityReport::CONFLICT;
       ++rep.conflicts;
     }
-  return rep;
+  return finish(rep);
 }
 
 HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<double> &y,

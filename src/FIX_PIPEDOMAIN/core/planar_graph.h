@@ -40,6 +40,12 @@ struct PlanarityReport {
   int duplicates = 0;       // same vertex pair again (the first of equal rank is kept)
   int degenerate = 0;       // zero length or a loop
   int conflicts = 0;        // dropped because they cross or overlap a better-ranked edge
+  // asked for with a margin h > 0, where no edge was dropped: a distance C <= 2 h such that
+  // no edge is dropped either while every vertex stays within C / 2 of where it is now: the
+  // least of 2 h, the distances between edges without a shared vertex, the lengths, and per
+  // pair at a vertex a bound below the shorter length times the sine of half their angle
+  // (planarity_cache.h); 0 otherwise
+  double clearance = 0.0;
 };
 
 // The working arrays of make_planar (tens of bytes per edge). A caller that builds again and
@@ -71,6 +77,7 @@ struct PlanarityBuffers {
   std::vector<int> cell_first;                               // CSR into entry
   std::vector<CellEntry> entry;
   std::vector<char> loses;
+  std::vector<double> length; // per edge, where a clearance is measured
   std::size_t bytes() const;
 };
 
@@ -81,7 +88,7 @@ struct PlanarityBuffers {
 // it can drop a little more than a maximal planar subset would. Cost O(E) on a cell grid.
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
                             const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank,
-                            PlanarityBuffers &buffers);
+                            PlanarityBuffers &buffers, double margin = 0.0);
 // the same with buffers of its own (one build)
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
                             const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank);
