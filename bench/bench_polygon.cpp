@@ -5,7 +5,8 @@
 // network rebuild, of the per-step geometry update, and of a run that updates the network
 // every step, each as a ratio to the mechanical step. tools/bench-polygon.sh runs it. With
 // --rebuilds N only the mean of N rebuilds in a row, after one timed mechanical run: the
-// rebuild's own cost, to compare two builds of it.
+// rebuild's own cost, to compare two builds of it (with the planarity test carried over from
+// the build before, then tested in full every time).
 #include "compute_pipedomain_polygon.h"
 #include "disk_packing.h"
 #include "pipedomain_register.h"
@@ -98,24 +99,33 @@ int main(int argc, char **argv)
   if (rebuilds_only > 0) {
     const double step = timed_run("");
     MPI_Barrier(MPI_COMM_WORLD);
-    const double t0 = MPI_Wtime();
-    for (int r = 0; r < rebuilds_only; ++r) net->rebuild_now();
-    const double each = (MPI_Wtime() - t0) / rebuilds_only;
-    if (me == 0)
-      std::printf(
-          "network rebuild, mean of %d in a row: %.4e s = %.3f mechanical steps of %.4e s\n",
-          rebuilds_only, each, each / step, step);
+    // each kind of rebuild in a row: the planarity test carried over (as in a run whose
+    // particles moved little since the last rebuild), then in full
+    for (const bool in_full : {false, true}) {
+      MPI_Barrier(MPI_COMM_WORLD);
+      const double t0 = MPI_Wtime();
+      for (int r = 0; r < rebuilds_only; ++r) net->rebuild_now(in_full);
+      const double each = (MPI_Wtime() - t0) / rebuilds_only;
+      if (me == 0)
+        std::printf("network rebuild, planarity %s, mean of %d in a row: %.4e s = %.3f mechanical "
+                    "steps of %.4e s\n",
+                    in_full ? "in full" : "carried over", rebuilds_only, each, each / step, step);
+    }
     delete lmp;
     MPI_Finalize();
     return 0;
   }
-  std::vector<double> steps, rebuild, geometry;
+  std::vector<double> steps, rebuild, rebuild_full, geometry;
   for (int round = 0; round < 5; ++round) {
     steps.push_back(timed_run(""));
     MPI_Barrier(MPI_COMM_WORLD);
     double t0 = MPI_Wtime();
-    net->rebuild_now();
+    net->rebuild_now(); // the planarity test carried over: the particles moved ~1e-8 m
     rebuild.push_back((MPI_Wtime() - t0) / steps.back());
+    MPI_Barrier(MPI_COMM_WORLD);
+    t0 = MPI_Wtime();
+    net->rebuild_now(true);
+    rebuild_full.push_back((MPI_Wtime() - t0) / steps.back());
     std::vector<double> g;
     for (int k = 0; k < 20; ++k) {
       t0 = MPI_Wtime();
@@ -162,6 +172,8 @@ int main(int argc, char **argv)
     std::printf("%-44s %12.4e %10.3f\n", "mechanical step (median of 5 runs of 100)", step, 1.0);
     std::printf("%-44s %12.4e %10.3f\n", "network rebuild (median ratio of 5)",
                 median(rebuild) * step, median(rebuild));
+    std::printf("%-44s %12.4e %10.3f\n", "network rebuild, planarity in full (of 5)",
+                median(rebuild_full) * step, median(rebuild_full));
     std::printf("%-44s %12.4e %10.4f\n", "area update (median ratio of 5 x 20)",
                 median(geometry) * step, median(geometry));
     std::printf("%-44s %12.4e %10.4f\n", "step with the network followed every step", step_with,

@@ -32,7 +32,8 @@ def polygon(path):
     t = open(path).read()
     num = lambda label: re.search(re.escape(label) + r"[^\n]*?\s([0-9.e+-]+)\s+([0-9.e+-]+)", t)
     d = {"disks": float(re.search(r"disks (\d+)", t).group(1))}
-    for key, label in (("mech", "mechanical step (median"), ("rebuild", "network rebuild"),
+    for key, label in (("mech", "mechanical step (median"), ("rebuild", "network rebuild (median"),
+                       ("rebuild_full", "network rebuild, planarity in full"),
                        ("flow", "step with fix pipedomain, forces on"),
                        ("flow10", "step with fix pipedomain every 10")):
         m = num(label)
@@ -67,7 +68,8 @@ row("the same with every 10 (%)", lambda r, np: 100 * (P[(r, np)]["flow10_ratio"
 row("mechanical step per disk (us per disk-step)", lambda r, np: 1e6 * P[(r, np)]["mech"] / disks, "")
 row("LAMMPS's native bonded run per disk (us per disk-step)", lambda r, np: 1e6 * N[(r, np)][0] / natoms, "(reference)")
 row("mechanical step against the native one, per disk", lambda r, np: (P[(r, np)]["mech"] / disks) / (N[(r, np)][0] / natoms), "<= 1.3x", "{:.2f}x")
-row("network rebuild (mechanical steps)", lambda r, np: P[(r, np)]["rebuild_ratio"], "<= 4", "{:.2f}")
+row("network rebuild, planarity test carried over (mechanical steps)", lambda r, np: P[(r, np)]["rebuild_ratio"], "<= 4", "{:.2f}")
+row("network rebuild, planarity tested in full (mechanical steps)", lambda r, np: P[(r, np)]["rebuild_full_ratio"], "<= 4", "{:.2f}")
 pair = lambda key: [P[(r, 1)][key] / P[(r, 2)][key] for r in R]
 for what, vals, goal in (("coupled step (fluid every step), 2 ranks against 1", pair("flow"), ">= 1.8x"),
                          ("mechanical step, 2 ranks against 1", pair("mech"), ""),

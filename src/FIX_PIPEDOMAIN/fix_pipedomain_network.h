@@ -104,8 +104,13 @@ class FixPipedomainNetwork : public Fix {
   // and perimeters
   void geometry(bool full);
   // for benchmarks: a full rebuild now, of an unchanged pipe set (collective); what a rebuild
-  // adds to the re-neighbouring step, which computes the pipe signature either way
-  void rebuild_now() { rebuild(); }
+  // adds to the re-neighbouring step, which computes the pipe signature either way. With
+  // planarity_in_full, the planarity test is not carried over from the last build.
+  void rebuild_now(bool planarity_in_full = false)
+  {
+    if (planarity_in_full) build_buffers.planarity_cache.forget();
+    rebuild();
+  }
   // the fix with this ID (a RebuildWatcher) is told before every rebuild; kept by ID, so the
   // fix and the network may be deleted in either order
   void watch_rebuilds(const std::string &fix_id);

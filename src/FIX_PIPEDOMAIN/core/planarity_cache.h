@@ -33,6 +33,8 @@ class PlanarityCache {
   void remember(const std::vector<std::int64_t> &tag, const std::vector<double> &x,
                 const std::vector<double> &y, const std::vector<GraphEdge> &edges,
                 double clearance);
+  // the next build tests in full
+  void forget() { clearance_ = 0.0; }
   std::size_t bytes() const;
 
  private:
