@@ -1,6 +1,7 @@
 // compute pipedomain/polygon in LAMMPS (serial): exact lattice results, agreement with the
-// LAMMPS-free core on a random packing, a cavity, rebuild only on topology change, broken
-// bonds keeping their pipes, restart keeping ids, and a domain too big for the ghost shell.
+// LAMMPS-free core on a random packing, a cavity, rebuild only on topology change, the
+// planarity test carried over between rebuilds, broken bonds keeping their pipes, restart
+// keeping ids, and a domain too big for the ghost shell.
 #include "domain_scenes.h"
 
 #include "contact_search.h"
@@ -211,6 +212,46 @@ TEST(PipedomainPolygon, RebuildsOnlyWhenPipesChange)
   auto *fresh = network(s, "net2");
   EXPECT_EQ(fresh->num_domains(), net->num_domains());
   for (int t : fresh->side_type) EXPECT_EQ(t, 1);
+}
+
+// A rebuild after bonds are deleted carries the planarity test over while the particles stay
+// near where the last full test saw them (output 14 counts the full tests), and tests in full
+// once some have moved further; either way the network is the one a fresh build makes.
+TEST(PipedomainPolygon, PlanarityTestCarriedOverWhileParticlesStayNear)
+{
+  LammpsSession s;
+  start(s, data_scene(random_packing(3, 0.3, 0.3)));
+  ASSERT_EQ(s.eval("c_net[14]"), 1);
+  int fresh_builds = 0;
+  auto expect_fresh_network = [&] {
+    const std::string id = "fresh" + std::to_string(++fresh_builds);
+    s.cmds({"compute " + id + " all pipedomain/polygon",
+            "thermo_style custom step c_net[*] c_" + id + "[*]", "run 0"});
+    EXPECT_EQ(s.eval("c_" + id + "[14]"), 1); // its own network, tested in full
+    for (int k : {1, 2, 3, 4, 5, 12}) {
+      const std::string v = "[" + std::to_string(k) + "]";
+      EXPECT_EQ(s.eval("c_net" + v), s.eval("c_" + id + v)) << "output " << k;
+    }
+    expect_same_areas(sorted_areas(all_domains(network(s), MPI_COMM_WORLD)),
+                      sorted_areas(all_domains(network(s, id), MPI_COMM_WORLD)));
+    s.cmds({"thermo_style custom step c_net[*]", "uncompute " + id});
+  };
+  // particles moved by at most 3e-5 m, far within a quarter of the clearance
+  s.cmd("displace_atoms all random 2e-5 2e-5 0 4711 units box");
+  s.cmds({"region cut1 block 0.1 0.15 0.1 0.15 INF INF units box", "group cut1 region cut1",
+          "delete_bonds cut1 multi remove", "run 0"});
+  EXPECT_EQ(s.eval("c_net[9]"), 2);
+  EXPECT_EQ(s.eval("c_net[14]"), 1);
+  expect_fresh_network();
+  // particles 2 mm from where the full test saw them, more than a quarter of its clearance
+  // (at most twice a 16th of the longest pipe, ~4 mm here): tested in full
+  s.cmds({"region inner block 0.05 0.25 0.05 0.25 INF INF units box", "group inner region inner",
+          "displace_atoms inner move 0.002 0 0 units box",
+          "region cut2 block 0.2 0.25 0.2 0.25 INF INF units box", "group cut2 region cut2",
+          "delete_bonds cut2 multi remove", "run 0"});
+  EXPECT_EQ(s.eval("c_net[9]"), 3);
+  EXPECT_EQ(s.eval("c_net[14]"), 2);
+  expect_fresh_network();
 }
 
 // Without newton_bond every bond is stored on both of its atoms; the network must be the one

@@ -178,8 +178,9 @@ TEST(PlanarityClearance, TwoParallelEdgesMeetJustPastHalfOfItEach)
 }
 
 // Graphs derived from the remembered one at random: moved by up to 0.6 C, some edges removed,
-// the vertices reordered, an edge added or doubled. Wherever the cache says it holds, the full
-// test keeps every edge; and it does say so for the thinned, reordered graphs within C / 4.
+// the vertices or the edges reordered, an edge added or doubled. Wherever the cache says it holds,
+// the full test keeps every edge; and it does say so for the thinned, reordered graphs within C
+// / 4.
 TEST(PlanarityCache, HoldsOnlyWhereTheFullTestKeepsEveryEdge)
 {
   std::mt19937_64 rng(11);
@@ -192,8 +193,10 @@ TEST(PlanarityCache, HoldsOnlyWhereTheFullTestKeepsEveryEdge)
   cache.remember(g.tag, g.x, g.y, g.edges, c);
   const int nv = static_cast<int>(g.x.size());
   int held = 0, refused = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    const int kind = trial % 5; // 0 moved, 1 thinned, 2 reordered, 3 edge added, 4 doubled
+  for (int trial = 0; trial < 360; ++trial) {
+    // 0 moved, 1 thinned, 2 reordered, 3 edge added, 4 doubled, 5 thinned and the edges in
+    // another order (LAMMPS fills a deleted bond's slot with the list's last one)
+    const int kind = trial % 6;
     const double by = (trial % 3 == 0 ? 0.6 : 0.2499) * c * uniform(rng);
     Graph m = moved(g, by, rng);
     if (kind >= 1) { // every tenth edge gone (a bond broke)
@@ -232,10 +235,11 @@ TEST(PlanarityCache, HoldsOnlyWhereTheFullTestKeepsEveryEdge)
       m.add_edge(u, v);
     }
     if (kind == 4) m.add_edge(m.edges[7].u, m.edges[7].v); // the same pair twice
+    if (kind == 5) std::shuffle(m.edges.begin(), m.edges.end(), rng);
     const bool holds = cache.holds_for(m.tag, m.x, m.y, m.edges);
     if (holds) { EXPECT_TRUE(all_kept(m)) << "trial " << trial; }
-    if (kind >= 3) { EXPECT_FALSE(holds) << "trial " << trial; }
-    if (kind <= 2 && by < 0.25 * c) { EXPECT_TRUE(holds) << "trial " << trial; }
+    if (kind == 3 || kind == 4) { EXPECT_FALSE(holds) << "trial " << trial; }
+    if ((kind <= 2 || kind == 5) && by < 0.25 * c) { EXPECT_TRUE(holds) << "trial " << trial; }
     if (by > 0.25 * c) { // every vertex moved by `by`
       EXPECT_FALSE(holds) << "trial " << trial;
     }

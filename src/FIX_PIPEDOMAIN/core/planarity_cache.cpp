@@ -4,11 +4,27 @@
 
 namespace pipedomain {
 
+namespace {
+  std::pair<std::int64_t, std::int64_t> ordered(std::int64_t a, std::int64_t b)
+  {
+    return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+  }
+} // namespace
+
+// The vertices first (in the full test's order, or found by tag), then the edges: a
+// subsequence of the full test's where the order is the same (the graph's edges come in the
+// order of its vertices' bond lists, from which a broken bond is removed), else found by tags
+// (LAMMPS reorders a bond list where it deletes a bond, and its atoms where it sorts them).
 bool PlanarityCache::holds_for(const std::vector<std::int64_t> &tag, const std::vector<double> &x,
                                const std::vector<double> &y, const std::vector<GraphEdge> &edges)
 {
   if (clearance_ <= 0.0) return false;
-  return tag == tag_ ? same_order(x, y, edges) : any_order(tag, x, y, edges);
+  if (tag == tag_) {
+    for (std::size_t v = 0; v < tag.size(); ++v)
+      if (!near(v, v, x, y)) return false;
+    return edges_in_order(edges) || edges_by_tag(tag, edges);
+  }
+  return vertices_by_tag(tag, x, y) && edges_by_tag(tag, edges);
 }
 
 // vertex v now within C / 4 of vertex `then` of the full test (any two vertices then moved
@@ -20,14 +36,8 @@ bool PlanarityCache::near(std::size_t v, std::size_t then, const std::vector<dou
   return dx * dx + dy * dy <= 0.0625 * clearance_ * clearance_;
 }
 
-// The vertices in the order of the full test: the edges must be a subsequence of its edges
-// (the graph's edges come in the order of its vertices' bond lists, from which a broken bond
-// is removed; a list reordered takes the other path's answer, false, and a full test).
-bool PlanarityCache::same_order(const std::vector<double> &x, const std::vector<double> &y,
-                                const std::vector<GraphEdge> &edges) const
+bool PlanarityCache::edges_in_order(const std::vector<GraphEdge> &edges) const
 {
-  for (std::size_t v = 0; v < tag_.size(); ++v)
-    if (!near(v, v, x, y)) return false;
   std::size_t j = 0;
   for (const GraphEdge &e : edges) {
     while (j < edges_.size() && (edges_[j].u != e.u || edges_[j].v != e.v)) ++j;
@@ -37,33 +47,40 @@ bool PlanarityCache::same_order(const std::vector<double> &x, const std::vector<
   return true;
 }
 
-// Vertices in another order (LAMMPS sorted or exchanged its atoms): each found by its tag,
-// each edge by its pair of tags
-bool PlanarityCache::any_order(const std::vector<std::int64_t> &tag, const std::vector<double> &x,
-                               const std::vector<double> &y, const std::vector<GraphEdge> &edges)
+// The full test's vertices and edges by tag, made when first needed. A tag held twice (a
+// periodic image) leaves them unusable: a pair of tags would not say which edge it was.
+bool PlanarityCache::index_by_tag()
 {
-  auto ordered = [](std::int64_t a, std::int64_t b) {
-    return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
-  };
-  if (by_tag_.empty() && !tag_.empty()) {
-    by_tag_.resize(tag_.size());
-    for (std::size_t v = 0; v < tag_.size(); ++v) by_tag_[v] = {tag_[v], static_cast<int>(v)};
-    std::sort(by_tag_.begin(), by_tag_.end());
-    tag_pairs_.resize(edges_.size());
-    for (std::size_t e = 0; e < edges_.size(); ++e)
-      tag_pairs_[e] = ordered(tag_[edges_[e].u], tag_[edges_[e].v]);
-    std::sort(tag_pairs_.begin(), tag_pairs_.end());
-    for (std::size_t n = 1; n < by_tag_.size(); ++n)
-      unique_tags_ = unique_tags_ && by_tag_[n].first != by_tag_[n - 1].first;
-  }
-  // two images of one particle (periodic): a pair of tags does not say which edge it was
-  if (!unique_tags_) return false;
+  if (!by_tag_.empty() || tag_.empty()) return unique_tags_;
+  by_tag_.resize(tag_.size());
+  for (std::size_t v = 0; v < tag_.size(); ++v) by_tag_[v] = {tag_[v], static_cast<int>(v)};
+  std::sort(by_tag_.begin(), by_tag_.end());
+  for (std::size_t n = 1; n < by_tag_.size(); ++n)
+    unique_tags_ = unique_tags_ && by_tag_[n].first != by_tag_[n - 1].first;
+  tag_pairs_.resize(edges_.size());
+  for (std::size_t e = 0; e < edges_.size(); ++e)
+    tag_pairs_[e] = ordered(tag_[edges_[e].u], tag_[edges_[e].v]);
+  std::sort(tag_pairs_.begin(), tag_pairs_.end());
+  return unique_tags_;
+}
+
+// each vertex a vertex of the full test, near where it was (a second image of one is far)
+bool PlanarityCache::vertices_by_tag(const std::vector<std::int64_t> &tag,
+                                     const std::vector<double> &x, const std::vector<double> &y)
+{
+  if (!index_by_tag()) return false;
   for (std::size_t v = 0; v < tag.size(); ++v) {
     auto it = std::lower_bound(by_tag_.begin(), by_tag_.end(), std::make_pair(tag[v], -1));
-    // a vertex the full test did not have, or a second image of one (its position is far)
     if (it == by_tag_.end() || it->first != tag[v] || !near(v, it->second, x, y)) return false;
   }
-  // each edge one of the full test's, and none twice (a duplicate the full test would drop)
+  return true;
+}
+
+// each edge one of the full test's, and none twice (a duplicate the full test would drop)
+bool PlanarityCache::edges_by_tag(const std::vector<std::int64_t> &tag,
+                                  const std::vector<GraphEdge> &edges)
+{
+  if (!index_by_tag()) return false;
   seen_.assign(tag_pairs_.size(), 0);
   for (const GraphEdge &e : edges) {
     const auto pair = ordered(tag[e.u], tag[e.v]);

@@ -52,10 +52,11 @@ class PlanarityCache {
 
   bool near(std::size_t v, std::size_t then, const std::vector<double> &x,
             const std::vector<double> &y) const;
-  bool same_order(const std::vector<double> &x, const std::vector<double> &y,
-                  const std::vector<GraphEdge> &edges) const;
-  bool any_order(const std::vector<std::int64_t> &tag, const std::vector<double> &x,
-                 const std::vector<double> &y, const std::vector<GraphEdge> &edges);
+  bool edges_in_order(const std::vector<GraphEdge> &edges) const;
+  bool index_by_tag();
+  bool vertices_by_tag(const std::vector<std::int64_t> &tag, const std::vector<double> &x,
+                       const std::vector<double> &y);
+  bool edges_by_tag(const std::vector<std::int64_t> &tag, const std::vector<GraphEdge> &edges);
 };
 
 // The report of a test that keeps all n edges (what PlanarityCache::holds_for promises).
