@@ -47,8 +47,10 @@ for s in $seeds; do
       if (v["max|p-p_direct|"] > most) { most = v["max|p-p_direct|"]; at = v["step"] }
       if (v["max|p|"] > pmax) pmax = v["max|p|"]
       if (v["residual"] > res) res = v["residual"]
+      m = v["mean(p-p_direct)"]; if (m < 0) m = -m; if (m > mean) mean = m
       above += v["above1Pa"] }
     END { printf "seed %s: %d solves, largest |p - p_direct| %.3g Pa (step %s), largest |p| %.3g Pa, " \
-          "largest residual %.3g, domains off by more than 1 Pa in all solves: %d\n",
-          s, n, most, at, pmax, res, above }'
+          "largest residual %.3g, largest |mean of p - p_direct| of a solve %.3g Pa, " \
+          "domains off by more than 1 Pa in all solves: %d\n",
+          s, n, most, at, pmax, res, mean, above }'
 done

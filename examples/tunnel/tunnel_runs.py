@@ -84,9 +84,14 @@ def liner_near(cracks, t_break, point, radius=0.6):
     return (t_break[near].min() if near.any() else float("nan")), int(near.sum())
 
 
-def sign_flip_p(d):
-    """two-sided p of the mean of d under random signs (exact: every sign pattern)"""
+def sign_flip_p(d, exact_up_to=16, draws=200000):
+    """two-sided p of the mean of d under random signs: exact (every sign pattern) for up to
+    exact_up_to values, else from that many random patterns (a fixed seed: the same p on every
+    run; its standard error is below 0.0012)"""
     obs = abs(sum(d))
-    hits = sum(1 for signs in itertools.product((1, -1), repeat=len(d))
-               if abs(sum(x * g for x, g in zip(d, signs))) >= obs - 1e-12)
-    return hits / 2 ** len(d)
+    if len(d) <= exact_up_to:
+        hits = sum(1 for signs in itertools.product((1, -1), repeat=len(d))
+                   if abs(sum(x * g for x, g in zip(d, signs))) >= obs - 1e-12)
+        return hits / 2 ** len(d)
+    signs = np.random.default_rng(1).choice((1.0, -1.0), size=(draws, len(d)))
+    return float(np.mean(np.abs(signs @ np.asarray(d)) >= obs - 1e-12))
