@@ -924,7 +924,7 @@ void FixPipedomain::fill_loads()
     for (int m = 0; m < atom->num_bond[i]; ++m) {
       force[m] = load_source ? load_source->normal_force(i, m) : nullptr;
       row[1 + 2 * m] = ubuf(atom->bond_atom[i][m]).d;
-      row[2 + 2 * m] = force[m] ? *force[m] : 0.0;
+      row[2 + 2 * m] = owned_load(i, m);
     }
   }
   comm_mode = COMM_LOADS;
@@ -1511,15 +1511,9 @@ int FixPipedomain::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fl
     // an owned atom's forces from where the bond style keeps them; a ghost's (sent on) from
     // its row
     const int nlocal = atom->nlocal;
-    const std::size_t slots = load_slots();
     for (int k = 0; k < n; ++k) {
       const int i = list[k], nb = static_cast<int>(loads[i][0]);
-      if (i < nlocal) {
-        const double *const *force = slot_force.data() + i * slots;
-        for (int q = 0; q < nb; ++q) buf[m++] = force[q] ? *force[q] : 0.0;
-      } else {
-        for (int q = 0; q < nb; ++q) buf[m++] = loads[i][2 + 2 * q];
-      }
+      for (int q = 0; q < nb; ++q) buf[m++] = i < nlocal ? owned_load(i, q) : loads[i][2 + 2 * q];
     }
     return m;
   }

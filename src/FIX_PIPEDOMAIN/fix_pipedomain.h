@@ -258,6 +258,12 @@ class FixPipedomain : public Fix, public RebuildWatcher {
   std::vector<const double *> slot_force;
   // bond slots per atom in loads and slot_force (the most bonds stored on one atom)
   std::size_t load_slots() const { return static_cast<std::size_t>(load_width - 1) / 2; }
+  // the force of bond slot q of owned atom i, where the bond style keeps it (0 without)
+  double owned_load(int i, int q) const
+  {
+    const double *f = slot_force[static_cast<std::size_t>(i) * load_slots() + q];
+    return f ? *f : 0.0;
+  }
   int nmax_out;
   double **out;      // [nmax][4]: pressure sum, domain count, fx, fy (per-atom output)
   double **out_atom; // [nmax][3]: pore pressure, fx, fy

@@ -334,9 +334,11 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   buf.live.clear();
   for (int k = 0; k < ne; ++k)
     if (rep.kept[k]) buf.live.push_back(k);
-  // the clearance (squared where pairs are measured): 2 h at most, and the least length
+  // the clearance, where asked for and nothing was dropped as degenerate (squared where pairs
+  // are measured): 2 h at most, and the least length
+  const bool measure = margin > 0.0 && rep.degenerate == 0;
   double clear = 2.0 * margin, clear2 = clear * clear;
-  if (margin > 0.0) {
+  if (measure) {
     buf.length.resize(ne);
     for (int k : buf.live) {
       const GraphEdge &e = edges[k];
@@ -345,13 +347,14 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
       clear2 = std::min(clear2, dx * dx + dy * dy);
     }
   }
-  const bool measure = margin > 0.0 && rep.degenerate == 0;
-  auto finish = [&](PlanarityReport &r) {
-    const bool all_kept = r.degenerate == 0 && r.duplicates == 0 && r.conflicts == 0;
-    r.clearance = measure && all_kept ? std::min(clear, std::sqrt(clear2)) : 0.0;
-    return r;
+  auto finish = [&] { // (a clearance only where every edge is kept)
+    const bool all_kept = rep.duplicates == 0 && rep.conflicts == 0;
+    rep.clearance = measure && all_kept ? std::min(clear, std::sqrt(clear2)) : 0.0;
   };
-  if (buf.live.size() < 2) return finish(rep);
+  if (buf.live.size() < 2) {
+    finish();
+    return rep;
+  }
   // an edge loses if it conflicts with a better-ranked one: the set does not depend on the
   // order of the tests. Pairs with a shared vertex are tested at that vertex (duplicates
   // found there leave the live list), the others once each whose boxes overlap, in the cell
@@ -371,7 +374,10 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
                                   return buf.duplicate[k] != 0;
                                 }),
                  buf.live.end());
-  if (buf.live.size() < 2) return finish(rep);
+  if (buf.live.size() < 2) {
+    finish();
+    return rep;
+  }
   bounding_boxes(x, y, edges, measure ? margin : 0.0, buf);
   CellGrid grid;
   cell_lists(x, y, edges, grid, buf);
@@ -408,7 +414,8 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
       rep.reason[k] = PlanarityReport::CONFLICT;
       ++rep.conflicts;
     }
-  return finish(rep);
+  finish();
+  return rep;
 }
 
 HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<double> &y,
