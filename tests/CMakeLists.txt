@@ -4,7 +4,8 @@ find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
 
 # Plain C++ numerics, no LAMMPS, no MPI
 add_executable(test_core test_parallel_bond_law.cpp test_disk_packing.cpp test_contact_search.cpp
-                         test_planar_faces.cpp test_planarity_cache.cpp test_seepage.cpp)
+                         test_planar_faces.cpp test_planarity_cache.cpp test_cell_pairs.cpp
+                         test_seepage.cpp)
 # Eigen gives the tests an independent direct solve of steady states
 target_link_libraries(test_core PRIVATE pipedomain_core GTest::gtest GTest::gtest_main Eigen3::Eigen)
 add_test(NAME core COMMAND test_core)

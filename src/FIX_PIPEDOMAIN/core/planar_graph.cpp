@@ -28,19 +28,20 @@ namespace {
            cy <= std::max(ay, by);
   }
 
-  // Two edges from one vertex along (dxb, dyb) and (dxd, dyd), of lengths lb and ld: their
-  // clearance min(L1, L2) sin(angle / 2) bounded from below (by at least 0.7 of it), into
-  // clear where that is smaller: |cross| / (2 max(L1, L2)) for an acute angle (sin(a / 2) >=
-  // sin(a) / 2), min(L1, L2) / sqrt(2) otherwise. The division only where it lowers clear.
-  void lower_turn_clearance(double dxb, double dyb, double lb, double dxd, double dyd, double ld,
-                            double &clear)
+  // Two edges from one vertex along (dxb, dyb) and (dxd, dyd), of squared lengths lb2 and
+  // ld2: their clearance min(L1, L2) sin(angle / 2) bounded from below (by at least 0.7 of
+  // it), squared, into clear2 where that is smaller: cross^2 / (4 max(L1, L2)^2) for an acute
+  // angle (sin(a / 2) >= sin(a) / 2), min(L1, L2)^2 / 2 otherwise. The division only where it
+  // lowers clear2.
+  void lower_turn_clearance(double dxb, double dyb, double lb2, double dxd, double dyd, double ld2,
+                            double &clear2)
   {
     if (dxb * dxd + dyb * dyd <= 0.0) {
-      clear = std::min(clear, std::min(lb, ld) * 0.7071067811865475);
+      clear2 = std::min(clear2, 0.5 * std::min(lb2, ld2));
       return;
     }
-    const double cross = std::fabs(dxb * dyd - dyb * dxd), twice = 2.0 * std::max(lb, ld);
-    if (cross < twice * clear) clear = cross / twice;
+    const double cross = dxb * dyd - dyb * dxd, four = 4.0 * std::max(lb2, ld2);
+    if (cross * cross < four * clear2) clear2 = cross * cross / four;
   }
 
   // two edges from one vertex conflict where they overlap: the same direction, exactly
@@ -49,20 +50,31 @@ namespace {
     return dxb * dyd - dyb * dxd == 0.0 && dxb * dxd + dyb * dyd > 0.0;
   }
 
-  // two edges without a shared vertex conflict where they cross or touch
-  bool conflict(const std::vector<double> &x, const std::vector<double> &y, const GraphEdge &e,
-                const GraphEdge &f)
+  // The four orientations of two edges a-b and c-d: of c and d against a-b, of a and b
+  // against c-d. The conflict test and the distance's bound both read them.
+  struct PairOrientation {
+    double o1, o2, o3, o4;
+  };
+
+  PairOrientation orientations(const std::vector<double> &x, const std::vector<double> &y,
+                               const GraphEdge &e, const GraphEdge &f)
   {
     const int a = e.u, b = e.v, c = f.u, d = f.v;
-    const int o1 = sign(orient(x[a], y[a], x[b], y[b], x[c], y[c]));
-    const int o2 = sign(orient(x[a], y[a], x[b], y[b], x[d], y[d]));
-    const int o3 = sign(orient(x[c], y[c], x[d], y[d], x[a], y[a]));
-    const int o4 = sign(orient(x[c], y[c], x[d], y[d], x[b], y[b]));
-    if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-    if (o1 == 0 && on_segment(x[a], y[a], x[b], y[b], x[c], y[c])) return true;
-    if (o2 == 0 && on_segment(x[a], y[a], x[b], y[b], x[d], y[d])) return true;
-    if (o3 == 0 && on_segment(x[c], y[c], x[d], y[d], x[a], y[a])) return true;
-    if (o4 == 0 && on_segment(x[c], y[c], x[d], y[d], x[b], y[b])) return true;
+    return {orient(x[a], y[a], x[b], y[b], x[c], y[c]), orient(x[a], y[a], x[b], y[b], x[d], y[d]),
+            orient(x[c], y[c], x[d], y[d], x[a], y[a]), orient(x[c], y[c], x[d], y[d], x[b], y[b])};
+  }
+
+  // two edges without a shared vertex conflict where they cross or touch
+  bool conflict(const std::vector<double> &x, const std::vector<double> &y, const GraphEdge &e,
+                const GraphEdge &f, const PairOrientation &o)
+  {
+    const int a = e.u, b = e.v, c = f.u, d = f.v;
+    const int s1 = sign(o.o1), s2 = sign(o.o2), s3 = sign(o.o3), s4 = sign(o.o4);
+    if (s1 * s2 < 0 && s3 * s4 < 0) return true;
+    if (s1 == 0 && on_segment(x[a], y[a], x[b], y[b], x[c], y[c])) return true;
+    if (s2 == 0 && on_segment(x[a], y[a], x[b], y[b], x[d], y[d])) return true;
+    if (s3 == 0 && on_segment(x[c], y[c], x[d], y[d], x[a], y[a])) return true;
+    if (s4 == 0 && on_segment(x[c], y[c], x[d], y[d], x[b], y[b])) return true;
     return false;
   }
 
@@ -78,22 +90,23 @@ namespace {
   // The squared distance between two segments that do not meet, where it is below below2;
   // otherwise any value of at least below2. First the bound from their lines: where c and d
   // lie on one side of the line through a and b, the segment c-d is at least the nearer one's
-  // distance from that line (and likewise the other way); one of the two holds for segments
-  // that do not meet. Only pairs nearer than that take the exact distance: the least of their
-  // ends' distances to the other segment.
+  // distance from that line, min(|o1|, |o2|) / |ab| (and likewise the other way); one of the
+  // two holds for segments that do not meet. The bound is compared squared and multiplied out
+  // (le2, lf2: the squared lengths), without a division. Only pairs nearer than that take the
+  // exact distance: the least of their ends' distances to the other segment.
   double segment_distance2(const std::vector<double> &x, const std::vector<double> &y,
-                           const GraphEdge &e, double le, const GraphEdge &f, double lf,
-                           double below2)
+                           const GraphEdge &e, double le2, const GraphEdge &f, double lf2,
+                           const PairOrientation &o, double below2)
   {
+    if (o.o1 * o.o2 > 0.0) {
+      const double m = std::min(std::fabs(o.o1), std::fabs(o.o2));
+      if (m * m >= below2 * le2) return below2;
+    }
+    if (o.o3 * o.o4 > 0.0) {
+      const double m = std::min(std::fabs(o.o3), std::fabs(o.o4));
+      if (m * m >= below2 * lf2) return below2;
+    }
     const int a = e.u, b = e.v, c = f.u, d = f.v;
-    const double o1 = orient(x[a], y[a], x[b], y[b], x[c], y[c]);
-    const double o2 = orient(x[a], y[a], x[b], y[b], x[d], y[d]);
-    const double o3 = orient(x[c], y[c], x[d], y[d], x[a], y[a]);
-    const double o4 = orient(x[c], y[c], x[d], y[d], x[b], y[b]);
-    double bound = 0.0;
-    if (o1 * o2 > 0.0) bound = std::min(std::fabs(o1), std::fabs(o2)) / le;
-    if (o3 * o4 > 0.0) bound = std::max(bound, std::min(std::fabs(o3), std::fabs(o4)) / lf);
-    if (bound * bound >= below2) return bound * bound;
     return std::min(std::min(point_segment2(x[a], y[a], x[c], y[c], x[d], y[d]),
                              point_segment2(x[b], y[b], x[c], y[c], x[d], y[d])),
                     std::min(point_segment2(x[c], y[c], x[a], y[a], x[b], y[b]),
@@ -232,10 +245,25 @@ namespace {
           buf.cell_first.push_back(at[c]);
         }
     buf.cell_first.push_back(static_cast<int>(nentries));
+    // each entry written field by field from registers: a copy of one built on the stack
+    // waited, per cell, for its narrower stores to reach the copy's one wide load
     for (std::size_t n = 0; n < live.size(); ++n) {
-      const PlanarityBuffers::CellEntry c = entry_of(n);
+      const int k = live[n];
+      const float b0 = static_cast<float>(box[4 * k]), b1 = static_cast<float>(box[4 * k + 1]),
+                  b2 = static_cast<float>(box[4 * k + 2]), b3 = static_cast<float>(box[4 * k + 3]);
+      const std::uint32_t lx = range[4 * n], ly = range[4 * n + 2];
+      const int u = edges[k].u, v = edges[k].v;
       for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
-        buf.entry[at[cx * ncy + cy]++] = c;
+        PlanarityBuffers::CellEntry &c = buf.entry[at[cx * ncy + cy]++];
+        c.box[0] = b0;
+        c.box[1] = b1;
+        c.box[2] = b2;
+        c.box[3] = b3;
+        c.cx = lx;
+        c.cy = ly;
+        c.edge = k;
+        c.u = u;
+        c.v = v;
       });
     }
   }
@@ -246,13 +274,13 @@ namespace {
   // ranked stays (of equal rank the lower index), the other is marked in buf.duplicate and
   // dropped as such. A duplicate's conflicts decide nothing its better copy does not: it has
   // the same geometry and no better rank.
-  // With clear (not null): *clear lowered to a bound below min(L1, L2) sin(angle / 2) of every
-  // pair (an edge turns by at most asin(2 d / L) when its ends move by at most d, so two edges
-  // from a vertex cannot come to point the same way while 2 d is below that); buf.length holds
-  // the edges' lengths.
+  // With clear2 (not null): *clear2 lowered to the square of a bound below min(L1, L2)
+  // sin(angle / 2) of every pair (an edge turns by at most asin(2 d / L) when its ends move by
+  // at most d, so two edges from a vertex cannot come to point the same way while 2 d is below
+  // that); buf.length2 holds the edges' squared lengths.
   void shared_vertex_tests(const std::vector<double> &x, const std::vector<double> &y,
                            const std::vector<GraphEdge> &edges, const std::vector<EdgeRank> &rank,
-                           PlanarityBuffers &buf, double *clear)
+                           PlanarityBuffers &buf, double *clear2)
   {
     const int nv = static_cast<int>(x.size());
     std::vector<int> &first = buf.first, &at = buf.order;
@@ -284,14 +312,15 @@ namespace {
         dx[i] = x[b] - x[a];
         dy[i] = y[b] - y[a];
       }
-      const double *len = buf.length.data(); // per edge, where a clearance is measured
+      const double *len2 = buf.length2.data(); // per edge, where a clearance is measured
       for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {
           if (other[i] == other[j]) {
             duplicate[worse(e[i], e[j])] = 1;
             continue;
           }
-          if (clear) lower_turn_clearance(dx[i], dy[i], len[e[i]], dx[j], dy[j], len[e[j]], *clear);
+          if (clear2)
+            lower_turn_clearance(dx[i], dy[i], len2[e[i]], dx[j], dy[j], len2[e[j]], *clear2);
           if (!overlap_from(dx[i], dy[i], dx[j], dy[j])) continue;
           loses[rank[e[i]] < rank[e[j]] ? e[j] : e[i]] = 1;
         }
@@ -312,7 +341,7 @@ std::size_t PlanarityBuffers::bytes() const
          capacity_bytes(duplicate) + capacity_bytes(live) + capacity_bytes(box) +
          capacity_bytes(range) + capacity_bytes(at) + capacity_bytes(sorted) +
          capacity_bytes(cell_key) + capacity_bytes(cell_first) + capacity_bytes(entry) +
-         capacity_bytes(loses) + capacity_bytes(length);
+         capacity_bytes(loses) + capacity_bytes(length2) + capacity_bytes(lanes.xlo) * 8;
 }
 
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
@@ -334,22 +363,22 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   buf.live.clear();
   for (int k = 0; k < ne; ++k)
     if (rep.kept[k]) buf.live.push_back(k);
-  // the clearance, where asked for and nothing was dropped as degenerate (squared where pairs
-  // are measured): 2 h at most, and the least length
+  // the clearance, where asked for and nothing was dropped as degenerate, measured squared
+  // (no square root per edge or pair): 2 h at most, and the least length
   const bool measure = margin > 0.0 && rep.degenerate == 0;
-  double clear = 2.0 * margin, clear2 = clear * clear;
+  double clear2 = 4.0 * margin * margin;
   if (measure) {
-    buf.length.resize(ne);
+    buf.length2.resize(ne);
     for (int k : buf.live) {
       const GraphEdge &e = edges[k];
       const double dx = x[e.v] - x[e.u], dy = y[e.v] - y[e.u];
-      buf.length[k] = std::sqrt(dx * dx + dy * dy);
-      clear2 = std::min(clear2, dx * dx + dy * dy);
+      buf.length2[k] = dx * dx + dy * dy;
+      clear2 = std::min(clear2, buf.length2[k]);
     }
   }
   auto finish = [&] { // (a clearance only where every edge is kept)
     const bool all_kept = rep.duplicates == 0 && rep.conflicts == 0;
-    rep.clearance = measure && all_kept ? std::min(clear, std::sqrt(clear2)) : 0.0;
+    rep.clearance = measure && all_kept ? std::sqrt(clear2) : 0.0;
   };
   if (buf.live.size() < 2) {
     finish();
@@ -362,7 +391,7 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
   std::vector<char> &loses = buf.loses;
   loses.assign(ne, 0);
   buf.duplicate.assign(ne, 0);
-  shared_vertex_tests(x, y, edges, rank, buf, measure ? &clear : nullptr);
+  shared_vertex_tests(x, y, edges, rank, buf, measure ? &clear2 : nullptr);
   for (int k : buf.live)
     if (buf.duplicate[k]) {
       rep.kept[k] = 0;
@@ -386,27 +415,18 @@ PlanarityReport make_planar(const std::vector<double> &x, const std::vector<doub
                         cy = static_cast<std::uint32_t>(buf.cell_key[c]);
     const PlanarityBuffers::CellEntry *g0 = buf.entry.data() + buf.cell_first[c],
                                       *g1 = buf.entry.data() + buf.cell_first[c + 1];
-    for (const auto *p = g0; p < g1; ++p)
-      for (const auto *q = p + 1; q < g1; ++q) {
-        // the three filters without branches (& not &&): almost every pair fails one, at
-        // random, so one branch that is nearly always taken is cheaper than three
-        const bool shared = (p->u == q->u) | (p->u == q->v) | (p->v == q->u) | (p->v == q->v);
-        const bool boxes_meet = (std::max(p->box[0], q->box[0]) <= std::min(p->box[1], q->box[1])) &
-                                (std::max(p->box[2], q->box[2]) <= std::min(p->box[3], q->box[3]));
-        // the cell of the overlap's lower-left corner: the cell map is monotone, so its cell
-        // is the larger of the two boxes' lower-left cells
-        const bool here = (std::max(p->cx, q->cx) == cx) & (std::max(p->cy, q->cy) == cy);
-        if (shared | !boxes_meet | !here) continue;
-        const int e = p->edge, f = q->edge;
-        if (loses[e] && loses[f]) continue;
-        if (!conflict(x, y, edges[e], edges[f])) {
-          if (measure)
-            clear2 = std::min(clear2, segment_distance2(x, y, edges[e], buf.length[e], edges[f],
-                                                        buf.length[f], clear2));
-          continue;
-        }
-        loses[rank[e] < rank[f] ? f : e] = 1;
+    for_candidate_pairs(g0, g1, cx, cy, buf.lanes, [&](int i, int j) {
+      const int e = g0[i].edge, f = g0[j].edge;
+      if (loses[e] && loses[f]) return;
+      const PairOrientation o = orientations(x, y, edges[e], edges[f]);
+      if (!conflict(x, y, edges[e], edges[f], o)) {
+        if (measure)
+          clear2 = std::min(clear2, segment_distance2(x, y, edges[e], buf.length2[e], edges[f],
+                                                      buf.length2[f], o, clear2));
+        return;
       }
+      loses[rank[e] < rank[f] ? f : e] = 1;
+    });
   }
   for (int k : buf.live)
     if (loses[k]) {

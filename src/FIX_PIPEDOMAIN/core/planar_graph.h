@@ -10,6 +10,8 @@
 #ifndef PIPEDOMAIN_PLANAR_GRAPH_H
 #define PIPEDOMAIN_PLANAR_GRAPH_H
 
+#include "cell_pairs.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -53,15 +55,9 @@ struct PlanarityReport {
 // in the process instead of having fresh pages faulted in and zeroed (doc/speed.md, ninth
 // change: on the development machine that took 80 ms of a 90 ms planarity test).
 struct PlanarityBuffers {
-  // one entry of a cell's list, with what the pair test reads: the edge, its ends, its box and
-  // the cell of the box's lower-left corner (in cell order, a cell's pairs read one run of
-  // memory). The box is in floats: it only filters the pairs for the exact test, and rounding
-  // is monotone (a <= b gives float(a) <= float(b)), so boxes that meet still meet.
-  struct CellEntry {
-    float box[4];
-    std::uint32_t cx, cy;
-    int edge, u, v;
-  };
+  // one entry of a cell's list, with what the pair test reads (core/cell_pairs.h); in cell
+  // order, a cell's pairs read one run of memory
+  using CellEntry = pipedomain::CellEntry;
   // the shared-vertex tests: the live edges at each vertex; one vertex's edges at a time
   // (the other end, the direction); duplicates found there
   std::vector<int> first, order, fill;
@@ -76,8 +72,9 @@ struct PlanarityBuffers {
   std::vector<std::uint64_t> cell_key;                       // the occupied cells, in order
   std::vector<int> cell_first;                               // CSR into entry
   std::vector<CellEntry> entry;
+  CellLanes lanes; // the cell whose pairs are filtered, field by field
   std::vector<char> loses;
-  std::vector<double> length; // per edge, where a clearance is measured
+  std::vector<double> length2; // per edge its squared length, where a clearance is measured
   std::size_t bytes() const;
 };
 
