@@ -31,17 +31,18 @@ namespace {
   // Two edges from one vertex along (dxb, dyb) and (dxd, dyd), of squared lengths lb2 and
   // ld2: their clearance min(L1, L2) sin(angle / 2) bounded from below (by at least 0.7 of
   // it), squared, into clear2 where that is smaller: cross^2 / (4 max(L1, L2)^2) for an acute
-  // angle (sin(a / 2) >= sin(a) / 2), min(L1, L2)^2 / 2 otherwise. The division only where it
-  // lowers clear2.
+  // angle (sin(a / 2) >= sin(a) / 2), min(L1, L2)^2 / 2 otherwise. Both tests are made
+  // without a branch (whether the angle is acute is random from pair to pair) and one branch,
+  // nearly never taken, lowers clear2: the particles' own pairs are far from the margin.
   void lower_turn_clearance(double dxb, double dyb, double lb2, double dxd, double dyd, double ld2,
                             double &clear2)
   {
-    if (dxb * dxd + dyb * dyd <= 0.0) {
-      clear2 = std::min(clear2, 0.5 * std::min(lb2, ld2));
-      return;
-    }
+    const bool obtuse = dxb * dxd + dyb * dyd <= 0.0;
+    const double half_shorter = 0.5 * std::min(lb2, ld2);
     const double cross = dxb * dyd - dyb * dxd, four = 4.0 * std::max(lb2, ld2);
-    if (cross * cross < four * clear2) clear2 = cross * cross / four;
+    const bool lower_obtuse = half_shorter < clear2, lower_acute = cross * cross < four * clear2;
+    if ((obtuse & lower_obtuse) | (!obtuse & lower_acute))
+      clear2 = obtuse ? half_shorter : cross * cross / four;
   }
 
   // two edges from one vertex conflict where they overlap: the same direction, exactly
@@ -487,7 +488,15 @@ HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<dou
       else
         d.cls = std::signbit(d.dy) ? 0 : 4; // -pi or pi
     }
-    std::sort(star.begin(), star.end(), before);
+    // insertion sort: a vertex has a few half-edges (about four in a packing), where
+    // std::sort's calls cost more than the moves; the order is total (ties by index), so any
+    // sort gives the same rotation
+    for (int k = 1; k < n; ++k) {
+      const Direction d = star[k];
+      int j = k;
+      for (; j > 0 && before(d, star[j - 1]); --j) star[j] = star[j - 1];
+      star[j] = d;
+    }
     for (int k = 0; k < n; ++k) {
       rotation_[b + k] = star[k].h;
       slot_[star[k].h] = k;
