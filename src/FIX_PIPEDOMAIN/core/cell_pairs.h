@@ -85,6 +85,8 @@ void for_candidate_pairs(const CellEntry *g0, const CellEntry *g1, std::uint32_t
   const int n = static_cast<int>(g1 - g0);
 #if defined(__SSE2__)
   if (n < 3) { // one pair at most: the lanes would cost more than they save
+#else
+  (void)lanes;
 #endif
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
