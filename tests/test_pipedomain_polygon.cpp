@@ -236,15 +236,15 @@ TEST(PipedomainPolygon, PlanarityTestCarriedOverWhileParticlesStayNear)
                       sorted_areas(all_domains(network(s, id), MPI_COMM_WORLD)));
     s.cmds({"thermo_style custom step c_net[*]", "uncompute " + id});
   };
-  // particles moved by at most 3e-5 m, far within a quarter of the clearance
+  // particles moved by at most 3e-5 m, far within the cache's reach (0.45 of the clearance)
   s.cmd("displace_atoms all random 2e-5 2e-5 0 4711 units box");
   s.cmds({"region cut1 block 0.1 0.15 0.1 0.15 INF INF units box", "group cut1 region cut1",
           "delete_bonds cut1 multi remove", "run 0"});
   EXPECT_EQ(s.eval("c_net[9]"), 2);
   EXPECT_EQ(s.eval("c_net[14]"), 1);
   expect_fresh_network();
-  // particles 2 mm from where the full test saw them, more than a quarter of its clearance
-  // (at most twice a 16th of the longest pipe, ~4 mm here): tested in full
+  // particles 2 mm from where the full test saw them, beyond the cache's reach (0.45 of a
+  // clearance of at most twice a 16th of the longest pipe, ~4 mm here): tested in full
   s.cmds({"region inner block 0.05 0.25 0.05 0.25 INF INF units box", "group inner region inner",
           "displace_atoms inner move 0.002 0 0 units box",
           "region cut2 block 0.2 0.25 0.2 0.25 INF INF units box", "group cut2 region cut2",

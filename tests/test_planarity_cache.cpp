@@ -1,7 +1,8 @@
 // The planarity test carried over between builds (planarity_cache.h): the clearance against a
 // brute-force computation over all pairs of edges, no edge dropped while every vertex stays
-// within a quarter of it, the bound's tightness on two parallel edges, and the cache saying
-// "holds" only where the full test keeps every edge (moved, reordered, thinned, grown graphs).
+// within the cache's reach of it (0.45 of it) nor up to just under half of it (the bound of
+// the proof), the bound's tightness on two parallel edges, and the cache saying "holds" only
+// where the full test keeps every edge (moved, reordered, thinned, grown graphs).
 #include "contact_search.h"
 #include "disk_packing.h"
 #include "planarity_cache.h"
@@ -132,15 +133,17 @@ TEST(PlanarityClearance, BelowEveryPairsClearanceAndWithinSevenTenthsOfIt)
   }
 }
 
-TEST(PlanarityClearance, NoEdgeDroppedWhileEveryVertexStaysWithinAQuarterOfIt)
+TEST(PlanarityClearance, NoEdgeDroppedWhileEveryVertexStaysWithinHalfOfIt)
 {
   std::mt19937_64 rng(5);
   const Graph g = packing_graph(3);
   PlanarityBuffers buf;
   const double c = make_planar(g.x, g.y, g.edges, g.rank, buf, 0.02).clearance;
   ASSERT_GT(c, 0.0);
-  for (int trial = 0; trial < 100; ++trial)
-    EXPECT_TRUE(all_kept(moved(g, 0.2499 * c, rng))) << "trial " << trial;
+  for (int trial = 0; trial < 100; ++trial) {
+    EXPECT_TRUE(all_kept(moved(g, PlanarityCache::REACH * c, rng))) << "trial " << trial;
+    EXPECT_TRUE(all_kept(moved(g, 0.4999 * c, rng))) << "trial " << trial;
+  }
   // a graph with a crossing has no clearance
   Graph crossing = g;
   crossing.add_edge(0, static_cast<int>(g.x.size()) - 1);
@@ -148,9 +151,9 @@ TEST(PlanarityClearance, NoEdgeDroppedWhileEveryVertexStaysWithinAQuarterOfIt)
             0.0);
 }
 
-// Two parallel unit edges d apart: the clearance is d, and each moving d / 4 towards the other
-// keeps both, while moving past d / 2 each makes them meet: the full test drops one, and the
-// cache does not claim the old answer.
+// Two parallel unit edges d apart: the clearance is d, and each moving the cache's reach
+// towards the other keeps both, while moving d / 2 each makes them meet: the full test drops
+// one, and the cache does not claim the old answer.
 TEST(PlanarityClearance, TwoParallelEdgesMeetJustPastHalfOfItEach)
 {
   const double d = 0.1;
@@ -169,8 +172,9 @@ TEST(PlanarityClearance, TwoParallelEdgesMeetJustPastHalfOfItEach)
   PlanarityCache cache;
   cache.remember(g.tag, g.x, g.y, g.edges, rep.clearance);
   Graph near = g, meet = g;
-  for (int v : {0, 2}) near.y[v] += 0.25 * d, meet.y[v] += 0.5 * d;
-  for (int v : {1, 3}) near.y[v] -= 0.25 * d, meet.y[v] -= 0.5 * d;
+  const double reach = 0.9999 * PlanarityCache::REACH * d; // (not at it: round-off)
+  for (int v : {0, 2}) near.y[v] += reach, meet.y[v] += 0.5 * d;
+  for (int v : {1, 3}) near.y[v] -= reach, meet.y[v] -= 0.5 * d;
   EXPECT_TRUE(cache.holds_for(near.tag, near.x, near.y, near.edges));
   EXPECT_TRUE(all_kept(near));
   EXPECT_FALSE(all_kept(meet)); // they overlap: one goes
@@ -179,8 +183,8 @@ TEST(PlanarityClearance, TwoParallelEdgesMeetJustPastHalfOfItEach)
 
 // Graphs derived from the remembered one at random: moved by up to 0.6 C, some edges removed,
 // the vertices or the edges reordered, an edge added or doubled. Wherever the cache says it holds,
-// the full test keeps every edge; and it does say so for the thinned, reordered graphs within C
-// / 4.
+// the full test keeps every edge; and it does say so for the thinned, reordered graphs within
+// its reach.
 TEST(PlanarityCache, HoldsOnlyWhereTheFullTestKeepsEveryEdge)
 {
   std::mt19937_64 rng(11);
@@ -197,7 +201,8 @@ TEST(PlanarityCache, HoldsOnlyWhereTheFullTestKeepsEveryEdge)
     // 0 moved, 1 thinned, 2 reordered, 3 edge added, 4 doubled, 5 thinned and the edges in
     // another order (LAMMPS fills a deleted bond's slot with the list's last one)
     const int kind = trial % 6;
-    const double by = (trial % 3 == 0 ? 0.6 : 0.2499) * c * uniform(rng);
+    const double reach = PlanarityCache::REACH * c;
+    const double by = (trial % 3 == 0 ? 0.6 * c : reach) * uniform(rng);
     Graph m = moved(g, by, rng);
     if (kind >= 1) { // every tenth edge gone (a bond broke)
       Graph t = m;
@@ -239,8 +244,8 @@ TEST(PlanarityCache, HoldsOnlyWhereTheFullTestKeepsEveryEdge)
     const bool holds = cache.holds_for(m.tag, m.x, m.y, m.edges);
     if (holds) { EXPECT_TRUE(all_kept(m)) << "trial " << trial; }
     if (kind == 3 || kind == 4) { EXPECT_FALSE(holds) << "trial " << trial; }
-    if ((kind <= 2 || kind == 5) && by < 0.25 * c) { EXPECT_TRUE(holds) << "trial " << trial; }
-    if (by > 0.25 * c) { // every vertex moved by `by`
+    if ((kind <= 2 || kind == 5) && by < reach) { EXPECT_TRUE(holds) << "trial " << trial; }
+    if (by > reach) { // every vertex moved by `by`
       EXPECT_FALSE(holds) << "trial " << trial;
     }
     (holds ? held : refused) += 1;

@@ -27,13 +27,14 @@ bool PlanarityCache::holds_for(const std::vector<std::int64_t> &tag, const std::
   return vertices_by_tag(tag, x, y) && edges_by_tag(tag, edges);
 }
 
-// vertex v now within C / 4 of vertex `then` of the full test (any two vertices then moved
-// apart or together by at most C / 2); NaN positions fail
+// vertex v now within REACH C of vertex `then` of the full test (any two edges then moved
+// apart or together by at most 0.9 C); NaN positions fail
 bool PlanarityCache::near(std::size_t v, std::size_t then, const std::vector<double> &x,
                           const std::vector<double> &y) const
 {
   const double dx = x[v] - x_[then], dy = y[v] - y_[then];
-  return dx * dx + dy * dy <= 0.0625 * clearance_ * clearance_;
+  const double reach = REACH * clearance_;
+  return dx * dx + dy * dy <= reach * reach;
 }
 
 bool PlanarityCache::edges_in_order(const std::vector<GraphEdge> &edges) const

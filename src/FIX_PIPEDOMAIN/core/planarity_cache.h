@@ -4,10 +4,12 @@
    A rebuild during a run follows a change of the pipe set (a bond broke), when the particles
    have moved little since the last build, and the planarity test (make_planar, about a third
    of a rebuild) keeps every edge again. Where the last full test dropped nothing and measured
-   its clearance C (planar_graph.h), a graph whose vertices are each within C / 4 of where
-   they were and whose edges were all tested then (pipes that broke are gone, none is new)
-   keeps every edge too: any two edges are then at least C / 2 apart, or turned by less than
-   half their angle, so none crosses, touches or overlaps another. The check is a pass over
+   its clearance C (planar_graph.h), a graph whose vertices are each within REACH C (0.45 C)
+   of where they were and whose edges were all tested then (pipes that broke are gone, none is
+   new) keeps every edge too: moving every vertex by less than C / 2 keeps any two edges
+   apart and turns none by half its angle to another, so none crosses, touches or overlaps
+   another; at 0.45 C the edges stay at least C / 10 apart, far above round-off in the
+   orientation tests. The check is a pass over
    the vertices and one over the edges; its answer is the one the full test gives, not an
    approximation of it. Vertices are matched by tag: where LAMMPS has reordered its atoms
    (sorting, migration, a new ghost list) through a search in the tags of the full test. */
@@ -26,6 +28,7 @@ namespace pipedomain {
 
 class PlanarityCache {
  public:
+  static constexpr double REACH = 0.45; // how far a vertex may have moved, in clearances
   // the full test of the graph remembered last keeps every edge of this graph as well
   bool holds_for(const std::vector<std::int64_t> &tag, const std::vector<double> &x,
                  const std::vector<double> &y, const std::vector<GraphEdge> &edges);
