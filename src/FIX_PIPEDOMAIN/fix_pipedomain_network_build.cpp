@@ -172,10 +172,11 @@ void FixPipedomainNetwork::rebuild()
   params.slots = maxslot;
   params.shell = {cutmin_all, neighbor->skin, edge_max};
   // the planarity test's margin (planarity_cache.h): a 16th of the longest pipe, so that its
-  // answer is carried over while no particle has moved more than a 32nd of it (less where
-  // pipes are nearer each other). A wider margin carries it over more often (the 20 MPa
-  // tunnel: 190 of 415 rebuilds with a 16th, 147 with a 32nd) and makes each full test slower
-  // (+16 % and +10 % on the packing of tools/bench-polygon.sh; doc/speed.md, nineteenth change)
+  // answer is carried over while no particle has moved more than 0.45 of an 8th of it (less
+  // where pipes are nearer each other). A wider margin carries it over more often (the 20 MPa
+  // tunnel: 220 of 415 rebuilds with a 16th, 194 with a 32nd) and makes each full test slower
+  // (the test alone 1.4 times one without a margin on the packing of bench_planarity; a full
+  // rebuild 2-4 % faster with a 32nd; doc/speed.md, nineteenth to twenty-first changes)
   params.planarity_margin = edge_max / 16.0;
   MpiExchange exchange(world);
   AtomFaceRecords records(*this);
