@@ -469,7 +469,7 @@ HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<dou
     const double cross = a.cls == 1 || a.cls == 3 ? a.dx * b.dy - a.dy * b.dx : 0.0;
     return cross > 0.0 || (cross == 0.0 && a.h < b.h);
   };
-  slot_.resize(nh);
+  next_.resize(nh);
   std::vector<Direction> star;
   for (int u = 0; u < nv; ++u) {
     const int b = first_[u], n = first_[u + 1] - b;
@@ -497,9 +497,11 @@ HalfEdgeGraph::HalfEdgeGraph(const std::vector<double> &x, const std::vector<dou
       for (; j > 0 && before(d, star[j - 1]); --j) star[j] = star[j - 1];
       star[j] = d;
     }
+    // the twin of the k-th half-edge out of u comes into u; the face to its left goes on
+    // with the half-edge before the k-th (the last one before the first)
     for (int k = 0; k < n; ++k) {
       rotation_[b + k] = star[k].h;
-      slot_[star[k].h] = k;
+      next_[star[k].h ^ 1] = star[k > 0 ? k - 1 : n - 1].h;
     }
   }
 }

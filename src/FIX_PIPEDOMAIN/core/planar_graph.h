@@ -104,19 +104,16 @@ class HalfEdgeGraph {
   int degree(int v) const { return first_[v + 1] - first_[v]; }
   // outgoing half-edges of v, counter-clockwise
   const int *outgoing(int v) const { return rotation_.data() + first_[v]; }
-  // successor of h on the face to its left
-  int next(int h) const
-  {
-    // the half-edge before the twin in v's rotation (a test, not a division, for the wrap)
-    const int v = target_[h], s = slot_[h ^ 1];
-    return rotation_[s > 0 ? first_[v] + s - 1 : first_[v + 1] - 1];
-  }
+  // successor of h on the face to its left: the half-edge before its twin in the rotation
+  // at its target, found once when the rotations are sorted (a face walk is a chain of these
+  // lookups; one load per step instead of four dependent ones)
+  int next(int h) const { return next_[h]; }
 
  private:
   std::vector<int> target_;   // per half-edge
   std::vector<int> first_;    // CSR offsets per vertex into rotation_
   std::vector<int> rotation_; // outgoing half-edges, sorted by angle per vertex
-  std::vector<int> slot_;     // position of each half-edge in its origin's rotation
+  std::vector<int> next_;     // per half-edge its successor on the face to its left
 };
 
 } // namespace pipedomain
