@@ -53,13 +53,18 @@ struct CellLanes {
   std::vector<std::uint32_t> cx, cy;
   void load(const CellEntry *g0, const CellEntry *g1)
   {
-    const std::size_t n = g1 - g0, padded = n + 3;
-    for (auto *a : {&xlo, &xhi, &ylo, &yhi})
-      if (a->size() < padded) a->resize(padded);
-    for (auto *a : {&u, &v})
-      if (a->size() < padded) a->resize(padded);
-    for (auto *a : {&cx, &cy})
-      if (a->size() < padded) a->resize(padded);
+    const std::size_t n = g1 - g0;
+    auto fit = [n](auto &lane) {
+      if (lane.size() < n + 3) lane.resize(n + 3);
+    };
+    fit(xlo);
+    fit(xhi);
+    fit(ylo);
+    fit(yhi);
+    fit(u);
+    fit(v);
+    fit(cx);
+    fit(cy);
     for (std::size_t k = 0; k < n; ++k) {
       const CellEntry &e = g0[k];
       xlo[k] = e.box[0];
@@ -71,6 +76,11 @@ struct CellLanes {
       cx[k] = e.cx;
       cy[k] = e.cy;
     }
+  }
+  std::size_t bytes() const
+  {
+    return 4 * (xlo.capacity() + xhi.capacity() + ylo.capacity() + yhi.capacity() + u.capacity() +
+                v.capacity() + cx.capacity() + cy.capacity());
   }
 };
 

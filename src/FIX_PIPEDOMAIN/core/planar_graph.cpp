@@ -198,16 +198,16 @@ namespace {
       for (std::uint64_t cx = r[0]; cx <= r[1]; ++cx)
         for (std::uint64_t cy = r[2]; cy <= r[3]; ++cy) visit(cx, cy);
     };
-    auto entry_of = [&](std::size_t n) {
+    // live edge n's entry, written field by field in place: an entry built on the stack and
+    // copied waited, per cell, for its narrower stores to reach the copy's one wide load
+    auto fill_entry = [&](std::size_t n, PlanarityBuffers::CellEntry &c) {
       const int k = live[n];
-      PlanarityBuffers::CellEntry c;
       for (int q = 0; q < 4; ++q) c.box[q] = static_cast<float>(box[4 * k + q]);
       c.cx = range[4 * n];
       c.cy = range[4 * n + 2];
       c.edge = k;
       c.u = edges[k].u;
       c.v = edges[k].v;
-      return c;
     };
     buf.cell_key.clear();
     buf.cell_first.clear();
@@ -227,7 +227,7 @@ namespace {
           buf.cell_key.push_back(order[q].first);
           buf.cell_first.push_back(static_cast<int>(q));
         }
-        buf.entry[q] = entry_of(order[q].second);
+        fill_entry(order[q].second, buf.entry[q]);
       }
       buf.cell_first.push_back(static_cast<int>(order.size()));
       return;
@@ -246,27 +246,10 @@ namespace {
           buf.cell_first.push_back(at[c]);
         }
     buf.cell_first.push_back(static_cast<int>(nentries));
-    // each entry written field by field from registers: a copy of one built on the stack
-    // waited, per cell, for its narrower stores to reach the copy's one wide load
-    for (std::size_t n = 0; n < live.size(); ++n) {
-      const int k = live[n];
-      const float b0 = static_cast<float>(box[4 * k]), b1 = static_cast<float>(box[4 * k + 1]),
-                  b2 = static_cast<float>(box[4 * k + 2]), b3 = static_cast<float>(box[4 * k + 3]);
-      const std::uint32_t lx = range[4 * n], ly = range[4 * n + 2];
-      const int u = edges[k].u, v = edges[k].v;
+    for (std::size_t n = 0; n < live.size(); ++n)
       for_cells(n, [&](std::uint64_t cx, std::uint64_t cy) {
-        PlanarityBuffers::CellEntry &c = buf.entry[at[cx * ncy + cy]++];
-        c.box[0] = b0;
-        c.box[1] = b1;
-        c.box[2] = b2;
-        c.box[3] = b3;
-        c.cx = lx;
-        c.cy = ly;
-        c.edge = k;
-        c.u = u;
-        c.v = v;
+        fill_entry(n, buf.entry[at[cx * ncy + cy]++]);
       });
-    }
   }
 
   // Every pair of live edges sharing a vertex, tested at that vertex, the lower edge index
@@ -342,7 +325,7 @@ std::size_t PlanarityBuffers::bytes() const
          capacity_bytes(duplicate) + capacity_bytes(live) + capacity_bytes(box) +
          capacity_bytes(range) + capacity_bytes(at) + capacity_bytes(sorted) +
          capacity_bytes(cell_key) + capacity_bytes(cell_first) + capacity_bytes(entry) +
-         capacity_bytes(loses) + capacity_bytes(length2) + capacity_bytes(lanes.xlo) * 8;
+         capacity_bytes(loses) + capacity_bytes(length2) + lanes.bytes();
 }
 
 PlanarityReport make_planar(const std::vector<double> &x, const std::vector<double> &y,
